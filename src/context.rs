@@ -84,6 +84,30 @@ impl Context {
         self.assembly.is_some()
     }
 
+    /// Executes one command as the spec orders (§2.5, §2.6.3): one that is
+    /// not `allowed_in_begin` records `GL_INVALID_OPERATION` between
+    /// `glBegin` and `glEnd` and does nothing; an `Err` is recorded (the
+    /// command then has had no effect); a panic is recorded as
+    /// `GL_OUT_OF_MEMORY`. Entry points and display lists both run commands
+    /// through here.
+    pub fn execute<R: Default>(&mut self, allowed_in_begin: bool, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
+        if !allowed_in_begin && self.in_begin_end() {
+            self.record_error(GL_INVALID_OPERATION);
+            return R::default();
+        }
+        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(self))) {
+            Ok(Ok(r)) => r,
+            Ok(Err(e)) => {
+                self.record_error(e);
+                R::default()
+            }
+            Err(_) => {
+                self.record_error(GL_OUT_OF_MEMORY);
+                R::default()
+            }
+        }
+    }
+
     /// Records `error` unless an earlier one is still unread (§2.5).
     pub fn record_error(&mut self, error: GLenum) {
         if self.error == GL_NO_ERROR {

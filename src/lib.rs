@@ -14,6 +14,7 @@ pub mod clip;
 pub mod context;
 pub mod fragment;
 pub mod framebuffer;
+pub mod list;
 pub mod osmesa;
 pub mod pixels;
 pub mod query;

@@ -9,6 +9,12 @@
 //!   recorded as `GL_OUT_OF_MEMORY`, never unwinding into C.
 //! * [`gl_in_begin`] is the same for the commands the spec allows between
 //!   `glBegin` and `glEnd` (vertex attributes, `glArrayElement`, ...).
+//! * [`compiled`], [`compiled_in_begin`], [`compiled_from_memory`] and
+//!   [`compiled_unpack`] are the same for commands that display lists hold
+//!   (GL 1.5 §5.4): between `glNewList` and `glEndList` they are recorded
+//!   (and, under `GL_COMPILE_AND_EXECUTE`, run). `gl` and `gl_in_begin`
+//!   are for the commands that always execute at once. Which helper a shim
+//!   calls is thus its entry in §5.4's lists.
 //! * [`boundary`] catches panics for entry points that need no current
 //!   context (the OSMesa API).
 //! * `read`, `slice`, `slice_mut` and `write` turn C pointers into Rust
@@ -17,9 +23,11 @@
 //!   `glDelete*` shim: the count check and the name array.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Arc;
 
 use crate::context::{self, Context};
-use crate::ffi::enums::{GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY};
+use crate::ffi::enums::GL_INVALID_VALUE;
+use crate::list::Command;
 use crate::ffi::types::{GLsizei, GLuint};
 use crate::state::GlResult;
 
@@ -32,36 +40,106 @@ pub fn boundary<R: Default>(f: impl FnOnce() -> R) -> R {
 }
 
 fn run<R: Default>(allowed_in_begin: bool, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
-    boundary(|| {
-        context::with_current(|ctx| {
-            if !allowed_in_begin && ctx.in_begin_end() {
-                ctx.record_error(GL_INVALID_OPERATION);
-                return R::default();
-            }
-            match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
-                Ok(Ok(r)) => r,
-                Ok(Err(e)) => {
-                    ctx.record_error(e);
-                    R::default()
-                }
-                Err(_) => {
-                    ctx.record_error(GL_OUT_OF_MEMORY);
-                    R::default()
-                }
-            }
-        })
-        .unwrap_or_default()
-    })
+    boundary(|| context::with_current(|ctx| ctx.execute(allowed_in_begin, f)).unwrap_or_default())
 }
 
-/// A GL command that is illegal between `glBegin` and `glEnd`.
+/// A GL command that is illegal between `glBegin` and `glEnd` and that
+/// display lists do not hold: it executes at once even while a list is
+/// being compiled (§5.4's list of such commands, and every query).
 pub fn gl<R: Default>(f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     run(false, f)
 }
 
-/// A GL command that may be issued between `glBegin` and `glEnd`.
+/// A GL command that may be issued between `glBegin` and `glEnd` and that
+/// display lists do not hold.
 pub fn gl_in_begin<R: Default>(f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     run(true, f)
+}
+
+/// Puts `f` into the list under construction, and runs it too under
+/// `GL_COMPILE_AND_EXECUTE`.
+fn record<F>(ctx: &mut Context, allowed_in_begin: bool, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    let cmd = Command::new(allowed_in_begin, Arc::new(f));
+    if ctx.compile(cmd.clone()) {
+        cmd.execute(ctx);
+    }
+}
+
+fn run_compiled<F>(allowed_in_begin: bool, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    boundary(|| {
+        context::with_current(|ctx| {
+            if ctx.compiling() {
+                record(ctx, allowed_in_begin, f)
+            } else {
+                ctx.execute(allowed_in_begin, f)
+            }
+        });
+    })
+}
+
+/// A GL command that is illegal between `glBegin` and `glEnd` and that a
+/// display list compiles; `f` owns its arguments.
+pub fn compiled(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
+    run_compiled(false, f)
+}
+
+/// A GL command allowed between `glBegin` and `glEnd` that a display list
+/// compiles (vertex attributes, `glMaterial`, `glCallList`, ...).
+pub fn compiled_in_begin(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
+    run_compiled(true, f)
+}
+
+/// A compiled command that reads client memory: `now` runs it on the
+/// memory in place; `own`, called instead while a list is compiled, copies
+/// what the command reads (so it sees the memory and pixel-store state of
+/// that moment; an error it returns is recorded then) and returns the
+/// command over that copy.
+pub fn compiled_from_memory<F>(allowed_in_begin: bool, now: impl FnOnce(&mut Context) -> GlResult, own: impl FnOnce(&mut Context) -> GlResult<F>)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    boundary(|| {
+        context::with_current(|ctx| {
+            if !ctx.compiling() {
+                return ctx.execute(allowed_in_begin, now);
+            }
+            if let Some(f) = ctx.execute(true, |c| own(c).map(Some)) {
+                record(ctx, allowed_in_begin, f)
+            }
+        });
+    })
+}
+
+/// A compiled command that unpacks an image from client memory (§3.6.4):
+/// `size` says how many bytes it reads under the current unpack state, and
+/// `f` runs with those bytes (`None` for a NULL pointer). A list keeps a
+/// copy of the bytes and the unpack state they were laid out under, and
+/// runs `f` under that state (§5.4: pixels are unpacked at compile time).
+///
+/// # Safety
+/// `pixels` is NULL or points to the bytes `size` names.
+pub unsafe fn compiled_unpack<F>(pixels: *const std::ffi::c_void, size: impl Fn(&Context) -> GlResult<usize>, f: F)
+where
+    F: Fn(&mut Context, Option<&[u8]>) -> GlResult + Clone + Send + Sync + 'static,
+{
+    let g = f.clone();
+    let copy = |c: &mut Context| {
+        let data: Option<Vec<u8>> = slice(pixels.cast::<u8>(), size(c)?).map(<[u8]>::to_vec);
+        let unpack = c.state.pixel_store.unpack;
+        Ok(move |c: &mut Context| {
+            let outer = std::mem::replace(&mut c.state.pixel_store.unpack, unpack);
+            let r = g(c, data.as_deref());
+            c.state.pixel_store.unpack = outer;
+            r
+        })
+    };
+    compiled_from_memory(false, |c| f(c, slice(pixels.cast::<u8>(), size(c)?)), copy)
 }
 
 /// Reads `N` values from a C array; `None` for NULL.
@@ -89,6 +167,16 @@ pub unsafe fn slice<'a, T>(p: *const T, len: usize) -> Option<&'a [T]> {
         return None;
     }
     Some(std::slice::from_raw_parts(p, len))
+}
+
+/// A C array copied into a `Vec`; `None` for NULL. Compiled commands
+/// take their array arguments this way: a display list must own what it
+/// holds, never borrow client memory as a [`slice`] would.
+///
+/// # Safety
+/// As [`slice`].
+pub unsafe fn owned<T: Copy>(p: *const T, len: usize) -> Option<Vec<T>> {
+    slice(p, len).map(<[T]>::to_vec)
 }
 
 /// A `glDelete*` call: the `n` names at `p` handed to `delete`;

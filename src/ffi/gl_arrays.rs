@@ -1,7 +1,9 @@
 //! Entry points of vertex arrays (GL 1.5 §2.8): array pointers, client
 //! state, and the drawing commands that read them.
 
-use super::boundary::{array_memory, gl, gl_in_begin, slice};
+use super::boundary::{array_memory, compiled_from_memory, gl, slice};
+use crate::context::Context;
+use crate::state::GlResult;
 use super::types::*;
 use crate::ffi::enums::*;
 use crate::state::arrays::ArrayKind;
@@ -59,45 +61,103 @@ pub extern "C" fn glDisableClientState(cap: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glArrayElement(i: GLint) {
-    gl_in_begin(|c| {
-        if i < 0 {
-            return Err(GL_INVALID_VALUE);
+    let index = move || if i < 0 { Err(GL_INVALID_VALUE) } else { Ok(i as usize) };
+    compiled_from_memory(
+        true,
+        |c| {
+            let i = index()?;
+            // SAFETY: the GL contract for enabled arrays (boundary::array_memory).
+            match unsafe { array_memory(&c.state.arrays, &c.state.buffers, i) } {
+                Some(mem) => c.array_element(&mem, i),
+                None => Ok(()),
+            }
+        },
+        |c| {
+            let i = index()?;
+            // SAFETY: as above.
+            let copy = unsafe { array_memory(&c.state.arrays, &c.state.buffers, i) }.and_then(|m| m.gather(1, || std::iter::once(i)));
+            Ok(move |c: &mut Context| copy.as_ref().map_or(Ok(()), |m| c.array_element(m, 0)))
+        },
+    )
+}
+
+/// The elements an array draw reads, in order.
+enum Elements {
+    /// `glDrawArrays`: `first..first + count`, never materialised.
+    Range(std::ops::Range<usize>),
+    /// `glDrawElements`: the indices read from the index array.
+    List(Vec<usize>),
+}
+
+impl Elements {
+    fn len(&self) -> usize {
+        match self {
+            Elements::Range(r) => r.len(),
+            Elements::List(v) => v.len(),
         }
-        // SAFETY: the GL contract for enabled arrays (boundary::array_memory).
-        match unsafe { array_memory(&c.state.arrays, &c.state.buffers, i as usize) } {
-            Some(mem) => c.array_element(&mem, i as usize),
-            None => Ok(()),
+    }
+
+    fn iter(&self) -> Box<dyn Iterator<Item = usize> + '_> {
+        match self {
+            Elements::Range(r) => Box::new(r.clone()),
+            Elements::List(v) => Box::new(v.iter().copied()),
         }
-    })
+    }
+
+    fn max(&self) -> Option<usize> {
+        match self {
+            Elements::Range(r) => r.clone().next_back(),
+            Elements::List(v) => v.iter().max().copied(),
+        }
+    }
+}
+
+/// An array draw of the elements `elements` gives (`None`: nothing to
+/// draw): drawn now from the arrays in place, or, in a display list, from a
+/// copy of just those elements (§5.4).
+fn draw(mode: GLenum, elements: impl Fn(&Context) -> GlResult<Option<Elements>>) {
+    let checked = |c: &Context| {
+        if !is_primitive_mode(mode) {
+            return Err(GL_INVALID_ENUM);
+        }
+        elements(c)
+    };
+    // SAFETY (both closures): the GL contract for enabled arrays
+    // (boundary::array_memory).
+    let memory = |c: &Context, e: &Elements| e.max().and_then(|max| unsafe { array_memory(&c.state.arrays, &c.state.buffers, max) });
+    compiled_from_memory(
+        false,
+        |c| {
+            let Some(e) = checked(c)? else { return Ok(()) };
+            match memory(c, &e) {
+                Some(mem) => c.draw_indexed(mode, &mem, e.len(), e.iter()),
+                None => Ok(()),
+            }
+        },
+        |c| {
+            let e = checked(c)?.unwrap_or(Elements::List(Vec::new()));
+            let copy = memory(c, &e).and_then(|m| m.gather(e.len(), || e.iter()));
+            let n = e.len();
+            Ok(move |c: &mut Context| copy.as_ref().map_or(Ok(()), |m| c.draw_indexed(mode, m, n, 0..n)))
+        },
+    )
 }
 
 #[no_mangle]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
-    gl(|c| {
-        if !is_primitive_mode(mode) {
-            return Err(GL_INVALID_ENUM);
-        }
+    draw(mode, move |_| {
         if first < 0 || count < 0 {
             return Err(GL_INVALID_VALUE);
         }
-        if count == 0 {
-            return Ok(());
-        }
         let (first, count) = (first as usize, count as usize);
-        // SAFETY: the GL contract for enabled arrays (boundary::array_memory).
-        match unsafe { array_memory(&c.state.arrays, &c.state.buffers, first + count - 1) } {
-            Some(mem) => c.draw_indexed(mode, &mem, count, first..first + count),
-            None => Ok(()),
-        }
+        Ok(Some(Elements::Range(first..first + count)))
     })
 }
 
-/// Reads `count` indices of `type_` and draws them.
+/// Reads `count` indices of `type_` (from the bound element buffer, where
+/// `indices` is an offset, or from client memory) and draws them.
 unsafe fn draw_elements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
-    gl(|c| {
-        if !is_primitive_mode(mode) {
-            return Err(GL_INVALID_ENUM);
-        }
+    draw(mode, move |c| {
         let size = match type_ {
             GL_UNSIGNED_BYTE => 1,
             GL_UNSIGNED_SHORT => 2,
@@ -107,38 +167,32 @@ unsafe fn draw_elements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *c
         if count < 0 {
             return Err(GL_INVALID_VALUE);
         }
-        let count = count as usize;
-        // Indices from the bound element buffer (the pointer is an offset),
-        // or from client memory.
+        let n = count as usize * size;
         let element = c.state.buffers.element_binding;
         let held;
         let bytes: &[u8] = if element != 0 {
-            let Some(b) = c.state.buffers.objects.get(&element) else { return Ok(()) };
-            let (offset, n) = (indices as usize, count * size);
+            let Some(b) = c.state.buffers.objects.get(&element) else { return Ok(None) };
+            let offset = indices as usize;
             if b.mapped.is_some() || offset.checked_add(n).is_none_or(|e| e > b.data.len()) {
-                return Ok(());
+                return Ok(None);
             }
             held = b.data.clone();
             &held[offset..offset + n]
         } else {
-            match slice(indices as *const u8, count * size) {
+            match slice(indices as *const u8, n) {
                 Some(b) => b,
-                None => return Ok(()),
+                None => return Ok(None),
             }
         };
-        let index = |k: usize| -> usize {
-            let b = &bytes[k * size..k * size + size];
-            match size {
-                1 => b[0] as usize,
-                2 => u16::from_ne_bytes([b[0], b[1]]) as usize,
-                _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
-            }
+        let index = |b: &[u8]| match size {
+            1 => b[0] as usize,
+            2 => u16::from_ne_bytes([b[0], b[1]]) as usize,
+            _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
         };
-        let Some(max) = (0..count).map(index).max() else { return Ok(()) };
-        match array_memory(&c.state.arrays, &c.state.buffers, max) {
-            Some(mem) => c.draw_indexed(mode, &mem, count, (0..count).map(index)),
-            None => Ok(()),
-        }
+        let mut v = Vec::new();
+        v.try_reserve_exact(count as usize).map_err(|_| GL_OUT_OF_MEMORY)?;
+        v.extend(bytes.chunks_exact(size).map(index));
+        Ok(Some(Elements::List(v)))
     })
 }
 

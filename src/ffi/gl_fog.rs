@@ -4,14 +4,14 @@
 //! The scalar forms refuse `GL_FOG_COLOR` (`GL_INVALID_ENUM`), which has
 //! four values.
 
-use super::boundary::{gl, slice};
+use super::boundary::{compiled, owned};
 use super::enums::*;
 use super::types::*;
 use crate::state::fog::fog_param_count;
 
 #[no_mangle]
 pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    gl(|c| if fog_param_count(pname)? == 1 { c.fog(pname, &[param]) } else { Err(GL_INVALID_ENUM) })
+    compiled(move |c| if fog_param_count(pname)? == 1 { c.fog(pname, &[param]) } else { Err(GL_INVALID_ENUM) })
 }
 
 #[no_mangle]
@@ -22,26 +22,26 @@ pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
 #[no_mangle]
 pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
     let Ok(n) = fog_param_count(pname) else {
-        gl(|_| Err::<(), _>(GL_INVALID_ENUM));
+        compiled(move |_| Err::<(), _>(GL_INVALID_ENUM));
         return;
     };
-    if let Some(v) = slice(params, n) {
-        gl(|c| c.fog(pname, v))
+    if let Some(v) = owned(params, n) {
+        compiled(move |c| c.fog(pname, &v))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     let Ok(n) = fog_param_count(pname) else {
-        gl(|_| Err::<(), _>(GL_INVALID_ENUM));
+        compiled(move |_| Err::<(), _>(GL_INVALID_ENUM));
         return;
     };
-    if let Some(v) = slice(params, n) {
+    if let Some(v) = owned(params, n) {
         let f: Vec<f32> = if pname == GL_FOG_COLOR {
             v.iter().map(|&x| ((2.0 * x as f64 + 1.0) / u32::MAX as f64) as f32).collect()
         } else {
             v.iter().map(|&x| x as f32).collect()
         };
-        gl(|c| c.fog(pname, &f))
+        compiled(move |c| c.fog(pname, &f))
     }
 }

@@ -2,32 +2,32 @@
 //! (GL 1.5 §4.1–4.2): scissor, alpha, stencil, depth, blending, logic op,
 //! masks, clear values and `glClear`.
 
-use super::boundary::gl;
+use super::boundary::{compiled};
 use super::types::*;
 
 #[no_mangle]
 pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    gl(|c| c.per_fragment(|f| f.set_scissor(x, y, width, height)))
+    compiled(move |c| c.per_fragment(|f| f.set_scissor(x, y, width, height)))
 }
 
 #[no_mangle]
 pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
-    gl(|c| c.per_fragment(|f| f.set_alpha_func(func, reference)))
+    compiled(move |c| c.per_fragment(|f| f.set_alpha_func(func, reference)))
 }
 
 #[no_mangle]
 pub extern "C" fn glStencilFunc(func: GLenum, reference: GLint, mask: GLuint) {
-    gl(|c| c.per_fragment(|f| f.set_stencil_func(func, reference, mask)))
+    compiled(move |c| c.per_fragment(|f| f.set_stencil_func(func, reference, mask)))
 }
 
 #[no_mangle]
 pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
-    gl(|c| c.per_fragment(|f| f.set_stencil_op(fail, zfail, zpass)))
+    compiled(move |c| c.per_fragment(|f| f.set_stencil_op(fail, zfail, zpass)))
 }
 
 #[no_mangle]
 pub extern "C" fn glStencilMask(mask: GLuint) {
-    gl(|c| {
+    compiled(move |c| {
         c.per_fragment(|f| {
             f.stencil.write_mask = mask;
             Ok(())
@@ -37,7 +37,7 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glClearStencil(s: GLint) {
-    gl(|c| {
+    compiled(move |c| {
         c.per_fragment(|f| {
             f.clear_stencil = s;
             Ok(())
@@ -47,12 +47,12 @@ pub extern "C" fn glClearStencil(s: GLint) {
 
 #[no_mangle]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    gl(|c| c.per_fragment(|f| f.set_depth_func(func)))
+    compiled(move |c| c.per_fragment(|f| f.set_depth_func(func)))
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    gl(|c| {
+    compiled(move |c| {
         c.per_fragment(|f| {
             f.depth_mask = flag != 0;
             Ok(())
@@ -62,7 +62,7 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 
 #[no_mangle]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    gl(|c| {
+    compiled(move |c| {
         c.per_fragment(|f| {
             f.set_clear_depth(depth);
             Ok(())
@@ -72,17 +72,17 @@ pub extern "C" fn glClearDepth(depth: GLclampd) {
 
 #[no_mangle]
 pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
-    gl(|c| c.per_fragment(|f| f.set_blend_func(sfactor, dfactor, sfactor, dfactor)))
+    compiled(move |c| c.per_fragment(|f| f.set_blend_func(sfactor, dfactor, sfactor, dfactor)))
 }
 
 #[no_mangle]
 pub extern "C" fn glBlendEquation(mode: GLenum) {
-    gl(|c| c.per_fragment(|f| f.set_blend_equation(mode, mode)))
+    compiled(move |c| c.per_fragment(|f| f.set_blend_equation(mode, mode)))
 }
 
 #[no_mangle]
 pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    gl(|c| {
+    compiled(move |c| {
         c.per_fragment(|f| {
             f.set_blend_color([red, green, blue, alpha]);
             Ok(())
@@ -92,12 +92,12 @@ pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, a
 
 #[no_mangle]
 pub extern "C" fn glLogicOp(opcode: GLenum) {
-    gl(|c| c.per_fragment(|f| f.set_logic_op(opcode)))
+    compiled(move |c| c.per_fragment(|f| f.set_logic_op(opcode)))
 }
 
 #[no_mangle]
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
-    gl(|c| {
+    compiled(move |c| {
         c.per_fragment(|f| {
             f.color_mask = [red != 0, green != 0, blue != 0, alpha != 0];
             Ok(())
@@ -107,7 +107,7 @@ pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean,
 
 #[no_mangle]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    gl(|c| {
+    compiled(move |c| {
         c.per_fragment(|f| {
             f.set_clear_color([red, green, blue, alpha]);
             Ok(())
@@ -117,15 +117,15 @@ pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, a
 
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    gl(|c| c.clear(mask))
+    compiled(move |c| c.clear(mask))
 }
 
 #[no_mangle]
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
-    gl(|c| c.per_fragment(|f| f.set_draw_buffer(mode)))
+    compiled(move |c| c.per_fragment(|f| f.set_draw_buffer(mode)))
 }
 
 #[no_mangle]
 pub extern "C" fn glReadBuffer(mode: GLenum) {
-    gl(|c| c.per_fragment(|f| f.set_read_buffer(mode)))
+    compiled(move |c| c.per_fragment(|f| f.set_read_buffer(mode)))
 }

@@ -2,11 +2,12 @@
 //! §2.13, §3.6.4, §3.7): `glRasterPos` in every type and count,
 //! `glBitmap`, `glDrawPixels`, `glPixelZoom`.
 
-use super::boundary::{gl, read, slice};
+use super::boundary::{compiled, compiled_unpack, read};
+use crate::context::Context;
 use super::types::*;
 
 fn raster(x: f64, y: f64, z: f64, w: f64) {
-    gl(|c| c.raster_pos([x as f32, y as f32, z as f32, w as f32]))
+    compiled(move |c| c.raster_pos([x as f32, y as f32, z as f32, w as f32]))
 }
 
 #[no_mangle]
@@ -155,27 +156,24 @@ pub unsafe extern "C" fn glRasterPos4dv(v: *const GLdouble) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glBitmap(width: GLsizei, height: GLsizei, xorig: GLfloat, yorig: GLfloat, xmove: GLfloat, ymove: GLfloat, bitmap: *const GLubyte) {
-    gl(|c| {
-        let n = if width > 0 && height > 0 {
-            crate::pixels::unpack::layout(width, height, 1, crate::ffi::enums::GL_COLOR_INDEX, crate::ffi::enums::GL_BITMAP, &c.state.pixel_store.unpack, false)?.size
+    let size = move |c: &Context| {
+        if width > 0 && height > 0 {
+            Ok(crate::pixels::unpack::layout(width, height, 1, crate::ffi::enums::GL_COLOR_INDEX, crate::ffi::enums::GL_BITMAP, &c.state.pixel_store.unpack, false)?.size)
         } else {
-            0
-        };
-        c.bitmap(width, height, xorig, yorig, xmove, ymove, slice(bitmap, n))
-    })
+            Ok(0)
+        }
+    };
+    compiled_unpack(bitmap.cast(), size, move |c, data| c.bitmap(width, height, xorig, yorig, xmove, ymove, data))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
-    gl(|c| {
-        let n = c.draw_pixels_size(width, height, format, type_)?;
-        c.draw_pixels(width, height, format, type_, slice(pixels.cast::<u8>(), n))
-    })
+    compiled_unpack(pixels, move |c| c.draw_pixels_size(width, height, format, type_), move |c, data| c.draw_pixels(width, height, format, type_, data))
 }
 
 #[no_mangle]
 pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
-    gl(|c| {
+    compiled(move |c| {
         c.state.rasterization.pixel_zoom = [xfactor, yfactor];
         Ok(())
     })

@@ -2,42 +2,42 @@
 //! size, line width, culling, front face, polygon mode, polygon offset,
 //! shade model, sample coverage (§4.1.3).
 
-use super::boundary::gl;
+use super::boundary::{compiled, compiled_unpack, gl};
 use super::types::*;
 
 #[no_mangle]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    gl(|c| c.state.rasterization.set_point_size(size))
+    compiled(move |c| c.state.rasterization.set_point_size(size))
 }
 
 #[no_mangle]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    gl(|c| c.state.rasterization.set_line_width(width))
+    compiled(move |c| c.state.rasterization.set_line_width(width))
 }
 
 #[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    gl(|c| c.state.rasterization.set_cull_face(mode))
+    compiled(move |c| c.state.rasterization.set_cull_face(mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    gl(|c| c.state.rasterization.set_front_face(mode))
+    compiled(move |c| c.state.rasterization.set_front_face(mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
-    gl(|c| c.state.rasterization.set_polygon_mode(face, mode))
+    compiled(move |c| c.state.rasterization.set_polygon_mode(face, mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    gl(|c| c.state.rasterization.set_shade_model(mode))
+    compiled(move |c| c.state.rasterization.set_shade_model(mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
-    gl(|c| {
+    compiled(move |c| {
         c.state.rasterization.polygon_offset = [factor, units];
         Ok(())
     })
@@ -45,7 +45,7 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
-    gl(|c| {
+    compiled(move |c| {
         let r = &mut c.state.rasterization;
         r.line_stipple_factor = factor.clamp(1, 256);
         r.line_stipple_pattern = pattern;
@@ -55,12 +55,9 @@ pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
-    gl(|c| {
-        let n = c.polygon_stipple_size(false)?;
-        match super::boundary::slice(mask, n) {
-            Some(bytes) => c.set_polygon_stipple(bytes),
-            None => Ok(()),
-        }
+    compiled_unpack(mask.cast(), |c| c.polygon_stipple_size(false), |c, data| match data {
+        Some(bytes) => c.set_polygon_stipple(bytes),
+        None => Ok(()),
     })
 }
 
@@ -77,7 +74,7 @@ pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
 
 #[no_mangle]
 pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
-    gl(|c| {
+    compiled(move |c| {
         c.state.rasterization.multisample.set_coverage(value, invert != 0);
         Ok(())
     })

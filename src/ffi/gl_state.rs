@@ -1,17 +1,17 @@
 //! Entry points for capabilities, errors, hints, synchronisation and pixel
 //! storage (GL 1.5 §2.5, §2.10, §3.6.1, §5.5, §5.6).
 
-use super::boundary::{gl, gl_in_begin, read};
+use super::boundary::{compiled, compiled_in_begin, gl, read};
 use super::types::*;
 
 #[no_mangle]
 pub extern "C" fn glEnable(cap: GLenum) {
-    gl(|c| c.set_enabled(cap, true))
+    compiled(move |c| c.set_enabled(cap, true))
 }
 
 #[no_mangle]
 pub extern "C" fn glDisable(cap: GLenum) {
-    gl(|c| c.set_enabled(cap, false))
+    compiled(move |c| c.set_enabled(cap, false))
 }
 
 #[no_mangle]
@@ -26,7 +26,7 @@ pub extern "C" fn glGetError() -> GLenum {
 
 #[no_mangle]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    gl(|c| c.state.hints.set(target, mode))
+    compiled(move |c| c.state.hints.set(target, mode))
 }
 
 #[no_mangle]
@@ -51,7 +51,7 @@ pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
-    gl_in_begin(|c| {
+    compiled_in_begin(move |c| {
         c.state.current.edge_flag = flag != 0;
         Ok(())
     })
@@ -66,12 +66,12 @@ pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
 
 #[no_mangle]
 pub extern "C" fn glPushAttrib(mask: GLbitfield) {
-    gl(|c| c.state.push_attrib(mask))
+    compiled(move |c| c.state.push_attrib(mask))
 }
 
 #[no_mangle]
 pub extern "C" fn glPopAttrib() {
-    gl(|c| c.state.pop_attrib())
+    compiled(move |c| c.state.pop_attrib())
 }
 
 #[no_mangle]

@@ -1,7 +1,7 @@
 //! Entry points of texture environments (GL 1.5 §3.8.13): `glTexEnv` and
 //! `glGetTexEnv` in every type.
 
-use super::boundary::{gl, slice, write};
+use super::boundary::{compiled, gl, owned, write};
 use super::enums::*;
 use super::types::*;
 
@@ -16,28 +16,28 @@ fn count(pname: GLenum) -> usize {
 
 #[no_mangle]
 pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
-    gl(|c| if count(pname) == 1 { c.tex_env(target, pname, &[param as f64], false) } else { Err(GL_INVALID_ENUM) })
+    compiled(move |c| if count(pname) == 1 { c.tex_env(target, pname, &[param as f64], false) } else { Err(GL_INVALID_ENUM) })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
-    gl(|c| if count(pname) == 1 { c.tex_env(target, pname, &[param as f64], false) } else { Err(GL_INVALID_ENUM) })
+    compiled(move |c| if count(pname) == 1 { c.tex_env(target, pname, &[param as f64], false) } else { Err(GL_INVALID_ENUM) })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
-    if let Some(v) = slice(params, count(pname)) {
+    if let Some(v) = owned(params, count(pname)) {
         let v: Vec<f64> = v.iter().map(|&x| x as f64).collect();
-        gl(|c| c.tex_env(target, pname, &v, false))
+        compiled(move |c| c.tex_env(target, pname, &v, false))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
-    if let Some(v) = slice(params, count(pname)) {
+    if let Some(v) = owned(params, count(pname)) {
         let v: Vec<f64> = v.iter().map(|&x| x as f64).collect();
         // Only the colour is converted as a normalised integer.
-        gl(|c| c.tex_env(target, pname, &v, pname == GL_TEXTURE_ENV_COLOR))
+        compiled(move |c| c.tex_env(target, pname, &v, pname == GL_TEXTURE_ENV_COLOR))
     }
 }
 

@@ -1,7 +1,7 @@
 //! Entry points of texture coordinate generation (GL 1.5 §2.11.4):
 //! `glTexGen` and `glGetTexGen` in every type.
 
-use super::boundary::{gl, slice, write};
+use super::boundary::{compiled, gl, owned, write};
 use super::enums::*;
 use super::types::*;
 
@@ -15,7 +15,7 @@ fn count(pname: GLenum) -> usize {
 }
 
 fn scalar(coord: GLenum, pname: GLenum, param: f64) {
-    gl(|c| if pname == GL_TEXTURE_GEN_MODE { c.tex_gen(coord, pname, &[param]) } else { Err(GL_INVALID_ENUM) })
+    compiled(move |c| if pname == GL_TEXTURE_GEN_MODE { c.tex_gen(coord, pname, &[param]) } else { Err(GL_INVALID_ENUM) })
 }
 
 #[no_mangle]
@@ -34,9 +34,9 @@ pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
 }
 
 unsafe fn vector<T: Copy + Into<f64>>(coord: GLenum, pname: GLenum, params: *const T) {
-    if let Some(v) = slice(params, count(pname)) {
+    if let Some(v) = owned(params, count(pname)) {
         let v: Vec<f64> = v.iter().map(|&x| x.into()).collect();
-        gl(|c| c.tex_gen(coord, pname, &v))
+        compiled(move |c| c.tex_gen(coord, pname, &v))
     }
 }
 

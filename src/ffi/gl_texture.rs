@@ -7,27 +7,39 @@
 // The GL signatures are what they are.
 #![allow(clippy::too_many_arguments)]
 
-use super::boundary::{delete_names, gen_into, gl, slice, slice_mut, write};
+use super::boundary::{compiled, compiled_unpack, delete_names, gen_into, gl, owned, slice, slice_mut, write};
+use super::enums::*;
 use super::types::*;
 use crate::context::Context;
-use crate::state::GlResult;
 use crate::texture::object::{tex_parameter_count, ParamValues};
 
-/// The client image an upload reads: its bytes under the current unpack
-/// modes, `None` for NULL (or the error its format, type or sizes give).
+/// `glTexImage*`: the image is read under the current unpack modes. A
+/// display list holds a copy of it, except for a proxy target, whose
+/// command executes at once (§5.4).
 ///
 /// # Safety
 /// `pixels` is NULL or points to the image the GL contract describes.
-unsafe fn client_image<'a>(
-    c: &Context,
-    pixels: *const GLvoid,
-    dims: u8,
-    size: [i32; 3],
-    format: GLenum,
-    type_: GLenum,
-) -> GlResult<Option<&'a [u8]>> {
-    let n = c.unpack_size(dims, size, format, type_)?;
-    Ok(slice(pixels.cast::<u8>(), n))
+unsafe fn tex_image(dims: u8, target: GLenum, level: GLint, internal: GLint, size: [i32; 3], border: GLint, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
+    let upload = move |c: &mut Context, data: Option<&[u8]>| c.tex_image(dims, target, level, internal, size, border, format, type_, data);
+    let bytes = move |c: &Context| c.unpack_size(dims, size, format, type_);
+    if matches!(target, GL_PROXY_TEXTURE_1D | GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_3D | GL_PROXY_TEXTURE_CUBE_MAP) {
+        gl(|c| upload(c, slice(pixels.cast::<u8>(), bytes(c)?)))
+    } else {
+        compiled_unpack(pixels, bytes, upload)
+    }
+}
+
+/// `glTexSubImage*`, compiled with a copy of its image like
+/// [`tex_image`].
+///
+/// # Safety
+/// As [`tex_image`].
+unsafe fn tex_sub_image(dims: u8, target: GLenum, level: GLint, offset: [i32; 3], size: [i32; 3], format: GLenum, type_: GLenum, pixels: *const GLvoid) {
+    compiled_unpack(
+        pixels,
+        move |c| c.unpack_size(dims, size, format, type_),
+        move |c, data| c.tex_sub_image(dims, target, level, offset, size, format, type_, data),
+    )
 }
 
 /// The `n` elements of a C array (none for NULL or negative `n`).
@@ -50,7 +62,7 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
-    gl(|c| c.bind_texture(target, texture))
+    compiled(move |c| c.bind_texture(target, texture))
 }
 
 #[no_mangle]
@@ -71,30 +83,31 @@ pub unsafe extern "C" fn glAreTexturesResident(
 
 #[no_mangle]
 pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
-    gl(|c| c.prioritize_textures(n, array(textures, n), array(priorities, n)))
+    let (textures, priorities) = (array(textures, n).to_vec(), array(priorities, n).to_vec());
+    compiled(move |c| c.prioritize_textures(n, &textures, &priorities))
 }
 
 #[no_mangle]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
-    gl(|c| c.tex_parameter(target, pname, ParamValues::Floats(&[param]), false))
+    compiled(move |c| c.tex_parameter(target, pname, ParamValues::Floats(&[param]), false))
 }
 
 #[no_mangle]
 pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
-    gl(|c| c.tex_parameter(target, pname, ParamValues::Ints(&[param]), false))
+    compiled(move |c| c.tex_parameter(target, pname, ParamValues::Ints(&[param]), false))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
-    if let Some(v) = slice(params, tex_parameter_count(pname)) {
-        gl(|c| c.tex_parameter(target, pname, ParamValues::Floats(v), true))
+    if let Some(v) = owned(params, tex_parameter_count(pname)) {
+        compiled(move |c| c.tex_parameter(target, pname, ParamValues::Floats(&v), true))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
-    if let Some(v) = slice(params, tex_parameter_count(pname)) {
-        gl(|c| c.tex_parameter(target, pname, ParamValues::Ints(v), true))
+    if let Some(v) = owned(params, tex_parameter_count(pname)) {
+        compiled(move |c| c.tex_parameter(target, pname, ParamValues::Ints(&v), true))
     }
 }
 
@@ -141,11 +154,7 @@ pub unsafe extern "C" fn glTexImage1D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    gl(|c| {
-        let size = [width, 1, 1];
-        let data = client_image(c, pixels, 1, size, format, type_)?;
-        c.tex_image(1, target, level, internalFormat, size, border, format, type_, data)
-    })
+    tex_image(1, target, level, internalFormat, [width, 1, 1], border, format, type_, pixels)
 }
 
 #[no_mangle]
@@ -160,11 +169,7 @@ pub unsafe extern "C" fn glTexImage2D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    gl(|c| {
-        let size = [width, height, 1];
-        let data = client_image(c, pixels, 2, size, format, type_)?;
-        c.tex_image(2, target, level, internalFormat, size, border, format, type_, data)
-    })
+    tex_image(2, target, level, internalFormat, [width, height, 1], border, format, type_, pixels)
 }
 
 #[no_mangle]
@@ -180,11 +185,7 @@ pub unsafe extern "C" fn glTexImage3D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    gl(|c| {
-        let size = [width, height, depth];
-        let data = client_image(c, pixels, 3, size, format, type_)?;
-        c.tex_image(3, target, level, internalFormat, size, border, format, type_, data)
-    })
+    tex_image(3, target, level, internalFormat, [width, height, depth], border, format, type_, pixels)
 }
 
 #[no_mangle]
@@ -197,11 +198,7 @@ pub unsafe extern "C" fn glTexSubImage1D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    gl(|c| {
-        let size = [width, 1, 1];
-        let data = client_image(c, pixels, 1, size, format, type_)?;
-        c.tex_sub_image(1, target, level, [xoffset, 0, 0], size, format, type_, data)
-    })
+    tex_sub_image(1, target, level, [xoffset, 0, 0], [width, 1, 1], format, type_, pixels)
 }
 
 #[no_mangle]
@@ -216,11 +213,7 @@ pub unsafe extern "C" fn glTexSubImage2D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    gl(|c| {
-        let size = [width, height, 1];
-        let data = client_image(c, pixels, 2, size, format, type_)?;
-        c.tex_sub_image(2, target, level, [xoffset, yoffset, 0], size, format, type_, data)
-    })
+    tex_sub_image(2, target, level, [xoffset, yoffset, 0], [width, height, 1], format, type_, pixels)
 }
 
 #[no_mangle]
@@ -237,11 +230,7 @@ pub unsafe extern "C" fn glTexSubImage3D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    gl(|c| {
-        let size = [width, height, depth];
-        let data = client_image(c, pixels, 3, size, format, type_)?;
-        c.tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], size, format, type_, data)
-    })
+    tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], [width, height, depth], format, type_, pixels)
 }
 
 #[no_mangle]
@@ -254,7 +243,7 @@ pub extern "C" fn glCopyTexImage1D(
     width: GLsizei,
     border: GLint,
 ) {
-    gl(|c| c.copy_tex_image(1, target, level, internalformat, x, y, [width, 1], border))
+    compiled(move |c| c.copy_tex_image(1, target, level, internalformat, x, y, [width, 1], border))
 }
 
 #[no_mangle]
@@ -268,12 +257,12 @@ pub extern "C" fn glCopyTexImage2D(
     height: GLsizei,
     border: GLint,
 ) {
-    gl(|c| c.copy_tex_image(2, target, level, internalformat, x, y, [width, height], border))
+    compiled(move |c| c.copy_tex_image(2, target, level, internalformat, x, y, [width, height], border))
 }
 
 #[no_mangle]
 pub extern "C" fn glCopyTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei) {
-    gl(|c| c.copy_tex_sub_image(1, target, level, [xoffset, 0, 0], x, y, [width, 1]))
+    compiled(move |c| c.copy_tex_sub_image(1, target, level, [xoffset, 0, 0], x, y, [width, 1]))
 }
 
 #[no_mangle]
@@ -287,7 +276,7 @@ pub extern "C" fn glCopyTexSubImage2D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    gl(|c| c.copy_tex_sub_image(2, target, level, [xoffset, yoffset, 0], x, y, [width, height]))
+    compiled(move |c| c.copy_tex_sub_image(2, target, level, [xoffset, yoffset, 0], x, y, [width, height]))
 }
 
 #[no_mangle]
@@ -302,7 +291,7 @@ pub extern "C" fn glCopyTexSubImage3D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    gl(|c| c.copy_tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], x, y, [width, height]))
+    compiled(move |c| c.copy_tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], x, y, [width, height]))
 }
 
 #[no_mangle]

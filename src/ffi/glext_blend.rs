@@ -3,13 +3,13 @@
 //! `GL_EXT_blend_minmax`, `GL_EXT_blend_subtract`): the same commands as
 //! the core ones, under the names 2004-era programs call.
 
-use super::boundary::gl;
+use super::boundary::{compiled};
 use super::gl_fragment::{glBlendColor, glBlendEquation};
 use super::types::*;
 
 #[no_mangle]
 pub extern "C" fn glBlendFuncSeparate(sfactorRGB: GLenum, dfactorRGB: GLenum, sfactorAlpha: GLenum, dfactorAlpha: GLenum) {
-    gl(|c| c.per_fragment(|f| f.set_blend_func(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha)))
+    compiled(move |c| c.per_fragment(|f| f.set_blend_func(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha)))
 }
 
 #[no_mangle]

@@ -2,17 +2,17 @@
 //! `GL_ARB_point_parameters` / `GL_EXT_point_parameters` (the float
 //! commands under their suffixed names).
 
-use super::boundary::{gl, slice};
+use super::boundary::{compiled, slice};
 use super::types::*;
 use crate::state::Dirty;
 
 /// The one body of every `glPointParameter*`: `vector` for the `v` forms,
 /// which alone may set `GL_POINT_DISTANCE_ATTENUATION` (three values).
 /// A NULL array does nothing.
-fn point_parameter(pname: GLenum, params: Option<&[f32]>, vector: bool) {
+fn point_parameter(pname: GLenum, params: Option<Vec<f32>>, vector: bool) {
     let Some(params) = params else { return };
-    gl(|c| {
-        c.state.rasterization.set_point_parameter(pname, params, vector)?;
+    compiled(move |c| {
+        c.state.rasterization.set_point_parameter(pname, &params, vector)?;
         // The vertex stage carries eye distances only while they matter.
         c.mark_dirty(Dirty::FRAGMENT);
         Ok(())
@@ -30,22 +30,22 @@ unsafe fn values<T: Copy>(pname: GLenum, p: *const T, to_f32: impl Fn(T) -> f32)
 
 #[no_mangle]
 pub extern "C" fn glPointParameterf(pname: GLenum, param: GLfloat) {
-    point_parameter(pname, Some(&[param]), false)
+    point_parameter(pname, Some(vec![param]), false)
 }
 
 #[no_mangle]
 pub extern "C" fn glPointParameteri(pname: GLenum, param: GLint) {
-    point_parameter(pname, Some(&[param as f32]), false)
+    point_parameter(pname, Some(vec![param as f32]), false)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glPointParameterfv(pname: GLenum, params: *const GLfloat) {
-    point_parameter(pname, values(pname, params, |v| v).as_deref(), true)
+    point_parameter(pname, values(pname, params, |v| v), true)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glPointParameteriv(pname: GLenum, params: *const GLint) {
-    point_parameter(pname, values(pname, params, |v| v as f32).as_deref(), true)
+    point_parameter(pname, values(pname, params, |v| v as f32), true)
 }
 
 #[no_mangle]

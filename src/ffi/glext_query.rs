@@ -1,7 +1,7 @@
 //! Occlusion-query entry points of GL 1.5 (§4.1.6) and
 //! `GL_ARB_occlusion_query` (the same commands under ARB names).
 
-use super::boundary::{delete_names, gen_into, gl, write_one};
+use super::boundary::{compiled, delete_names, gen_into, gl, write_one};
 use super::types::*;
 
 #[no_mangle]
@@ -36,7 +36,7 @@ pub extern "C" fn glIsQueryARB(id: GLuint) -> GLboolean {
 
 #[no_mangle]
 pub extern "C" fn glBeginQuery(target: GLenum, id: GLuint) {
-    gl(|c| c.state.queries.begin(target, id))
+    compiled(move |c| c.state.queries.begin(target, id))
 }
 
 #[no_mangle]
@@ -46,7 +46,7 @@ pub extern "C" fn glBeginQueryARB(target: GLenum, id: GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glEndQuery(target: GLenum) {
-    gl(|c| c.state.queries.end(target))
+    compiled(move |c| c.state.queries.end(target))
 }
 
 #[no_mangle]

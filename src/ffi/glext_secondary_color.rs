@@ -5,104 +5,104 @@
 //! `glSecondaryColorPointer` the secondary-colour array (size 3 only,
 //! else `GL_INVALID_VALUE`, §2.8).
 
-use super::boundary::{gl, gl_in_begin, read};
+use super::boundary::{compiled_in_begin, gl, read};
 use super::types::*;
 use crate::state::arrays::ArrayKind;
 use crate::vertex::immediate::Normalize;
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
-    gl_in_begin(|c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3bv(v: *const GLbyte) {
     if let Some(v) = read::<_, 3>(v) {
-        gl_in_begin(|c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
-    gl_in_begin(|c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3dv(v: *const GLdouble) {
     if let Some(v) = read::<_, 3>(v) {
-        gl_in_begin(|c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
-    gl_in_begin(|c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3fv(v: *const GLfloat) {
     if let Some(v) = read::<_, 3>(v) {
-        gl_in_begin(|c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3i(red: GLint, green: GLint, blue: GLint) {
-    gl_in_begin(|c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3iv(v: *const GLint) {
     if let Some(v) = read::<_, 3>(v) {
-        gl_in_begin(|c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3s(red: GLshort, green: GLshort, blue: GLshort) {
-    gl_in_begin(|c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3sv(v: *const GLshort) {
     if let Some(v) = read::<_, 3>(v) {
-        gl_in_begin(|c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
-    gl_in_begin(|c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3ubv(v: *const GLubyte) {
     if let Some(v) = read::<_, 3>(v) {
-        gl_in_begin(|c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
-    gl_in_begin(|c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3uiv(v: *const GLuint) {
     if let Some(v) = read::<_, 3>(v) {
-        gl_in_begin(|c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3us(red: GLushort, green: GLushort, blue: GLushort) {
-    gl_in_begin(|c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3usv(v: *const GLushort) {
     if let Some(v) = read::<_, 3>(v) {
-        gl_in_begin(|c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
     }
 }
 

@@ -2,11 +2,11 @@
 //! window coordinates, in every type and count, with and without the ARB
 //! suffix.
 
-use super::boundary::{gl, read};
+use super::boundary::{compiled, read};
 use super::types::*;
 
 fn window(x: f64, y: f64, z: f64) {
-    gl(|c| c.window_pos(x, y, z))
+    compiled(move |c| c.window_pos(x, y, z))
 }
 
 #[no_mangle]

@@ -34,7 +34,7 @@ pub mod limits {
     pub const MAX_LIGHTS: i32 = 8;
     pub const MAX_CLIP_PLANES: i32 = 6;
     pub use crate::texture::object::{MAX_3D_TEXTURE_SIZE, MAX_CUBE_MAP_TEXTURE_SIZE, MAX_TEXTURE_SIZE};
-    pub const MAX_LIST_NESTING: i32 = 64;
+    pub const MAX_LIST_NESTING: i32 = crate::state::lists::MAX_LIST_NESTING as i32;
     pub const MAX_ATTRIB_STACK_DEPTH: i32 = 16;
     pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: i32 = 16;
     pub const MAX_NAME_STACK_DEPTH: i32 = 64;
@@ -237,6 +237,9 @@ impl Context {
             })
             .or_else(|| match pname {
                 GL_ATTRIB_STACK_DEPTH => Some(Value::int(self.state.attrib.server.len() as i64)),
+                GL_LIST_BASE => Some(Value::int(self.state.lists.base as i64)),
+                GL_LIST_INDEX => Some(Value::int(self.state.lists.compiling.as_ref().map_or(0, |c| c.name as i64))),
+                GL_LIST_MODE => Some(Value::int(self.state.lists.compiling.as_ref().map_or(0, |c| c.mode as i64))),
                 GL_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.buffers.array_binding as i64)),
                 GL_ELEMENT_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.buffers.element_binding as i64)),
                 GL_VERTEX_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.arrays.vertex.buffer as i64)),

@@ -27,6 +27,8 @@ pub struct AttribEntry {
     transform: TransformPart,
     units: Vec<super::texture::TextureUnit>,
     active_texture: usize,
+    /// `GL_LIST_BIT`: `GL_LIST_BASE`.
+    list_base: u32,
 }
 
 /// The parts of the transform state the groups name (not the matrices).
@@ -80,6 +82,7 @@ impl State {
             },
             units: self.texture.units.to_vec(),
             active_texture: t.active_texture,
+            list_base: self.lists.base,
         };
         self.attrib.server.push(entry);
         Ok(())
@@ -159,6 +162,9 @@ impl State {
         }
         if has(GL_PIXEL_MODE_BIT) {
             f.read_buffer = ef.read_buffer;
+        }
+        if has(GL_LIST_BIT) {
+            self.lists.base = e.list_base;
         }
         if has(GL_SCISSOR_BIT) {
             f.scissor_test = ef.scissor_test;

@@ -14,6 +14,7 @@ pub mod enable;
 pub mod fog;
 pub mod hints;
 pub mod lighting;
+pub mod lists;
 pub mod names;
 pub mod per_fragment;
 pub mod pixel_store;
@@ -67,6 +68,7 @@ pub struct State {
     pub buffers: buffers::BufferState,
     pub queries: queries::QueryState,
     pub fog: fog::FogState,
+    pub lists: lists::ListState,
     pub dirty: Dirty,
 }
 
@@ -88,6 +90,7 @@ impl State {
             buffers: buffers::BufferState::default(),
             queries: queries::QueryState::default(),
             fog: fog::FogState::default(),
+            lists: lists::ListState::default(),
             dirty: Dirty::ALL,
         }
     }

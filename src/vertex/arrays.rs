@@ -37,6 +37,35 @@ pub struct ArrayMemory<'a> {
     pub slices: Vec<(ArrayKind, ClientArray, ArrayBytes<'a>)>,
 }
 
+impl ArrayMemory<'_> {
+    /// Whether the vertex array is among the enabled ones: without it an
+    /// array draw draws nothing (§2.8).
+    pub fn has_vertices(&self) -> bool {
+        self.slices.iter().any(|(k, _, _)| *k == ArrayKind::Vertex)
+    }
+
+    /// Owned copies of elements `indices` of every array, packed in that
+    /// order (element `k` of the copy is the `k`-th of the `n` that `indices` yields): what a
+    /// display list keeps of an array command, since §5.4 has the arrays
+    /// dereferenced when the command is compiled. `None` if an index lies
+    /// outside an array's memory.
+    pub fn gather<I: Iterator<Item = usize>>(&self, n: usize, indices: impl Fn() -> I) -> Option<ArrayMemory<'static>> {
+        let mut slices = Vec::with_capacity(self.slices.len());
+        for (kind, a, bytes) in &self.slices {
+            let (bytes, stride, size) = (bytes.bytes(), a.effective_stride(), a.element_size());
+            let mut packed = Vec::new();
+            packed.try_reserve_exact(n.checked_mul(size)?).ok()?;
+            for i in indices() {
+                let start = i.checked_mul(stride)?;
+                packed.extend_from_slice(bytes.get(start..start.checked_add(size)?)?);
+            }
+            let tight = ClientArray { stride: 0, pointer: 0, buffer: 0, ..*a };
+            slices.push((*kind, tight, ArrayBytes::Buffer(std::sync::Arc::new(packed), 0)));
+        }
+        Some(ArrayMemory { slices })
+    }
+}
+
 fn read_scalar(bytes: &[u8], ty: GLenum, normalized: bool) -> f32 {
     macro_rules! get {
         ($t:ty) => {{
@@ -145,7 +174,7 @@ impl Context {
         if !is_primitive_mode(mode) {
             return Err(GL_INVALID_ENUM);
         }
-        if !self.state.arrays.vertex.enabled {
+        if !mem.has_vertices() {
             return Ok(());
         }
         self.validate();
