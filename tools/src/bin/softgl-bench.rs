@@ -31,23 +31,7 @@ use softgl_tools::images::{self, RgbaImage};
 /// Scenes of the benchmark that need what softgl does not have yet: file
 /// stem, title, what is missing. A scene becomes available by adding its
 /// `c-tests/bench/<stem>.c`; this list is then ignored for it.
-const PLANNED: &[(&str, &str, &str)] = &[
-    (
-        "triangles_vbo",
-        "100,000 small triangles from a vertex buffer object",
-        "buffer objects",
-    ),
-    (
-        "triangles_list",
-        "100,000 small triangles from a display list",
-        "display lists",
-    ),
-    (
-        "lit_mesh",
-        "Lit mesh of ≥ 50,000 triangles with two lights",
-        "lighting",
-    ),
-];
+const PLANNED: &[(&str, &str, &str)] = &[];
 
 /// The order of the tables; scenes not named here follow by file name.
 const ORDER: &[&str] = &[
