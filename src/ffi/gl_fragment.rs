@@ -1,6 +1,6 @@
 //! Entry points of per-fragment operations and whole-framebuffer control
 //! (GL 1.5 §4.1–4.2): scissor, alpha, stencil, depth, blending, logic op,
-//! masks, clear values and `glClear`.
+//! masks, clear values, `glClear` and the accumulation buffer (§4.2.4).
 
 use super::boundary::{compiled};
 use super::types::*;
@@ -113,6 +113,21 @@ pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, a
             Ok(())
         })
     })
+}
+
+#[no_mangle]
+pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
+    compiled(move |c| {
+        c.per_fragment(|f| {
+            f.set_clear_accum([red, green, blue, alpha]);
+            Ok(())
+        })
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
+    compiled(move |c| c.accum(op, value))
 }
 
 #[no_mangle]

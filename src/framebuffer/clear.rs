@@ -1,5 +1,6 @@
 //! `glClear` (GL 1.5 §4.2.3): fills the selected buffers within the scissor
-//! box, honouring the colour mask, depth mask and stencil write mask. With no
+//! box, honouring the colour mask, depth mask and stencil write mask (the
+//! accumulation buffer has no mask). With no
 //! mask in the way a fill is a row copy of one encoded pixel (memset speed).
 
 use super::Framebuffer;
@@ -35,6 +36,7 @@ pub struct ClearRequest {
     pub color: Option<([f64; 4], [bool; 4])>,
     pub depth: Option<f64>,
     pub stencil: Option<(u8, u8)>,
+    pub accum: Option<[f32; 4]>,
 }
 
 impl Framebuffer {
@@ -76,6 +78,9 @@ impl Framebuffer {
                 db.row_mut(y)[x0..x1].fill(v);
             }
         }
+        if let (Some(value), Some(ab)) = (req.accum, self.accum.as_mut()) {
+            ab.clear(r, value);
+        }
         if let (Some((value, write_mask)), Some(sb)) = (req.stencil, self.stencil.as_mut()) {
             for y in r.y0..r.y1 {
                 for s in &mut sb.row_mut(y)[x0..x1] {
@@ -88,8 +93,7 @@ impl Framebuffer {
 
 impl crate::context::Context {
     /// `glClear(mask)`: `GL_INVALID_VALUE` for bits other than the four
-    /// buffer bits; the accumulation buffer bit is accepted and clears
-    /// nothing while there is no accumulation buffer.
+    /// buffer bits; a bit whose buffer the context lacks clears nothing.
     pub fn clear(&mut self, mask: crate::ffi::types::GLbitfield) -> crate::state::GlResult {
         use crate::ffi::enums::*;
         let all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
@@ -105,6 +109,7 @@ impl crate::context::Context {
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && pf.depth_mask).then_some(pf.clear_depth),
             stencil: (mask & GL_STENCIL_BUFFER_BIT != 0)
                 .then_some(((pf.clear_stencil & 0xFF) as u8, pf.stencil.write_mask as u8)),
+            accum: (mask & GL_ACCUM_BUFFER_BIT != 0).then_some(pf.clear_accum),
         };
         self.framebuffer.clear(&req);
         Ok(())

@@ -1,17 +1,20 @@
 //! The framebuffer (GL 1.5 §4): the caller's colour buffer, in one of
-//! OSMesa's layouts, and the context's own depth and stencil buffers.
+//! OSMesa's layouts, and the context's own depth, stencil and
+//! accumulation buffers.
 //!
 //! Takes: fragments that passed every test, as normalised colours already
 //! converted to the buffer's precision. Hands on: pixels to readback
 //! (`glReadPixels`) and to the caller. Reads: nothing of the GL state; the
 //! fragment stage passes masks in.
 
+pub mod accum;
 pub mod clear;
 pub mod color;
 pub mod depth;
 pub mod stencil;
 pub mod storage;
 
+pub use accum::AccumBuffer;
 pub use color::{ChannelType, ColorBuffer, PixelLayout};
 pub use depth::DepthBuffer;
 pub use stencil::StencilBuffer;
@@ -22,6 +25,8 @@ pub struct Framebuffer {
     pub color: Option<ColorBuffer>,
     pub depth: Option<DepthBuffer>,
     pub stencil: Option<StencilBuffer>,
+    /// Not split into bands: only `glAccum` and `glClear` touch it.
+    pub accum: Option<AccumBuffer>,
     pub width: i32,
     pub height: i32,
 }
@@ -74,7 +79,7 @@ impl Framebuffer {
             .into_iter()
             .zip(depth)
             .zip(stencil)
-            .map(|((color, depth), stencil)| Framebuffer { color, depth, stencil, width: w, height: h })
+            .map(|((color, depth), stencil)| Framebuffer { color, depth, stencil, accum: None, width: w, height: h })
             .collect();
         f(&mut fbs);
         true

@@ -151,6 +151,10 @@ pub fn make_current(handle: usize, mem: ExternalBuffer, ty: GLenum, width: i32, 
             fb.depth = (d > 0).then(|| DepthBuffer::new(d, width, height));
             fb.stencil = (s > 0).then(|| StencilBuffer::new(width, height));
         }
+        if resized || (ctx.framebuffer.accum.is_none() && ctx.config.accum_bits > 0) {
+            let a = ctx.config.accum_bits;
+            ctx.framebuffer.accum = if a > 0 { crate::framebuffer::AccumBuffer::new(width, height) } else { None };
+        }
         ctx.framebuffer.width = width;
         ctx.framebuffer.height = height;
         if first_time {

@@ -363,6 +363,7 @@ impl Context {
             GL_LOGIC_OP_MODE => Value::enumerant(f.logic_op),
             GL_COLOR_WRITEMASK => Value::booleans(&f.color_mask),
             GL_COLOR_CLEAR_VALUE => Value::normalized32(&f.clear_color),
+            GL_ACCUM_CLEAR_VALUE => Value::normalized32(&f.clear_accum),
             GL_DRAW_BUFFER => Value::enumerant(f.draw_buffer),
             GL_READ_BUFFER => Value::enumerant(f.read_buffer),
             _ => return None,
@@ -457,7 +458,9 @@ impl Context {
             GL_STENCIL_BITS => {
                 Value::int(fb.stencil.as_ref().map_or(0, |_| crate::framebuffer::StencilBuffer::BITS as i64))
             }
-            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => Value::int(0),
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+                Value::int(fb.accum.as_ref().map_or(0, |_| crate::framebuffer::accum::ACCUM_BITS))
+            }
             GL_INDEX_BITS | GL_AUX_BUFFERS | GL_SAMPLE_BUFFERS | GL_SAMPLES => Value::int(0),
             GL_DOUBLEBUFFER | GL_STEREO | GL_INDEX_MODE => Value::boolean(false),
             GL_RGBA_MODE => Value::boolean(true),

@@ -142,6 +142,9 @@ impl State {
             f.depth_mask = ef.depth_mask;
             f.clear_depth = ef.clear_depth;
         }
+        if has(GL_ACCUM_BUFFER_BIT) {
+            f.clear_accum = ef.clear_accum;
+        }
         if has(GL_STENCIL_BUFFER_BIT) {
             f.stencil_test = ef.stencil_test;
             f.stencil = ef.stencil;

@@ -61,6 +61,8 @@ pub struct PerFragmentState {
     pub clear_color: [f32; 4],
     pub clear_depth: f64,
     pub clear_stencil: i32,
+    /// `GL_ACCUM_CLEAR_VALUE`, clamped to [−1, 1] (§4.2.3).
+    pub clear_accum: [f32; 4],
     pub draw_buffer: GLenum,
     pub read_buffer: GLenum,
 }
@@ -103,6 +105,7 @@ impl PerFragmentState {
             clear_color: [0.0; 4],
             clear_depth: 1.0,
             clear_stencil: 0,
+            clear_accum: [0.0; 4],
             draw_buffer: GL_FRONT,
             read_buffer: GL_FRONT,
         }
@@ -222,6 +225,11 @@ impl PerFragmentState {
 
     pub fn set_clear_color(&mut self, c: [f32; 4]) {
         self.clear_color = c.map(clamp01);
+    }
+
+    /// `glClearAccum`: each component clamped to [−1, 1]; NaN counts as 0.
+    pub fn set_clear_accum(&mut self, c: [f32; 4]) {
+        self.clear_accum = c.map(|v| if v.is_nan() { 0.0 } else { v.clamp(-1.0, 1.0) });
     }
 
     pub fn set_clear_depth(&mut self, d: f64) {
