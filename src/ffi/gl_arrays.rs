@@ -37,6 +37,11 @@ pub extern "C" fn glTexCoordPointer(size: GLint, type_: GLenum, stride: GLsizei,
 }
 
 #[no_mangle]
+pub extern "C" fn glIndexPointer(type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    pointer(ArrayKind::Index, 1, type_, stride, ptr)
+}
+
+#[no_mangle]
 pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const GLvoid) {
     pointer(ArrayKind::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride, ptr)
 }
@@ -220,6 +225,7 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             GL_COLOR_ARRAY_POINTER => ArrayKind::Color,
             GL_TEXTURE_COORD_ARRAY_POINTER => ArrayKind::TexCoord(a.client_active_texture),
             GL_EDGE_FLAG_ARRAY_POINTER => ArrayKind::EdgeFlag,
+            GL_INDEX_ARRAY_POINTER => ArrayKind::Index,
             crate::ffi::ext_enums::GL_SECONDARY_COLOR_ARRAY_POINTER => ArrayKind::SecondaryColor,
             crate::ffi::ext_enums::GL_FOG_COORD_ARRAY_POINTER => ArrayKind::FogCoord,
             _ => return Err(GL_INVALID_ENUM),

@@ -172,6 +172,11 @@ pub unsafe extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: G
 }
 
 #[no_mangle]
+pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, type_: GLenum) {
+    compiled(move |c| c.copy_pixels(x, y, width, height, type_))
+}
+
+#[no_mangle]
 pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
     compiled(move |c| {
         c.state.rasterization.pixel_zoom = [xfactor, yfactor];

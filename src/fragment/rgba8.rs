@@ -254,6 +254,7 @@ mod tests {
             color: ColorBuffer::new(ext, W, 1, LAYOUTS[case.layout], ChannelType::U8),
             depth: Some(DepthBuffer::new(24, W, 1)),
             stencil: None,
+            accum: None,
             width: W,
             height: 1,
         };
@@ -312,7 +313,7 @@ mod tests {
     fn constant_factors_alpha_test_and_masks_stay_on_the_generic_path() {
         let mut mem = vec![0u8; 4 * W as usize];
         let ext = unsafe { ExternalBuffer::new(mem.as_mut_ptr(), mem.len()) }.unwrap();
-        let fb = Framebuffer { color: ColorBuffer::new(ext, W, 1, PixelLayout::RGBA, ChannelType::U8), depth: None, stencil: None, width: W, height: 1 };
+        let fb = Framebuffer { color: ColorBuffer::new(ext, W, 1, PixelLayout::RGBA, ChannelType::U8), depth: None, stencil: None, accum: None, width: W, height: 1 };
         let mut state = State::new(W, 1);
         assert!(select(&FragmentState::derive(&state, &fb)).is_some());
         state.per_fragment.blend = true;
@@ -330,7 +331,7 @@ mod tests {
     fn fog_and_color_sum_stay_on_the_generic_path() {
         let mut mem = vec![0u8; 4 * W as usize];
         let ext = unsafe { ExternalBuffer::new(mem.as_mut_ptr(), mem.len()) }.unwrap();
-        let fb = Framebuffer { color: ColorBuffer::new(ext, W, 1, PixelLayout::RGBA, ChannelType::U8), depth: None, stencil: None, width: W, height: 1 };
+        let fb = Framebuffer { color: ColorBuffer::new(ext, W, 1, PixelLayout::RGBA, ChannelType::U8), depth: None, stencil: None, accum: None, width: W, height: 1 };
         let mut state = State::new(W, 1);
         assert!(select(&FragmentState::derive(&state, &fb)).is_some());
         state.fog.enabled = true;

@@ -1,11 +1,15 @@
 //! Rectangles of fragments from client memory (GL 1.5 §3.6.4, §3.7):
 //! `glBitmap` and `glDrawPixels` at the current raster position, with
 //! `glPixelZoom`; their fragments go through texturing and every
-//! per-fragment operation like any other.
+//! per-fragment operation like any other. Stencil images write the
+//! stencil buffer instead (§4.3.1's stencil case of DrawPixels).
 //!
-//! Takes: unpacked images (`pixels::unpack`) and the raster position.
-//! Hands on: spans to the fragment stage.
+//! Takes: unpacked, transferred images (`pixels::unpack`,
+//! `pixels::transfer`; `glCopyPixels` hands on framebuffer groups the
+//! same way) and the raster position. Hands on: spans to the fragment
+//! stage.
 
+use super::format::{check_type, Element, Layout, Source};
 use super::unpack;
 use crate::context::Context;
 use crate::ffi::enums::*;
@@ -136,66 +140,137 @@ impl Context {
         Ok(())
     }
 
-    /// The bytes `glDrawPixels` reads for these arguments.
-    pub fn draw_pixels_size(&self, width: i32, height: i32, format: GLenum, ty: GLenum) -> GlResult<usize> {
+    /// The client layout `glDrawPixels` reads: every format of table 3.6,
+    /// `STENCIL_INDEX` included.
+    fn draw_layout(&self, width: i32, height: i32, format: GLenum, ty: GLenum) -> GlResult<Layout> {
         if width < 0 || height < 0 {
             return Err(GL_INVALID_VALUE);
         }
-        Ok(unpack::layout(width, height, 1, format, ty, &self.state.pixel_store.unpack, false)?.size)
+        let modes = &self.state.pixel_store.unpack;
+        if format == GL_STENCIL_INDEX {
+            let element = Element::parse(ty).ok_or(GL_INVALID_ENUM)?;
+            check_type(element, Source::Stencil, format)?;
+            return super::format::layout(width, height, 1, Source::Stencil, element, modes, false);
+        }
+        unpack::layout(width, height, 1, format, ty, modes, false)
     }
 
-    /// `glDrawPixels` (§3.6.4) for colour formats and `GL_DEPTH_COMPONENT`:
-    /// pixel (i, j) makes the fragments whose centres lie in the zoomed
-    /// rectangle [x_r + z_x·i, x_r + z_x·(i + 1)) × [y_r + z_y·j, …), with
-    /// the image's colour and the raster z (or the image's depth and the
-    /// raster colour).
+    /// The bytes `glDrawPixels` reads for these arguments.
+    pub fn draw_pixels_size(&self, width: i32, height: i32, format: GLenum, ty: GLenum) -> GlResult<usize> {
+        Ok(self.draw_layout(width, height, format, ty)?.size)
+    }
+
+    /// `glDrawPixels` (§3.6.4): the image unpacked and through the
+    /// pixel-transfer operations, then drawn by [`Context::draw_groups`].
+    /// `GL_INVALID_OPERATION` for a depth or stencil image without that
+    /// buffer.
     pub fn draw_pixels(&mut self, width: i32, height: i32, format: GLenum, ty: GLenum, data: Option<&[u8]>) -> GlResult {
-        if width < 0 || height < 0 {
-            return Err(GL_INVALID_VALUE);
-        }
-        if format == GL_STENCIL_INDEX {
-            // Stencil images are not drawn yet; say so rather than do nothing.
-            return Err(GL_INVALID_ENUM);
-        }
-        let l = unpack::layout(width, height, 1, format, ty, &self.state.pixel_store.unpack, false)?;
-        if format == GL_DEPTH_COMPONENT && self.framebuffer.depth.is_none() {
+        let l = self.draw_layout(width, height, format, ty)?;
+        let kind = match l.source {
+            Source::Depth => GroupKind::Depth,
+            Source::Stencil => GroupKind::Stencil,
+            _ => GroupKind::Color,
+        };
+        let fb = &self.framebuffer;
+        if (kind == GroupKind::Depth && fb.depth.is_none()) || (kind == GroupKind::Stencil && fb.stencil.is_none()) {
             return Err(GL_INVALID_OPERATION);
         }
         let (Some(data), true) = (data, self.state.current.raster.valid) else { return Ok(()) };
+        let (w, h) = (width as usize, height as usize);
+        let mut values = Vec::new();
+        values.try_reserve_exact(w * h).map_err(|_| GL_OUT_OF_MEMORY)?;
+        values.resize(w * h, [0.0f64; 4]);
+        unpack::for_each_group(&l, width, height, 1, data, &self.state.pixel_transfer, |i, j, _, v| values[j * w + i] = v)?;
+        self.draw_groups(0..w, 0..h, kind, |i, j| Some(values[j * w + i]));
+        Ok(())
+    }
+
+    /// Draws the columns `cols` and rows `rows` of a rectangle of
+    /// transferred groups at the raster position (§3.6.4): group (i, j)
+    /// covers the window pixels whose
+    /// centres lie in the zoomed rectangle [x_r + z_x·i, x_r + z_x·(i + 1))
+    /// × [y_r + z_y·j, …). Colour groups make fragments of their colour at
+    /// the raster z; depth groups fragments of the raster colour at their
+    /// depth; both go through every fragment operation. Stencil groups
+    /// write the stencil buffer directly, through only the pixel-ownership
+    /// and scissor tests and the stencil write mask. A `None` group makes
+    /// nothing.
+    pub(crate) fn draw_groups(&mut self, cols: std::ops::Range<usize>, rows_of: std::ops::Range<usize>, kind: GroupKind, group: impl Fn(usize, usize) -> Option<[f64; 4]>) {
         let raster = self.state.current.raster.clone();
         let [zx, zy] = self.state.rasterization.pixel_zoom.map(|z| z as f64);
-        let (w, h) = (width as usize, height as usize);
-        let mut values = vec![[0.0f64; 4]; w * h];
-        unpack::for_each_group(&l, width, height, 1, data, |i, j, _, v| values[j * w + i] = v)?;
-        let depth = format == GL_DEPTH_COMPONENT;
+        // Only window pixels can take fragments: a huge zoom costs no more
+        // than the window.
+        let (fw, fh) = (self.framebuffer.width as i64, self.framebuffer.height as i64);
+        let covered = |a: f64, b: f64, limit: i64| {
+            let r = covered(a, b);
+            r.start.max(0)..r.end.min(limit)
+        };
         let mut rows = Vec::new();
-        for j in 0..h {
-            let ys = covered(raster.window[1] + zy * j as f64, raster.window[1] + zy * (j + 1) as f64);
+        let mut stencil_writes: Vec<(i64, i64, u8)> = Vec::new();
+        for j in rows_of {
+            let ys = covered(raster.window[1] + zy * j as f64, raster.window[1] + zy * (j + 1) as f64, fh);
             for y in ys {
-                // Consecutive pixels cover abutting column ranges, so the
-                // row's fragments are contiguous; a negative zoom runs them
-                // right to left, which sorting by x undoes.
+                // Consecutive pixels cover abutting column ranges; a negative
+                // zoom runs them right to left, which sorting by x undoes.
                 let mut frags: Vec<(i64, ([f32; 4], f64))> = Vec::new();
-                for i in 0..w {
-                    let v = values[j * w + i];
-                    let frag = if depth {
-                        (raster.color, v[0].clamp(0.0, 1.0))
-                    } else {
-                        (v.map(|c| c.clamp(0.0, 1.0) as f32), raster.window[2])
-                    };
-                    for x in covered(raster.window[0] + zx * i as f64, raster.window[0] + zx * (i + 1) as f64) {
-                        frags.push((x, frag));
+                for i in cols.clone() {
+                    let Some(v) = group(i, j) else { continue };
+                    let xs = covered(raster.window[0] + zx * i as f64, raster.window[0] + zx * (i + 1) as f64, fw);
+                    if kind == GroupKind::Stencil {
+                        stencil_writes.extend(xs.map(|x| (x, y, super::transfer::stencil_bits(v[0]))));
+                        continue;
                     }
+                    let frag = match kind {
+                        GroupKind::Depth => (raster.color, v[0].clamp(0.0, 1.0)),
+                        _ => (v.map(|c| c.clamp(0.0, 1.0) as f32), raster.window[2]),
+                    };
+                    frags.extend(xs.map(|x| (x, frag)));
                 }
                 frags.sort_by_key(|f| f.0);
-                if let Some(&(x0, _)) = frags.first() {
-                    rows.push(PixelRow { y: y as i32, x0: x0 as i32, pixels: frags.into_iter().map(|f| f.1).collect() });
+                // One row per run of consecutive columns (a `None` group
+                // leaves a gap).
+                let mut start = 0;
+                for k in 1..=frags.len() {
+                    if k == frags.len() || frags[k].0 != frags[k - 1].0 + 1 {
+                        if k > start {
+                            let pixels = frags[start..k].iter().map(|f| f.1).collect();
+                            rows.push(PixelRow { y: y as i32, x0: frags[start].0 as i32, pixels });
+                        }
+                        start = k;
+                    }
                 }
             }
         }
-        self.draw_pixel_rows(&rows);
-        Ok(())
+        if kind == GroupKind::Stencil {
+            self.write_stencil(&stencil_writes);
+        } else {
+            self.draw_pixel_rows(&rows);
+        }
     }
+
+    /// Stencil `glDrawPixels`/`glCopyPixels` writes: within the draw
+    /// rectangle (framebuffer and scissor box), under the write mask.
+    fn write_stencil(&mut self, writes: &[(i64, i64, u8)]) {
+        self.validate();
+        let rect = self.derived.draw_rect;
+        let mask = self.state.per_fragment.stencil.write_mask as u8;
+        let Some(sb) = self.framebuffer.stencil.as_mut() else { return };
+        for &(x, y, v) in writes {
+            if x >= rect.x0 as i64 && x < rect.x1 as i64 && y >= rect.y0 as i64 && y < rect.y1 as i64 {
+                let at = sb.index(x as i32, y as i32);
+                let s = &mut sb.data[at];
+                *s = (*s & !mask) | (v & mask);
+            }
+        }
+    }
+}
+
+/// What the groups of a pixel rectangle are.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GroupKind {
+    Color,
+    Depth,
+    Stencil,
 }
 
 impl Context {

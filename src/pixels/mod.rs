@@ -2,7 +2,9 @@
 //! `glReadPixels` packing with the pack pixel-store modes, and the
 //! unpacking of client images (texture images) with the unpack modes.
 
+pub mod copy;
 pub mod format;
 pub mod draw;
 pub mod read;
+pub mod transfer;
 pub mod unpack;

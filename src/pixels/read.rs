@@ -4,8 +4,9 @@
 //! Takes: a window rectangle, a format and a type, and the client's bytes.
 //! Hands on: the packed pixels, laid out by the pack pixel-store modes
 //! (§3.6.1, row and group placement as §3.6.4 describes for unpacking).
-//! Reads: `state.pixel_store.pack` and the framebuffer (colour, depth and
-//! stencil buffers); completes pending rendering first.
+//! Reads: `state.pixel_store.pack`, `state.pixel_transfer` and the
+//! framebuffer (colour, depth and stencil buffers); completes pending
+//! rendering first.
 //!
 //! Colours are read as normalised RGBA; `LUMINANCE` is `R + G + B`
 //! ("Conversion to L", §4.3.2); every component is clamped to [0, 1] and
@@ -14,14 +15,17 @@
 //! indices are masked by table 4.6. Pixels outside the buffer are not
 //! defined by the spec: their client bytes are left untouched.
 //!
-//! There are no pixel-transfer modes yet (scale, bias, maps and index
-//! shift/offset keep their initial, identity values).
+//! Each group goes through the pixel-transfer operations (§3.6.5, as
+//! §4.3.2 orders: scale and bias, the colour maps, index shift, offset and
+//! the stencil map) before that conversion; 8-bit reads copy bytes only
+//! while the colour transfer is the identity.
 
 use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
 use crate::framebuffer::{ChannelType, ColorBuffer};
 use crate::state::pixel_store::PixelStoreModes;
+use crate::state::pixel_transfer::PixelTransferState;
 use crate::state::GlResult;
 
 use super::format::{self, check_type, color_channels, Channel, Element, Layout, Source};
@@ -235,16 +239,17 @@ impl Context {
         }
         self.flush()?;
         let fb = &self.framebuffer;
+        let t = &self.state.pixel_transfer;
         match l.source {
             Source::Color(channels) => {
                 if let Some(cb) = &fb.color {
-                    read_color(cb, x, y, width, height, channels, &l, out);
+                    read_color(cb, x, y, width, height, channels, &l, t, out);
                 }
             }
             Source::Depth => {
                 if let Some(db) = &fb.depth {
                     let max = db.max_value() as f64;
-                    let fetch = |wx: i32, wy: i32| db.data[db.index(wx, wy)] as f64 / max;
+                    let fetch = |wx: i32, wy: i32| t.depth(db.data[db.index(wx, wy)] as f64 / max);
                     for_each_pixel(x, y, width, height, db.width, db.height, &l, out, |wx, wy, dst| {
                         store_components(dst, &[fetch(wx, wy)], l.element, l.swap)
                     });
@@ -252,7 +257,12 @@ impl Context {
             }
             Source::Stencil => {
                 if let Some(sb) = &fb.stencil {
-                    let fetch = |wx: i32, wy: i32| sb.data[sb.index(wx, wy)] as u32;
+                    // The transferred index's integer part, as two's complement
+                    // bits that the type then masks.
+                    let fetch = |wx: i32, wy: i32| {
+                        let v = t.stencil(sb.data[sb.index(wx, wy)] as f64);
+                        if v.is_finite() { v.floor() as i64 as u32 } else { 0 }
+                    };
                     if l.element == Element::Bitmap {
                         read_bitmap(x, y, width, height, sb.width, sb.height, &l, out, fetch);
                     } else {
@@ -303,16 +313,18 @@ fn read_color(
     height: i32,
     channels: &'static [Channel],
     l: &Layout,
+    t: &PixelTransferState,
     out: &mut [u8],
 ) {
     let layout = cb.layout;
     let bpp = cb.bytes_per_pixel();
-    let bytes_direct = cb.ty == ChannelType::U8 && l.element == Element::UByte && !channels.contains(&Channel::L);
+    let bytes_direct =
+        cb.ty == ChannelType::U8 && l.element == Element::UByte && !channels.contains(&Channel::L) && t.is_identity_for_color();
     if !bytes_direct {
         let mut c = [0.0; 4];
         let n = channels.len();
         for_each_pixel(x, y, width, height, cb.width, cb.height, l, out, |wx, wy, dst| {
-            components(cb.read(wx, wy), channels, &mut c);
+            components(t.color(cb.read(wx, wy)), channels, &mut c);
             store_components(dst, &c[..n], l.element, l.swap);
         });
         return;

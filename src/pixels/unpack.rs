@@ -26,6 +26,7 @@
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
 use crate::state::pixel_store::PixelStoreModes;
+use crate::state::pixel_transfer::PixelTransferState;
 use crate::state::GlResult;
 
 use super::format::{self, check_type, color_channels, Channel, Element, Layout, Source};
@@ -117,26 +118,29 @@ fn packed_values(src: &[u8], p: &format::Packed, swap: bool) -> [f64; 4] {
 
 /// An index element as an integer (floats: their integer part, saturated).
 #[inline]
-fn index_value(src: &[u8], element: Element, swap: bool) -> i64 {
+/// An index element as a real (a float index keeps its fraction, §3.6.5).
+fn index_value(src: &[u8], element: Element, swap: bool) -> f64 {
     match element {
-        Element::UByte => src[0] as i64,
-        Element::Byte => src[0] as i8 as i64,
-        Element::UShort => u16::from_ne_bytes(take(src, swap)) as i64,
-        Element::Short => i16::from_ne_bytes(take(src, swap)) as i64,
-        Element::UInt => u32::from_ne_bytes(take(src, swap)) as i64,
-        Element::Int => i32::from_ne_bytes(take(src, swap)) as i64,
-        Element::Float => f32::from_ne_bytes(take(src, swap)) as i64,
-        Element::Bitmap | Element::Packed(_) => 0,
+        Element::UByte => src[0] as f64,
+        Element::Byte => src[0] as i8 as f64,
+        Element::UShort => u16::from_ne_bytes(take(src, swap)) as f64,
+        Element::Short => i16::from_ne_bytes(take(src, swap)) as f64,
+        Element::UInt => u32::from_ne_bytes(take(src, swap)) as f64,
+        Element::Int => i32::from_ne_bytes(take(src, swap)) as f64,
+        Element::Float => f32::from_ne_bytes(take(src, swap)) as f64,
+        Element::Bitmap | Element::Packed(_) => 0.0,
     }
 }
 
-/// "Conversion to RGBA values" (§3.6.5) through the index-to-RGBA maps in
-/// their initial state: tables of one entry, 0.0, which every index
-/// (masked by the table size minus one, after the initial shift and
-/// offset of 0) selects.
+/// An index group after the pixel-transfer operations: a colour index
+/// becomes RGBA through the index-to-RGBA maps; a stencil index stays an
+/// index, in the first component.
 #[inline]
-pub fn index_to_rgba(_index: i64) -> [f64; 4] {
-    [0.0; 4]
+fn transfer_index(source: Source, index: f64, t: &PixelTransferState) -> [f64; 4] {
+    match source {
+        Source::Stencil => [t.stencil(index), 0.0, 0.0, 0.0],
+        _ => t.index_to_rgba(index),
+    }
 }
 
 /// The group's colour components completed to RGBA (§3.6.5).
@@ -162,12 +166,17 @@ fn complete_rgba(values: &[f64; 4], channels: &[Channel]) -> [f64; 4] {
 /// Calls `f(i, j, k, value)` for every group of a `width × height × depth`
 /// image laid out by `l` in `data`, which holds at least `l.size` bytes
 /// (a shorter slice is `GL_INVALID_OPERATION` and nothing is read).
+/// `value` has been through the pixel-transfer operations `t` (§3.6.5):
+/// an RGBA colour, unclamped; a depth in the first component; a colour
+/// index as the RGBA its maps give; a stencil index in the first
+/// component.
 pub fn for_each_group(
     l: &Layout,
     width: i32,
     height: i32,
     depth: i32,
     data: &[u8],
+    t: &PixelTransferState,
     mut f: impl FnMut(usize, usize, usize, [f64; 4]),
 ) -> GlResult {
     if data.len() < l.size {
@@ -184,26 +193,26 @@ pub fn for_each_group(
                 for i in 0..w {
                     let bit = l.skip_bits + i;
                     let mask = if l.lsb_first { 1u8 << (bit % 8) } else { 0x80u8 >> (bit % 8) };
-                    let index = (row[bit / 8] & mask != 0) as i64;
-                    f(i, j, k, index_to_rgba(index));
+                    let index = (row[bit / 8] & mask != 0) as u8 as f64;
+                    f(i, j, k, transfer_index(l.source, index, t));
                 }
                 continue;
             }
             for i in 0..w {
                 let src = &data[l.offset(i, j, k)..][..l.group];
                 let value = match (l.source, l.element) {
-                    (Source::Index | Source::Stencil, e) => index_to_rgba(index_value(src, e, l.swap)),
+                    (Source::Index | Source::Stencil, e) => transfer_index(l.source, index_value(src, e, l.swap), t),
                     (Source::Color(channels), Element::Packed(p)) => {
-                        complete_rgba(&packed_values(src, &p, l.swap), channels)
+                        t.color(complete_rgba(&packed_values(src, &p, l.swap), channels))
                     }
                     (Source::Color(channels), e) => {
                         let mut v = [0.0; 4];
                         for (kk, o) in v.iter_mut().enumerate().take(channels.len()) {
                             *o = element_value(src, e, kk, l.swap);
                         }
-                        complete_rgba(&v, channels)
+                        t.color(complete_rgba(&v, channels))
                     }
-                    (Source::Depth, e) => [element_value(src, e, 0, l.swap), 0.0, 0.0, 0.0],
+                    (Source::Depth, e) => [t.depth(element_value(src, e, 0, l.swap)), 0.0, 0.0, 0.0],
                 };
                 f(i, j, k, value);
             }
@@ -224,7 +233,7 @@ mod tests {
     fn unpack(w: i32, h: i32, format: GLenum, ty: GLenum, m: &PixelStoreModes, data: &[u8]) -> Vec<[f64; 4]> {
         let l = layout(w, h, 1, format, ty, m, false).unwrap();
         let mut out = Vec::new();
-        for_each_group(&l, w, h, 1, data, |_, _, _, v| out.push(v)).unwrap();
+        for_each_group(&l, w, h, 1, data, &Default::default(), |_, _, _, v| out.push(v)).unwrap();
         out
     }
 
@@ -340,7 +349,7 @@ mod tests {
         let data: Vec<u8> = (0..9).collect();
         let l = layout(1, 2, 2, GL_ALPHA, GL_UNSIGNED_BYTE, &m, true).unwrap();
         let mut got = Vec::new();
-        for_each_group(&l, 1, 2, 2, &data, |i, j, k, v| got.push((i, j, k, (v[3] * 255.0).round() as u8))).unwrap();
+        for_each_group(&l, 1, 2, 2, &data, &Default::default(), |i, j, k, v| got.push((i, j, k, (v[3] * 255.0).round() as u8))).unwrap();
         assert_eq!(got, vec![(0, 0, 0, 3), (0, 1, 0, 4), (0, 0, 1, 6), (0, 1, 1, 7)]);
     }
 
@@ -348,7 +357,7 @@ mod tests {
     fn short_client_memory_is_refused_before_reading() {
         let l = layout(2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, &modes(), false).unwrap();
         let mut called = false;
-        assert_eq!(for_each_group(&l, 2, 2, 1, &[0; 15], |_, _, _, _| called = true), Err(GL_INVALID_OPERATION));
+        assert_eq!(for_each_group(&l, 2, 2, 1, &[0; 15], &Default::default(), |_, _, _, _| called = true), Err(GL_INVALID_OPERATION));
         assert!(!called);
     }
 

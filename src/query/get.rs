@@ -232,7 +232,17 @@ impl Context {
                     GL_CURRENT_RASTER_DISTANCE => Value::floats32(&[r.distance]),
                     GL_ZOOM_X => Value::floats32(&[self.state.rasterization.pixel_zoom[0]]),
                     GL_ZOOM_Y => Value::floats32(&[self.state.rasterization.pixel_zoom[1]]),
-                    _ => return None,
+                    _ => {
+                        let t = &self.state.pixel_transfer;
+                        if let Some(n) = t.map_size(pname) {
+                            return Some(Value::int(n as i64));
+                        }
+                        return match t.get(pname)? {
+                            (v, true) if matches!(pname, GL_MAP_COLOR | GL_MAP_STENCIL) => Some(Value::boolean(v != 0.0)),
+                            (v, true) => Some(Value::int(v as i64)),
+                            (v, false) => Some(Value::floats(&[v])),
+                        };
+                    }
                 })
             })
             .or_else(|| match pname {
@@ -245,6 +255,14 @@ impl Context {
                 GL_VERTEX_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.arrays.vertex.buffer as i64)),
                 GL_COLOR_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.arrays.color.buffer as i64)),
                 GL_NORMAL_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.arrays.normal.buffer as i64)),
+                GL_INDEX_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.arrays.index.buffer as i64)),
+                GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.arrays.edge_flag.buffer as i64)),
+                GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.arrays.secondary_color.buffer as i64)),
+                GL_FOG_COORD_ARRAY_BUFFER_BINDING => Some(Value::int(self.state.arrays.fog_coord.buffer as i64)),
+                GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => {
+                    let a = &self.state.arrays;
+                    Some(Value::int(a.tex_coord[a.client_active_texture].buffer as i64))
+                }
                 GL_CLIENT_ATTRIB_STACK_DEPTH => Some(Value::int(self.state.attrib.client.len() as i64)),
                 _ => None,
             })
@@ -297,6 +315,7 @@ impl Context {
             GL_CURRENT_TEXTURE_COORDS => Value::floats32(&c.tex_coords[self.state.transform.active_texture]),
             GL_CURRENT_FOG_COORD => Value::floats32(&[c.fog_coord]),
             GL_EDGE_FLAG => Value::boolean(c.edge_flag),
+            GL_CURRENT_INDEX => Value::floats32(&[c.index]),
             _ => return None,
         })
     }
@@ -364,6 +383,8 @@ impl Context {
             GL_COLOR_WRITEMASK => Value::booleans(&f.color_mask),
             GL_COLOR_CLEAR_VALUE => Value::normalized32(&f.clear_color),
             GL_ACCUM_CLEAR_VALUE => Value::normalized32(&f.clear_accum),
+            GL_INDEX_CLEAR_VALUE => Value::floats32(&[f.clear_index]),
+            GL_INDEX_WRITEMASK => Value::int(f.index_mask as i32 as i64),
             GL_DRAW_BUFFER => Value::enumerant(f.draw_buffer),
             GL_READ_BUFFER => Value::enumerant(f.read_buffer),
             _ => return None,
@@ -420,6 +441,8 @@ impl Context {
             GL_FOG_COORD_ARRAY_TYPE => (&a.fog_coord, ArrayField::Type),
             GL_FOG_COORD_ARRAY_STRIDE => (&a.fog_coord, ArrayField::Stride),
             GL_EDGE_FLAG_ARRAY_STRIDE => (&a.edge_flag, ArrayField::Stride),
+            GL_INDEX_ARRAY_TYPE => (&a.index, ArrayField::Type),
+            GL_INDEX_ARRAY_STRIDE => (&a.index, ArrayField::Stride),
             GL_TEXTURE_COORD_ARRAY_SIZE => (&a.tex_coord[a.client_active_texture], ArrayField::Size),
             GL_TEXTURE_COORD_ARRAY_TYPE => (&a.tex_coord[a.client_active_texture], ArrayField::Type),
             GL_TEXTURE_COORD_ARRAY_STRIDE => (&a.tex_coord[a.client_active_texture], ArrayField::Stride),

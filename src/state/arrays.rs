@@ -17,6 +17,7 @@ pub enum ArrayKind {
     Normal,
     FogCoord,
     EdgeFlag,
+    Index,
     TexCoord(usize),
 }
 
@@ -77,6 +78,9 @@ pub struct ArrayState {
     pub normal: ClientArray,
     pub fog_coord: ClientArray,
     pub edge_flag: ClientArray,
+    /// `glIndexPointer`: read into the current index, which RGBA
+    /// rendering does not use.
+    pub index: ClientArray,
     pub tex_coord: [ClientArray; MAX_TEXTURE_UNITS],
     pub client_active_texture: usize,
 }
@@ -90,6 +94,7 @@ impl Default for ArrayState {
             normal: ClientArray::new(3, GL_FLOAT),
             fog_coord: ClientArray::new(1, GL_FLOAT),
             edge_flag: ClientArray::new(1, GL_UNSIGNED_BYTE),
+            index: ClientArray::new(1, GL_FLOAT),
             tex_coord: [ClientArray::new(4, GL_FLOAT); MAX_TEXTURE_UNITS],
             client_active_texture: 0,
         }
@@ -105,6 +110,7 @@ impl ArrayState {
             ArrayKind::Normal => &self.normal,
             ArrayKind::FogCoord => &self.fog_coord,
             ArrayKind::EdgeFlag => &self.edge_flag,
+            ArrayKind::Index => &self.index,
             ArrayKind::TexCoord(u) => &self.tex_coord[u],
         }
     }
@@ -117,6 +123,7 @@ impl ArrayState {
             ArrayKind::Normal => &mut self.normal,
             ArrayKind::FogCoord => &mut self.fog_coord,
             ArrayKind::EdgeFlag => &mut self.edge_flag,
+            ArrayKind::Index => &mut self.index,
             ArrayKind::TexCoord(u) => &mut self.tex_coord[u],
         }
     }
@@ -130,6 +137,7 @@ impl ArrayState {
             ArrayKind::Normal,
             ArrayKind::FogCoord,
             ArrayKind::EdgeFlag,
+            ArrayKind::Index,
         ]
         .into_iter()
         .chain((0..MAX_TEXTURE_UNITS).map(ArrayKind::TexCoord))
@@ -144,6 +152,7 @@ impl ArrayState {
             ArrayKind::SecondaryColor => (&[3], &ALL_COLOR_TYPES),
             ArrayKind::FogCoord => (&[1], &[GL_FLOAT, GL_DOUBLE]),
             ArrayKind::EdgeFlag => (&[1], &[GL_UNSIGNED_BYTE]),
+            ArrayKind::Index => (&[1], &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
             ArrayKind::TexCoord(_) => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
         };
         if !sizes.contains(&size) || stride < 0 {
@@ -170,6 +179,7 @@ impl ArrayState {
             GL_NORMAL_ARRAY => ArrayKind::Normal,
             GL_FOG_COORD_ARRAY => ArrayKind::FogCoord,
             GL_EDGE_FLAG_ARRAY => ArrayKind::EdgeFlag,
+            GL_INDEX_ARRAY => ArrayKind::Index,
             GL_TEXTURE_COORD_ARRAY => ArrayKind::TexCoord(self.client_active_texture),
             _ => return None,
         })

@@ -29,6 +29,9 @@ pub struct AttribEntry {
     active_texture: usize,
     /// `GL_LIST_BIT`: `GL_LIST_BASE`.
     list_base: u32,
+    /// `GL_PIXEL_MODE_BIT`: the transfer modes (the maps are not saved;
+    /// table 6.17 gives them no attribute group).
+    pixel_transfer: super::pixel_transfer::PixelTransferState,
 }
 
 /// The parts of the transform state the groups name (not the matrices).
@@ -83,6 +86,7 @@ impl State {
             units: self.texture.units.to_vec(),
             active_texture: t.active_texture,
             list_base: self.lists.base,
+            pixel_transfer: super::pixel_transfer::PixelTransferState { maps: Default::default(), ..self.pixel_transfer.clone() },
         };
         self.attrib.server.push(entry);
         Ok(())
@@ -161,10 +165,15 @@ impl State {
             f.logic_op = ef.logic_op;
             f.color_mask = ef.color_mask;
             f.clear_color = ef.clear_color;
+            f.index_mask = ef.index_mask;
+            f.clear_index = ef.clear_index;
             f.draw_buffer = ef.draw_buffer;
         }
         if has(GL_PIXEL_MODE_BIT) {
             f.read_buffer = ef.read_buffer;
+            r.pixel_zoom = er.pixel_zoom;
+            let maps = std::mem::take(&mut self.pixel_transfer.maps);
+            self.pixel_transfer = super::pixel_transfer::PixelTransferState { maps, ..e.pixel_transfer.clone() };
         }
         if has(GL_LIST_BIT) {
             self.lists.base = e.list_base;

@@ -11,6 +11,9 @@ pub struct CurrentState {
     pub tex_coords: [[f32; 4]; MAX_TEXTURE_UNITS],
     pub fog_coord: f32,
     pub edge_flag: bool,
+    /// `GL_CURRENT_INDEX`: kept for queries; RGBA rendering does not use
+    /// colour indices.
+    pub index: f32,
     /// The current raster position (§2.13).
     pub raster: RasterPos,
 }
@@ -50,6 +53,7 @@ impl Default for CurrentState {
             tex_coords: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
             fog_coord: 0.0,
             edge_flag: true,
+            index: 1.0,
             raster: RasterPos::default(),
         }
     }

@@ -18,6 +18,7 @@ pub mod lists;
 pub mod names;
 pub mod per_fragment;
 pub mod pixel_store;
+pub mod pixel_transfer;
 pub mod queries;
 pub mod rasterization;
 pub mod texture;
@@ -61,6 +62,7 @@ pub struct State {
     pub per_fragment: per_fragment::PerFragmentState,
     pub arrays: arrays::ArrayState,
     pub pixel_store: pixel_store::PixelStoreState,
+    pub pixel_transfer: pixel_transfer::PixelTransferState,
     pub hints: hints::HintState,
     pub texture: texture::TextureState,
     pub lighting: lighting::LightingState,
@@ -83,6 +85,7 @@ impl State {
             per_fragment: per_fragment::PerFragmentState::new(width, height),
             arrays: arrays::ArrayState::default(),
             pixel_store: pixel_store::PixelStoreState::default(),
+            pixel_transfer: pixel_transfer::PixelTransferState::default(),
             hints: hints::HintState::default(),
             texture: texture::TextureState::default(),
             lighting: lighting::LightingState::default(),

@@ -58,6 +58,11 @@ pub struct PerFragmentState {
     pub color_logic_op: bool,
     pub logic_op: GLenum,
     pub color_mask: [bool; 4],
+    /// `GL_INDEX_WRITEMASK` and `GL_INDEX_CLEAR_VALUE`: colour-index
+    /// state, kept for queries and attribute stacks; an RGBA context has
+    /// no index buffer for them to act on.
+    pub index_mask: u32,
+    pub clear_index: f32,
     pub clear_color: [f32; 4],
     pub clear_depth: f64,
     pub clear_stencil: i32,
@@ -102,6 +107,8 @@ impl PerFragmentState {
             color_logic_op: false,
             logic_op: GL_COPY,
             color_mask: [true; 4],
+            index_mask: u32::MAX,
+            clear_index: 0.0,
             clear_color: [0.0; 4],
             clear_depth: 1.0,
             clear_stencil: 0,

@@ -36,6 +36,7 @@ use crate::ffi::enums::*;
 use crate::ffi::ext_enums::*;
 use crate::ffi::types::GLenum;
 use crate::framebuffer::color::clamp01;
+use crate::pixels::copy::PixelSource;
 use crate::pixels::format::{self, check_type, color_channels, Element, Source};
 use crate::pixels::read::{components, store_components};
 use crate::pixels::unpack;
@@ -301,11 +302,6 @@ fn index(img_stored: [i32; 3], i: usize, j: usize, k: usize) -> usize {
     (k * img_stored[1] as usize + j) * img_stored[0] as usize + i
 }
 
-/// Which framebuffer values a copy into a texture of `base` reads.
-enum CopySource {
-    Color,
-    Depth,
-}
 
 impl Context {
     fn unit(&self) -> usize {
@@ -366,7 +362,7 @@ impl Context {
         let mut texels = alloc_texels(spec.texel_count(), fmt.texel([0.0; 4]))?;
         if let Some(data) = data {
             let [w, h, _] = spec.stored.map(|s| s as usize);
-            unpack::for_each_group(&l, spec.stored[0], spec.stored[1], spec.stored[2], data, |i, j, k, v| {
+            unpack::for_each_group(&l, spec.stored[0], spec.stored[1], spec.stored[2], data, &self.state.pixel_transfer, |i, j, k, v| {
                 texels[(k * h + j) * w + i] = fmt.texel(v);
             })?;
         }
@@ -405,7 +401,7 @@ impl Context {
         let fmt = InternalFormat::parse(img.internal_format).ok_or(GL_INVALID_OPERATION)?;
         let stored = img.stored_size();
         let texels = &mut img.texels;
-        unpack::for_each_group(&l, size[0], size[1], size[2], data, |i, j, k, v| {
+        unpack::for_each_group(&l, size[0], size[1], size[2], data, &self.state.pixel_transfer, |i, j, k, v| {
             texels[index(stored, start[0] + i, start[1] + j, start[2] + k)] = fmt.texel(v);
         })?;
         self.after_image_change(it, level);
@@ -414,32 +410,11 @@ impl Context {
 
     /// The buffer a copy into a texture of `base` reads, or
     /// `GL_INVALID_OPERATION` when the drawable has none.
-    fn copy_source(&self, base: BaseFormat) -> GlResult<CopySource> {
+    fn copy_source(&self, base: BaseFormat) -> GlResult<PixelSource> {
         if base == BaseFormat::DepthComponent {
-            self.framebuffer.depth.as_ref().map(|_| CopySource::Depth).ok_or(GL_INVALID_OPERATION)
+            self.framebuffer.depth.as_ref().map(|_| PixelSource::Depth).ok_or(GL_INVALID_OPERATION)
         } else {
-            self.framebuffer.color.as_ref().map(|_| CopySource::Color).ok_or(GL_INVALID_OPERATION)
-        }
-    }
-
-    /// Window pixel `(x, y)` as RGBA (depth in R), `None` outside the buffer.
-    fn copy_pixel(&self, source: &CopySource, x: i64, y: i64) -> Option<[f64; 4]> {
-        let fb = &self.framebuffer;
-        if x < 0 || y < 0 {
-            return None;
-        }
-        match source {
-            CopySource::Color => {
-                let cb = fb.color.as_ref()?;
-                (x < cb.width as i64 && y < cb.height as i64).then(|| cb.read(x as i32, y as i32))
-            }
-            CopySource::Depth => {
-                let db = fb.depth.as_ref()?;
-                (x < db.width as i64 && y < db.height as i64).then(|| {
-                    let z = db.data[db.index(x as i32, y as i32)] as f64 / db.max_value() as f64;
-                    [z, 0.0, 0.0, 0.0]
-                })
-            }
+            self.framebuffer.color.as_ref().map(|_| PixelSource::Color).ok_or(GL_INVALID_OPERATION)
         }
     }
 
@@ -467,7 +442,7 @@ impl Context {
         let mut texels = alloc_texels(spec.texel_count(), fmt.texel([0.0; 4]))?;
         for j in 0..h {
             for i in 0..w {
-                let px = self.copy_pixel(&source, x as i64 + i as i64, y as i64 + j as i64);
+                let px = self.read_transferred(source, x as i64 + i as i64, y as i64 + j as i64);
                 texels[j * w + i] = fmt.texel(px.unwrap_or([0.0; 4]));
             }
         }
@@ -507,7 +482,7 @@ impl Context {
         values.try_reserve_exact(w * h).map_err(|_| GL_OUT_OF_MEMORY)?;
         for j in 0..h {
             for i in 0..w {
-                values.push(self.copy_pixel(&source, x as i64 + i as i64, y as i64 + j as i64));
+                values.push(self.read_transferred(source, x as i64 + i as i64, y as i64 + j as i64));
             }
         }
         let obj = self.state.texture.image_object_mut(unit, it);

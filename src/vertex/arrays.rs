@@ -142,6 +142,11 @@ impl Context {
                         cur.fog_coord = f[0];
                     }
                 }
+                ArrayKind::Index => {
+                    if let Some(i) = fetch(a, bytes, index, false, [0.0; 4]) {
+                        cur.index = i[0];
+                    }
+                }
                 ArrayKind::EdgeFlag => {
                     if let Some(f) = fetch(a, bytes, index, false, [0.0; 4]) {
                         cur.edge_flag = f[0] != 0.0;
@@ -246,7 +251,7 @@ impl Context {
         }
         let stride = if stride == 0 { f.s as i32 } else { stride };
         let unit = self.state.arrays.client_active_texture;
-        for kind in [ArrayKind::EdgeFlag, ArrayKind::SecondaryColor, ArrayKind::FogCoord] {
+        for kind in [ArrayKind::EdgeFlag, ArrayKind::Index, ArrayKind::SecondaryColor, ArrayKind::FogCoord] {
             self.state.arrays.array_mut(kind).enabled = false;
         }
         let set = |c: &mut Context, kind: ArrayKind, on: bool, size: i32, ty: GLenum, offset: usize| -> GlResult {
