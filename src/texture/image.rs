@@ -229,7 +229,7 @@ impl Spec {
 
 /// The target of an image command of `dims` dimensions; proxies only where
 /// `proxy_ok` (`GL_INVALID_ENUM` otherwise).
-fn parse_image_target(target: GLenum, dims: u8, proxy_ok: bool) -> GlResult<ImageTarget> {
+pub(super) fn parse_image_target(target: GLenum, dims: u8, proxy_ok: bool) -> GlResult<ImageTarget> {
     match image_target(target) {
         Some((it, d)) if d == dims && (proxy_ok || !it.proxy) => Ok(it),
         _ => Err(GL_INVALID_ENUM),
@@ -571,7 +571,7 @@ impl Context {
 }
 
 /// A non-proxy image target of any dimensionality (`glGetTexImage`).
-fn parse_image_target_any(target: GLenum) -> GlResult<ImageTarget> {
+pub(super) fn parse_image_target_any(target: GLenum) -> GlResult<ImageTarget> {
     match image_target(target) {
         Some((it, _)) if !it.proxy => Ok(it),
         _ => Err(GL_INVALID_ENUM),

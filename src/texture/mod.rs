@@ -18,6 +18,7 @@
 //! ALPHA; D in R for DEPTH_COMPONENT. [`env`] interprets them by base format
 //! (tables 3.23–3.25).
 
+pub mod compressed;
 pub mod env;
 pub mod image;
 pub mod lod;
