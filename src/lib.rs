@@ -12,6 +12,8 @@ pub mod numeric;
 
 pub mod clip;
 pub mod context;
+pub mod eval;
+pub mod feedback;
 pub mod fragment;
 pub mod framebuffer;
 pub mod list;
@@ -19,6 +21,7 @@ pub mod osmesa;
 pub mod pixels;
 pub mod query;
 pub mod raster;
+pub mod select;
 pub mod state;
 pub mod texture;
 pub mod vertex;

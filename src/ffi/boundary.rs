@@ -142,6 +142,11 @@ where
     compiled_from_memory(false, |c| f(c, slice(pixels.cast::<u8>(), size(c)?)), copy)
 }
 
+/// Whether `len` values of `T` are more than any allocation can hold.
+fn too_large<T>(len: usize) -> bool {
+    len.checked_mul(std::mem::size_of::<T>()).map_or(true, |b| b > isize::MAX as usize)
+}
+
 /// Reads `N` values from a C array; `None` for NULL.
 ///
 /// # Safety
@@ -163,7 +168,7 @@ pub unsafe fn read<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]> {
 /// # Safety
 /// `p` is NULL or points to `len` readable, initialised, aligned values.
 pub unsafe fn slice<'a, T>(p: *const T, len: usize) -> Option<&'a [T]> {
-    if p.is_null() || len.checked_mul(std::mem::size_of::<T>()).map_or(true, |b| b > isize::MAX as usize) {
+    if p.is_null() || too_large::<T>(len) {
         return None;
     }
     Some(std::slice::from_raw_parts(p, len))
@@ -210,7 +215,7 @@ pub unsafe fn gen_into(n: GLsizei, out: *mut GLuint, make: impl FnOnce(&mut Cont
 /// # Safety
 /// `p` is NULL or points to `len` writable, aligned values, not aliased.
 pub unsafe fn slice_mut<'a, T>(p: *mut T, len: usize) -> Option<&'a mut [T]> {
-    if p.is_null() || len.checked_mul(std::mem::size_of::<T>()).map_or(true, |b| b > isize::MAX as usize) {
+    if p.is_null() || too_large::<T>(len) {
         return None;
     }
     Some(std::slice::from_raw_parts_mut(p, len))
@@ -372,5 +377,81 @@ impl ExternalBuffer {
     pub unsafe fn split(&mut self, ranges: &[(usize, usize)]) -> Option<Vec<ExternalBuffer>> {
         let views = ExternalSlice::split(self.as_mut_slice(), ranges)?;
         Some(views.into_iter().map(|v| ExternalBuffer { ptr: v.ptr, len: v.len }).collect())
+    }
+}
+
+/// Values of `k` elements each, read from a C array at element offsets
+/// `starts` (the control points of `glMap1`/`glMap2`, whose strides may
+/// leave gaps that are never read); `None` for NULL or an offset that
+/// overflows.
+///
+/// # Safety
+/// `p` is NULL or every `[start, start + k)` is readable.
+pub unsafe fn strided<T: Copy>(p: *const T, starts: impl IntoIterator<Item = usize>, k: usize) -> Option<Vec<T>> {
+    if p.is_null() {
+        return None;
+    }
+    let mut out = Vec::new();
+    for s in starts {
+        let end = s.checked_add(k)?;
+        if too_large::<T>(end) {
+            return None;
+        }
+        for i in s..end {
+            out.push(std::ptr::read_unaligned(p.add(i)));
+        }
+    }
+    Some(out)
+}
+
+/// A caller-owned array that GL writes long after the call that named it
+/// (the selection and feedback buffers of `glSelectBuffer` and
+/// `glFeedbackBuffer`, written at each primitive and at `glRenderMode`).
+/// Like [`ExternalBuffer`], it keeps its raw pointer inside `ffi/`; it
+/// writes element by element (unaligned), never through a slice, and
+/// never past its length.
+#[derive(Clone, Debug)]
+pub struct ExternalArray<T> {
+    ptr: std::ptr::NonNull<T>,
+    len: usize,
+}
+
+// The caller promises (the GL contract of the two commands) that the array
+// stays valid until the render mode changes or another array is named; the
+// context holding it is used by one thread at a time.
+unsafe impl<T: Send> Send for ExternalArray<T> {}
+
+impl<T: Copy> ExternalArray<T> {
+    /// `None` for NULL or a length that cannot be an allocation.
+    ///
+    /// # Safety
+    /// `ptr` points to `len` writable values of `T` that stay valid while
+    /// the context may write them.
+    pub unsafe fn new(ptr: *mut T, len: usize) -> Option<Self> {
+        if too_large::<T>(len) {
+            return None;
+        }
+        std::ptr::NonNull::new(ptr).map(|ptr| ExternalArray { ptr, len })
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Writes element `i`; nothing past the end.
+    pub fn set(&mut self, i: usize, value: T) {
+        if i < self.len {
+            // SAFETY: the constructor's contract, and i < len.
+            unsafe { std::ptr::write_unaligned(self.ptr.as_ptr().add(i), value) }
+        }
+    }
+
+    /// The address, for `glGetPointerv`.
+    pub fn as_ptr(&self) -> *mut T {
+        self.ptr.as_ptr()
     }
 }

@@ -222,6 +222,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             GL_EDGE_FLAG_ARRAY_POINTER => ArrayKind::EdgeFlag,
             crate::ffi::ext_enums::GL_SECONDARY_COLOR_ARRAY_POINTER => ArrayKind::SecondaryColor,
             crate::ffi::ext_enums::GL_FOG_COORD_ARRAY_POINTER => ArrayKind::FogCoord,
+            GL_SELECTION_BUFFER_POINTER => return Ok(Some(c.state.select.select.output.pointer())),
+            GL_FEEDBACK_BUFFER_POINTER => return Ok(Some(c.state.select.feedback.output.pointer())),
             _ => return Err(GL_INVALID_ENUM),
         };
         Ok(Some(a.array(kind).pointer))

@@ -89,12 +89,18 @@ impl Framebuffer {
 impl crate::context::Context {
     /// `glClear(mask)`: `GL_INVALID_VALUE` for bits other than the four
     /// buffer bits; the accumulation buffer bit is accepted and clears
-    /// nothing while there is no accumulation buffer.
+    /// nothing while there is no accumulation buffer. In `GL_SELECT` and
+    /// `GL_FEEDBACK` modes it clears nothing.
     pub fn clear(&mut self, mask: crate::ffi::types::GLbitfield) -> crate::state::GlResult {
         use crate::ffi::enums::*;
         let all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !all != 0 {
             return Err(GL_INVALID_VALUE);
+        }
+        // Selection and feedback write no pixels (§5.2–5.3; Mesa clears
+        // nothing in those modes either).
+        if self.state.select.mode != GL_RENDER {
+            return Ok(());
         }
         self.validate();
         let pf = &self.state.per_fragment;

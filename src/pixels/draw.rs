@@ -96,7 +96,8 @@ impl Context {
             return Ok(());
         }
         let raster = self.state.current.raster.clone();
-        if let (Some(data), true) = (data, width > 0 && height > 0) {
+        let render = self.pixel_rectangle(GL_BITMAP_TOKEN);
+        if let (Some(data), true) = (data, render && width > 0 && height > 0) {
             let l = unpack::layout(width, height, 1, GL_COLOR_INDEX, GL_BITMAP, &self.state.pixel_store.unpack, false)?;
             if data.len() < l.size {
                 return Err(GL_INVALID_OPERATION);
@@ -160,6 +161,9 @@ impl Context {
         let l = unpack::layout(width, height, 1, format, ty, &self.state.pixel_store.unpack, false)?;
         if format == GL_DEPTH_COMPONENT && self.framebuffer.depth.is_none() {
             return Err(GL_INVALID_OPERATION);
+        }
+        if !self.pixel_rectangle(GL_DRAW_PIXEL_TOKEN) {
+            return Ok(());
         }
         let (Some(data), true) = (data, self.state.current.raster.valid) else { return Ok(()) };
         let raster = self.state.current.raster.clone();

@@ -225,7 +225,7 @@ impl Context {
             .or_else(|| {
                 let r = &self.state.current.raster;
                 Some(match pname {
-                    GL_CURRENT_RASTER_POSITION => Value::floats(&[r.window[0], r.window[1], r.window[2], 1.0]),
+                    GL_CURRENT_RASTER_POSITION => Value::floats(&[r.window[0], r.window[1], r.window[2], r.clip_w]),
                     GL_CURRENT_RASTER_POSITION_VALID => Value::boolean(r.valid),
                     GL_CURRENT_RASTER_COLOR => Value::normalized32(&r.color),
                     GL_CURRENT_RASTER_TEXTURE_COORDS => Value::floats32(&r.tex_coords[self.state.transform.active_texture]),
@@ -248,6 +248,8 @@ impl Context {
                 GL_CLIENT_ATTRIB_STACK_DEPTH => Some(Value::int(self.state.attrib.client.len() as i64)),
                 _ => None,
             })
+            .or_else(|| self.eval_value(pname))
+            .or_else(|| self.render_mode_value(pname))
             .or_else(|| self.array_value(pname))
             .or_else(|| self.texture_value(pname))
             .or_else(|| self.framebuffer_value(pname))
@@ -256,6 +258,32 @@ impl Context {
             .or_else(|| self.state.hints.get(pname).map(Value::enumerant))
             .or_else(|| self.state.is_enabled(pname).ok().map(Value::boolean))
             .ok_or(GL_INVALID_ENUM)
+    }
+
+    /// Table 6.34: the evaluator grids (the enables answer through
+    /// `glIsEnabled`, the maps through `glGetMap`).
+    fn eval_value(&self, pname: GLenum) -> Option<Value> {
+        let e = &self.state.eval;
+        Some(match pname {
+            GL_MAP1_GRID_DOMAIN => Value::floats(&e.grid1.domain[..2]),
+            GL_MAP1_GRID_SEGMENTS => Value::int(e.grid1.segments[0] as i64),
+            GL_MAP2_GRID_DOMAIN => Value::floats(&e.grid2.domain),
+            GL_MAP2_GRID_SEGMENTS => Value::ints(&e.grid2.segments.map(i64::from)),
+            _ => return None,
+        })
+    }
+
+    /// Table 6.35: render mode, selection and feedback.
+    fn render_mode_value(&self, pname: GLenum) -> Option<Value> {
+        let s = &self.state.select;
+        Some(match pname {
+            GL_RENDER_MODE => Value::enumerant(s.mode),
+            GL_NAME_STACK_DEPTH => Value::int(s.select.names.len() as i64),
+            GL_SELECTION_BUFFER_SIZE => Value::int(s.select.output.size as i64),
+            GL_FEEDBACK_BUFFER_SIZE => Value::int(s.feedback.output.size as i64),
+            GL_FEEDBACK_BUFFER_TYPE => Value::enumerant(s.feedback.ty),
+            _ => return None,
+        })
     }
 
     /// Table 6.8–6.9: matrices, stacks, viewport, depth range.

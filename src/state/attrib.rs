@@ -29,6 +29,8 @@ pub struct AttribEntry {
     active_texture: usize,
     /// `GL_LIST_BIT`: `GL_LIST_BASE`.
     list_base: u32,
+    /// `GL_EVAL_BIT`: the enables and the grids (not the maps).
+    eval: (super::eval::EvalEnables, super::eval::Grid, super::eval::Grid),
 }
 
 /// The parts of the transform state the groups name (not the matrices).
@@ -83,6 +85,7 @@ impl State {
             units: self.texture.units.to_vec(),
             active_texture: t.active_texture,
             list_base: self.lists.base,
+            eval: (self.eval.enables, self.eval.grid1, self.eval.grid2),
         };
         self.attrib.server.push(entry);
         Ok(())
@@ -166,6 +169,9 @@ impl State {
         if has(GL_LIST_BIT) {
             self.lists.base = e.list_base;
         }
+        if has(GL_EVAL_BIT) {
+            (self.eval.enables, self.eval.grid1, self.eval.grid2) = e.eval;
+        }
         if has(GL_SCISSOR_BIT) {
             f.scissor_test = ef.scissor_test;
             f.scissor = ef.scissor;
@@ -217,6 +223,7 @@ impl State {
             t.normalize = et.normalize;
             t.rescale_normal = et.rescale_normal;
             t.clip_plane_enabled = et.clip_plane_enabled;
+            self.eval.enables = e.eval.0;
             self.fog.enabled = e.fog.enabled;
             self.fog.color_sum = e.fog.color_sum;
             for (u, saved) in self.texture.units.iter_mut().zip(&e.units) {

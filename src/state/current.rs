@@ -22,6 +22,9 @@ pub struct CurrentState {
 pub struct RasterPos {
     pub valid: bool,
     pub window: [f64; 3],
+    /// The clip-coordinate w (the fourth value of
+    /// `GL_CURRENT_RASTER_POSITION`, and of 4D feedback vertices).
+    pub clip_w: f64,
     pub color: [f32; 4],
     pub secondary: [f32; 4],
     pub tex_coords: [[f32; 4]; MAX_TEXTURE_UNITS],
@@ -33,6 +36,7 @@ impl Default for RasterPos {
         RasterPos {
             valid: true,
             window: [0.0; 3],
+            clip_w: 1.0,
             color: [1.0; 4],
             secondary: [0.0, 0.0, 0.0, 1.0],
             tex_coords: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],

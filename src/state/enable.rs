@@ -43,6 +43,13 @@ macro_rules! capability_table {
             l if (GL_LIGHT0..GL_LIGHT0 + crate::state::lighting::MAX_LIGHTS as GLenum).contains(&l) => {
                 ($r!($s.lighting.lights[(l - GL_LIGHT0) as usize].enabled), Dirty::FRAGMENT)
             }
+            GL_AUTO_NORMAL => ($r!($s.eval.enables.auto_normal), Dirty(0)),
+            m if crate::state::eval::map_index(m, 1).is_some() => {
+                ($r!($s.eval.enables.map1[(m - GL_MAP1_COLOR_4) as usize]), Dirty(0))
+            }
+            m if crate::state::eval::map_index(m, 2).is_some() => {
+                ($r!($s.eval.enables.map2[(m - GL_MAP2_COLOR_4) as usize]), Dirty(0))
+            }
             GL_RESCALE_NORMAL => ($r!($s.transform.rescale_normal), Dirty::FRAGMENT),
             GL_TEXTURE_1D => ($r!($s.texture.units[$s.transform.active_texture].enabled[0]), Dirty::FRAGMENT),
             GL_TEXTURE_2D => ($r!($s.texture.units[$s.transform.active_texture].enabled[1]), Dirty::FRAGMENT),

@@ -11,6 +11,7 @@ pub mod attrib;
 pub mod buffers;
 pub mod current;
 pub mod enable;
+pub mod eval;
 pub mod fog;
 pub mod hints;
 pub mod lighting;
@@ -20,6 +21,7 @@ pub mod per_fragment;
 pub mod pixel_store;
 pub mod queries;
 pub mod rasterization;
+pub mod select;
 pub mod texture;
 pub mod transform;
 
@@ -69,6 +71,8 @@ pub struct State {
     pub queries: queries::QueryState,
     pub fog: fog::FogState,
     pub lists: lists::ListState,
+    pub eval: eval::EvalState,
+    pub select: select::RenderModeState,
     pub dirty: Dirty,
 }
 
@@ -91,6 +95,8 @@ impl State {
             queries: queries::QueryState::default(),
             fog: fog::FogState::default(),
             lists: lists::ListState::default(),
+            eval: eval::EvalState::default(),
+            select: select::RenderModeState::default(),
             dirty: Dirty::ALL,
         }
     }

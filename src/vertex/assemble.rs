@@ -81,6 +81,29 @@ pub fn decompose(mode: GLenum, n: usize, mut emit: impl FnMut(Primitive)) {
     }
 }
 
+/// A primitive as selection and feedback see it: a point, a line, a
+/// triangle, or a whole polygon.
+pub enum Whole<'a> {
+    Simple(Primitive),
+    /// Vertex indices in order, and the provoking vertex.
+    Polygon(&'a [usize], usize),
+}
+
+/// Like [`decompose`], but a quad, a quad of a strip, or a polygon comes
+/// whole (§5.3 reports polygons, not the triangles they are drawn as).
+pub fn decompose_whole(mode: GLenum, n: usize, mut emit: impl FnMut(Whole)) {
+    match mode {
+        GL_QUADS => (0..n / 4).for_each(|q| emit(Whole::Polygon(&[4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 3], 4 * q + 3))),
+        GL_QUAD_STRIP => (0..n.saturating_sub(2) / 2).for_each(|q| emit(Whole::Polygon(&[2 * q, 2 * q + 1, 2 * q + 3, 2 * q + 2], 2 * q + 3))),
+        GL_POLYGON => {
+            if n >= 3 {
+                emit(Whole::Polygon(&(0..n).collect::<Vec<_>>(), 0))
+            }
+        }
+        _ => decompose(mode, n, |p| emit(Whole::Simple(p))),
+    }
+}
+
 /// The vertices between `glBegin` and `glEnd`.
 #[derive(Debug)]
 pub struct Assembly {

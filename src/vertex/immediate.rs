@@ -10,6 +10,7 @@ use super::transform::transform_vertex;
 use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
+use crate::state::current::CurrentState;
 use crate::state::GlResult;
 
 /// Vertices kept before independent primitives are drawn early.
@@ -79,8 +80,15 @@ impl Context {
     /// `glVertex`: outside `glBegin`/`glEnd` it has no effect (§2.6.3 leaves
     /// it undefined; doing nothing is the safe choice).
     pub fn vertex(&mut self, obj: [f32; 4]) -> GlResult {
+        self.vertex_with(obj, None)
+    }
+
+    /// A vertex with the attributes `cur` instead of the current ones
+    /// (evaluators, §5.1, which leave the current values as they are).
+    pub fn vertex_with(&mut self, obj: [f32; 4], cur: Option<&CurrentState>) -> GlResult {
         let Some(asm) = self.assembly.as_mut() else { return Ok(()) };
-        asm.vertices.push(transform_vertex(&self.derived, obj, &self.state.current, &self.state.lighting));
+        let cur = cur.unwrap_or(&self.state.current);
+        asm.vertices.push(transform_vertex(&self.derived, obj, cur, &self.state.lighting));
         if asm.vertices.len() >= EARLY_DRAW_THRESHOLD {
             let n = asm.flushable();
             if n > 0 {

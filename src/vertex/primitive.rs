@@ -7,11 +7,12 @@
 //! culling, polygon mode, point size, line width, and the derived viewport,
 //! draw rectangle and fragment snapshot.
 
-use super::assemble::{decompose, Primitive};
+use super::assemble::{decompose, decompose_whole, Primitive, Whole};
 use super::{slot, Vertex};
 use crate::clip::{self, ClipPlanes};
 use crate::context::Context;
 use crate::ffi::enums::*;
+use crate::feedback::{FeedbackVertex, Reported};
 use crate::fragment::texturing::TextureSetup;
 use crate::fragment::{FragmentPipeline, FragmentState};
 use crate::framebuffer::clear::PixelRect;
@@ -35,6 +36,26 @@ struct DrawSetup<'a> {
     depth_step: f64,
     /// Line stipple, when enabled (`start` is filled per segment).
     stipple: Option<raster::line::Stipple>,
+}
+
+impl<'a> DrawSetup<'a> {
+    fn new(state: &'a crate::state::State, derived: &'a crate::vertex::derived::Derived, depth_step: f64) -> Self {
+        DrawSetup {
+            raster: &state.rasterization,
+            viewport: &derived.viewport,
+            planes: ClipPlanes::new(&derived.viewport, &user_clip_planes(&state.transform)),
+            tri_rect: derived.draw_rect.intersect(&derived.viewport.rect),
+            rect: derived.draw_rect,
+            flat: state.rasterization.shade_model == GL_FLAT,
+            two_side: state.lighting.enabled && state.lighting.two_side,
+            depth_step,
+            stipple: state.rasterization.line_stipple.then_some(raster::line::Stipple {
+                pattern: state.rasterization.line_stipple_pattern,
+                factor: state.rasterization.line_stipple_factor as u32,
+                start: 0,
+            }),
+        }
+    }
 }
 
 pub(crate) fn to_window(v: &Vertex, vp: &ViewportMap) -> Option<WindowVertex> {
@@ -69,25 +90,17 @@ impl Context {
     /// Draws `vertices` as primitives of `mode`.
     pub fn draw(&mut self, mode: u32, vertices: &[Vertex]) {
         self.validate();
+        let depth_step = self.framebuffer.depth.as_ref().map_or(1.0 / 16_777_215.0, |d| 1.0 / d.max_value() as f64);
+        if self.state.select.mode != GL_RENDER {
+            let items = report_primitives(&DrawSetup::new(&self.state, &self.derived, depth_step), self.derived.color_scale, self.state.select.mode == GL_FEEDBACK, mode, vertices);
+            self.report(&items);
+            return;
+        }
         let Some(fs) = self.derived.fragment.clone() else { return };
         if !fs.has_color_buffer && fs.depth.is_none() && fs.stencil.is_none() {
             return;
         }
-        let setup = DrawSetup {
-            raster: &self.state.rasterization,
-            viewport: &self.derived.viewport,
-            planes: ClipPlanes::new(&self.derived.viewport, &user_clip_planes(&self.state.transform)),
-            tri_rect: self.derived.draw_rect.intersect(&self.derived.viewport.rect),
-            rect: self.derived.draw_rect,
-            flat: self.state.rasterization.shade_model == GL_FLAT,
-            two_side: self.state.lighting.enabled && self.state.lighting.two_side,
-            depth_step: self.framebuffer.depth.as_ref().map_or(1.0 / 16_777_215.0, |d| 1.0 / d.max_value() as f64),
-            stipple: self.state.rasterization.line_stipple.then_some(raster::line::Stipple {
-                pattern: self.state.rasterization.line_stipple_pattern,
-                factor: self.state.rasterization.line_stipple_factor as u32,
-                start: 0,
-            }),
-        };
+        let setup = DrawSetup::new(&self.state, &self.derived, depth_step);
         let textures = TextureSetup::new(&self.state.texture);
         let textured;
         let fs: &FragmentState = if textures.is_active() {
@@ -175,28 +188,28 @@ fn draw_line(setup: &DrawSetup, a: &Vertex, b: &Vertex, jobs: &mut Vec<Job>, sti
     }
 }
 
-fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, jobs: &mut Vec<Job>) {
+/// Clips a polygon against `planes` and maps it to window coordinates,
+/// decides its facing (§3.5.1, eq. 3.6), takes the back colours for a
+/// back face under two-sided lighting, and culls: `None` when nothing is
+/// left to draw, else the window vertices and whether it faces front.
+fn clip_and_face(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, planes: &[clip::Plane]) -> Option<(Vec<WindowVertex>, bool)> {
     if !poly.iter().all(Vertex::is_finite) {
-        return;
+        return None;
     }
-    if !clip::clip_polygon(poly, &setup.planes.polygon, scratch) {
-        return;
+    if !clip::clip_polygon(poly, planes, scratch) {
+        return None;
     }
     let mut win: Vec<WindowVertex> = Vec::with_capacity(poly.len());
     for v in poly.iter() {
-        match to_window(v, setup.viewport) {
-            Some(w) => win.push(w),
-            None => return,
-        }
+        win.push(to_window(v, setup.viewport)?);
     }
-    // Facing from the signed area in window coordinates (§3.5.1, eq. 3.6).
     let n = win.len();
     let area: f64 = (0..n).map(|i| {
         let (a, b) = (&win[i], &win[(i + 1) % n]);
         a.x * b.y - b.x * a.y
     }).sum();
     if area == 0.0 || !area.is_finite() {
-        return;
+        return None;
     }
     let ccw = area > 0.0;
     let front = ccw == (setup.raster.front_face == GL_CCW);
@@ -214,9 +227,16 @@ fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ver
             _ => true,
         };
         if culled {
-            return;
+            return None;
         }
     }
+    Some((win, front))
+}
+
+fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, jobs: &mut Vec<Job>) {
+    let Some((mut win, front)) = clip_and_face(setup, poly, scratch, &setup.planes.polygon) else { return };
+    let n = win.len();
+    let r = setup.raster;
     let mode = r.polygon_mode[if front { 0 } else { 1 }];
     let which = match mode {
         GL_POINT => 0,
@@ -252,6 +272,72 @@ fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ver
             }
         }
     }
+}
+
+/// The primitives of a draw in `GL_SELECT` or `GL_FEEDBACK` mode (§5.2,
+/// §5.3): clipped exactly against the view volume and the user clip
+/// planes, flat-shaded, faced and culled as when rendering, then, for
+/// feedback (`polygon_mode`), split by the polygon mode into points and
+/// edges; selection takes polygons whole whatever their mode. Colours are
+/// normalised back from the buffer's levels (`color_scale`).
+fn report_primitives(setup: &DrawSetup, color_scale: Option<f32>, polygon_mode: bool, mode: u32, vertices: &[Vertex]) -> Vec<Reported> {
+    let levels = color_scale.unwrap_or(1.0);
+    let fv = |w: &WindowVertex| FeedbackVertex {
+        window: [w.x, w.y, w.z],
+        w: 1.0 / w.inv_w,
+        color: std::array::from_fn(|c| w.attrs[slot::COLOR + c] / levels),
+        tex: std::array::from_fn(|c| w.attrs[slot::TEX + c]),
+    };
+    let mut out = Vec::new();
+    let mut scratch = Vec::new();
+    let mut first_segment = true;
+    let mut polygon = |poly: &mut Vec<Vertex>, out: &mut Vec<Reported>| {
+        let Some((win, front)) = clip_and_face(setup, poly, &mut scratch, &setup.planes.exact) else { return };
+        let n = win.len();
+        match setup.raster.polygon_mode[if front { 0 } else { 1 }] {
+            GL_POINT if polygon_mode => {
+                out.extend((0..n).filter(|&i| poly[i].edge).map(|i| Reported::Point(fv(&win[i]))));
+            }
+            GL_LINE if polygon_mode => {
+                // The stipple counter restarts at the polygon's first edge only.
+                let edges = (0..n).filter(|&i| poly[i].edge);
+                out.extend(edges.enumerate().map(|(k, i)| Reported::Line(fv(&win[i]), fv(&win[(i + 1) % n]), k == 0)));
+            }
+            _ => out.push(Reported::Polygon(win.iter().map(fv).collect())),
+        }
+    };
+    let gather = |idx: &[usize], provoking: usize| {
+        let mut poly: Vec<Vertex> = idx.iter().map(|&i| vertices[i]).collect();
+        if setup.flat {
+            flatten(&mut poly, &vertices[provoking]);
+        }
+        poly
+    };
+    decompose_whole(mode, vertices.len(), |p| match p {
+            Whole::Simple(Primitive::Point(i)) => {
+                let v = &vertices[i];
+                if v.is_finite() && clip::point_inside(v, &setup.planes.exact) {
+                    if let Some(w) = to_window(v, setup.viewport) {
+                        out.push(Reported::Point(fv(&w)));
+                    }
+                }
+            }
+            Whole::Simple(Primitive::Line([a, b])) => {
+                let reset = mode == GL_LINES || first_segment;
+                first_segment = false;
+                let seg = gather(&[a, b], b);
+                if !seg.iter().all(Vertex::is_finite) {
+                    return;
+                }
+                let Some((ca, cb)) = clip::clip_line(&seg[0], &seg[1], &setup.planes.exact) else { return };
+                if let (Some(wa), Some(wb)) = (to_window(&ca, setup.viewport), to_window(&cb, setup.viewport)) {
+                    out.push(Reported::Line(fv(&wa), fv(&wb), reset));
+                }
+            }
+            Whole::Simple(Primitive::Triangle { v, provoking, .. }) => polygon(&mut gather(&v, provoking), &mut out),
+            Whole::Polygon(idx, provoking) => polygon(&mut gather(idx, provoking), &mut out),
+    });
+    out
 }
 
 /// The enabled client clip planes in clip coordinates: a point is inside

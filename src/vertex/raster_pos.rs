@@ -32,11 +32,16 @@ impl Context {
         *r = RasterPos {
             valid: true,
             window: [w.x, w.y, w.z],
+            clip_w: v.clip[3] as f64,
             color: get4(slot::COLOR),
             secondary: get4(slot::SECONDARY),
             tex_coords: std::array::from_fn(|u| [0, 1, 2, 3].map(|k| v.attrs[slot::TEX + 4 * u + k])),
             distance: v.attrs[slot::FOG],
         };
+        // A valid raster position is a selection hit (§5.2).
+        if self.state.select.mode == crate::ffi::enums::GL_SELECT {
+            self.select_hit([w.z]);
+        }
         Ok(())
     }
 
@@ -49,6 +54,7 @@ impl Context {
         self.state.current.raster = RasterPos {
             valid: true,
             window: [x, y, z],
+            clip_w: 1.0,
             color: cur.color.map(clamp01),
             secondary: cur.secondary_color.map(clamp01),
             tex_coords: cur.tex_coords,
