@@ -796,3 +796,57 @@ fn every_program_renders_the_same_bytes_for_any_thread_count() {
         }
     }
 }
+
+// ---------------------------------------------------------------- the Programming Guide's style: evaluators, picking
+
+#[test]
+fn bezier_surface_is_drawn_by_eval_mesh2_and_lit_smoothly_through_auto_normal() {
+    let test = "bezier_surface";
+    let r = render(test, &source("guide/bezier_surface.c"), &Link::Softgl(lib_dir()), &[]);
+    assert!(r.stdout.contains("order: 4 x 4"), "{}", r.stdout);
+    let img = r.image;
+    images::save_png(&img, &work_dir(test).join("bezier_surface.png")).unwrap();
+    // Corners are background; the middle is the surface.
+    for (x, y) in [(0, 0), (255, 0), (0, 255), (255, 255)] {
+        assert_eq!(gl_pixel(&img, x, y), [0, 0, 0, 0], "corner ({x}, {y})");
+    }
+    let surface: Vec<[u8; 4]> = img.pixels().map(|p| p.0).filter(|p| p[..3] != [0, 0, 0]).collect();
+    assert!(surface.len() > 10_000, "the surface covers {} pixels", surface.len());
+    // A grey material under a white light: grey pixels, with many shades
+    // (normals vary smoothly) and a specular highlight.
+    assert!(surface.iter().all(|p| p[0] == p[1] && p[1] == p[2]), "non-grey surface pixel");
+    let mut shades: Vec<u8> = surface.iter().map(|p| p[0]).collect();
+    shades.sort_unstable();
+    shades.dedup();
+    assert!(shades.len() > 60, "{} shades", shades.len());
+    assert!(*shades.last().unwrap() > 220, "no highlight: brightest {}", shades.last().unwrap());
+}
+
+#[test]
+fn picking_program_prints_the_hit_records_of_the_squares_under_the_cursor() {
+    let test = "pick_squares";
+    let r = render(test, &source("guide/pick_squares.c"), &Link::Softgl(lib_dir()), &[]);
+    let img = r.image;
+    images::save_png(&img, &work_dir(test).join("pick_squares.png")).unwrap();
+    let want = "\
+pick 60 60: hits = 2
+ number of names for hit = 1
+  z1 is 0.25; z2 is 0.25
+  the name is 1
+ number of names for hit = 1
+  z1 is 0.625; z2 is 0.625
+  the name is 2
+pick 90 30: hits = 1
+ number of names for hit = 1
+  z1 is 0.5; z2 is 0.5
+  the name is 3
+pick 4 120: hits = 0
+";
+    let printed: String = r.stdout.lines().filter(|l| !l.starts_with("renderer:")).map(|l| format!("{l}\n")).collect();
+    assert_eq!(printed, want);
+    // Selection drew nothing: the picture is the render pass alone. The
+    // nearer red square (window z 0.25) covers the green one (0.625).
+    assert_eq!(gl_pixel(&img, 60, 60), [230, 51, 51, 255]);
+    assert_eq!(gl_pixel(&img, 100, 100), [51, 204, 77, 255]);
+    assert_eq!(gl_pixel(&img, 4, 120), [255, 255, 255, 255]);
+}
