@@ -20,7 +20,7 @@ use crate::vertex::assemble::Assembly;
 
 /// The OpenGL version whose every entry point softgl implements: what
 /// `glGetString(GL_VERSION)` reports and `OSMesaCreateContextAttribs` accepts.
-pub const IMPLEMENTED_GL_VERSION: (u32, u32) = (1, 0);
+pub const IMPLEMENTED_GL_VERSION: (u32, u32) = (1, 5);
 
 /// How the context was asked for (`OSMesaCreateContextExt`/`Attribs`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

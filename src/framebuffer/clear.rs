@@ -94,11 +94,17 @@ impl Framebuffer {
 impl crate::context::Context {
     /// `glClear(mask)`: `GL_INVALID_VALUE` for bits other than the four
     /// buffer bits; a bit whose buffer the context lacks clears nothing.
+    /// In `GL_SELECT` and `GL_FEEDBACK` modes it clears nothing.
     pub fn clear(&mut self, mask: crate::ffi::types::GLbitfield) -> crate::state::GlResult {
         use crate::ffi::enums::*;
         let all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !all != 0 {
             return Err(GL_INVALID_VALUE);
+        }
+        // Selection and feedback write no pixels (§5.2–5.3; Mesa clears
+        // nothing in those modes either).
+        if self.state.select.mode != GL_RENDER {
+            return Ok(());
         }
         self.validate();
         let pf = &self.state.per_fragment;

@@ -71,7 +71,8 @@ impl Context {
         if !present {
             return Err(GL_INVALID_OPERATION);
         }
-        if !self.state.current.raster.valid || width == 0 || height == 0 {
+        // In feedback and selection modes the copy is reported, not drawn.
+        if !self.pixel_rectangle(GL_COPY_PIXEL_TOKEN) || !self.state.current.raster.valid || width == 0 || height == 0 {
             return Ok(());
         }
         self.flush()?;

@@ -100,7 +100,8 @@ impl Context {
             return Ok(());
         }
         let raster = self.state.current.raster.clone();
-        if let (Some(data), true) = (data, width > 0 && height > 0) {
+        let render = self.pixel_rectangle(GL_BITMAP_TOKEN);
+        if let (Some(data), true) = (data, render && width > 0 && height > 0) {
             let l = unpack::layout(width, height, 1, GL_COLOR_INDEX, GL_BITMAP, &self.state.pixel_store.unpack, false)?;
             if data.len() < l.size {
                 return Err(GL_INVALID_OPERATION);
@@ -174,6 +175,9 @@ impl Context {
         let fb = &self.framebuffer;
         if (kind == GroupKind::Depth && fb.depth.is_none()) || (kind == GroupKind::Stencil && fb.stencil.is_none()) {
             return Err(GL_INVALID_OPERATION);
+        }
+        if !self.pixel_rectangle(GL_DRAW_PIXEL_TOKEN) {
+            return Ok(());
         }
         let (Some(data), true) = (data, self.state.current.raster.valid) else { return Ok(()) };
         let (w, h) = (width as usize, height as usize);

@@ -32,6 +32,8 @@ pub struct AttribEntry {
     /// `GL_PIXEL_MODE_BIT`: the transfer modes (the maps are not saved;
     /// table 6.17 gives them no attribute group).
     pixel_transfer: super::pixel_transfer::PixelTransferState,
+    /// `GL_EVAL_BIT`: the enables and the grids (not the maps).
+    eval: (super::eval::EvalEnables, super::eval::Grid, super::eval::Grid),
 }
 
 /// The parts of the transform state the groups name (not the matrices).
@@ -87,6 +89,7 @@ impl State {
             active_texture: t.active_texture,
             list_base: self.lists.base,
             pixel_transfer: super::pixel_transfer::PixelTransferState { maps: Default::default(), ..self.pixel_transfer.clone() },
+            eval: (self.eval.enables, self.eval.grid1, self.eval.grid2),
         };
         self.attrib.server.push(entry);
         Ok(())
@@ -178,6 +181,9 @@ impl State {
         if has(GL_LIST_BIT) {
             self.lists.base = e.list_base;
         }
+        if has(GL_EVAL_BIT) {
+            (self.eval.enables, self.eval.grid1, self.eval.grid2) = e.eval;
+        }
         if has(GL_SCISSOR_BIT) {
             f.scissor_test = ef.scissor_test;
             f.scissor = ef.scissor;
@@ -229,6 +235,7 @@ impl State {
             t.normalize = et.normalize;
             t.rescale_normal = et.rescale_normal;
             t.clip_plane_enabled = et.clip_plane_enabled;
+            self.eval.enables = e.eval.0;
             self.fog.enabled = e.fog.enabled;
             self.fog.color_sum = e.fog.color_sum;
             for (u, saved) in self.texture.units.iter_mut().zip(&e.units) {
