@@ -10,8 +10,7 @@
  */
 #define BENCH_PARAM_DEFAULT 50000
 #include "bench.h"
-
-#include <math.h>
+#include "height_field.h"
 
 typedef struct Mesh {
     GLsizei index_count;
@@ -19,11 +18,6 @@ typedef struct Mesh {
     GLfloat *normal;
     GLuint *indices;
 } Mesh;
-
-static GLfloat height_at(GLfloat x, GLfloat z)
-{
-    return 0.12f * sinf(5.0f * x) * cosf(4.0f * z) + 0.05f * sinf(11.0f * x + 7.0f * z);
-}
 
 static void lights(void)
 {
@@ -55,7 +49,7 @@ static int scene_init(Bench *b)
 {
     Mesh *m = (Mesh *)calloc(1, sizeof *m);
     long want = b->param > 0 ? b->param : BENCH_PARAM_DEFAULT;
-    int n = (int)ceil(sqrt((double)want / 2.0)); /* quads per side */
+    int n = grid_side(want);
     int i, j;
     size_t v = 0, k = 0;
     if (!m) {
@@ -69,48 +63,17 @@ static int scene_init(Bench *b)
     }
     for (j = 0; j <= n; j++) {
         for (i = 0; i <= n; i++) {
-            GLfloat x = -1.0f + 2.0f * (GLfloat)i / (GLfloat)n;
-            GLfloat z = -1.0f + 2.0f * (GLfloat)j / (GLfloat)n;
-            GLfloat e = 1e-3f;
-            m->xyz[3 * v + 0] = x;
-            m->xyz[3 * v + 1] = height_at(x, z);
-            m->xyz[3 * v + 2] = z;
-            /* Unnormalised on purpose: GL_NORMALIZE does it. */
-            m->normal[3 * v + 0] = -(height_at(x + e, z) - height_at(x - e, z)) / (2.0f * e);
-            m->normal[3 * v + 1] = 1.0f;
-            m->normal[3 * v + 2] = -(height_at(x, z + e) - height_at(x, z - e)) / (2.0f * e);
+            /* Normals unnormalised on purpose: GL_NORMALIZE does it. */
+            grid_vertex(n, i, j, m->xyz + 3 * v, m->normal + 3 * v);
             v++;
         }
     }
-    for (j = 0; j < n; j++) {
-        for (i = 0; i < n; i++) {
-            GLuint a = (GLuint)(j * (n + 1) + i);
-            GLuint c = a + (GLuint)(n + 1);
-            m->indices[k++] = a;
-            m->indices[k++] = a + 1;
-            m->indices[k++] = c + 1;
-            m->indices[k++] = a;
-            m->indices[k++] = c + 1;
-            m->indices[k++] = c;
-        }
-    }
+    k = grid_indices(n, m->indices);
     m->index_count = (GLsizei)k;
     b->data = m;
 
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-0.6, 0.6, -0.6 * b->height / b->width, 0.6 * b->height / b->width, 1.0, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glTranslatef(0.0f, -0.1f, -2.4f);
-    glRotatef(35.0f, 1.0f, 0.0f, 0.0f);
-    glRotatef(20.0f, 0.0f, 1.0f, 0.0f);
+    height_field_view(b);
     lights(); /* positions are taken through the modelview of this moment */
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glShadeModel(GL_SMOOTH);
-    glClearColor(0.15f, 0.2f, 0.3f, 1.0f);
-    glClearDepth(1.0);
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, m->xyz);

@@ -1,18 +1,15 @@
-/* Smooth-shaded 50k-triangle mesh, per-vertex colours (stand-in for the lit mesh)
+/* Smooth-shaded 50k-triangle mesh, per-vertex colours
  *
- * A wavy height field of at least PARAM triangles (50,000 by default) on a
- * regular grid, seen in perspective (glFrustum, tilted by glRotatef), depth
- * test GL_LESS, smooth shaded, drawn with one glDrawElements(GL_TRIANGLES,
+ * The wavy height field of height_field.h (at least PARAM triangles,
+ * 50,000 by default) drawn with one glDrawElements(GL_TRIANGLES,
  * GL_UNSIGNED_INT) over vertex and colour arrays. The colour of each vertex
- * is a diffuse shade from two fixed directional lights computed here in C:
- * softgl has no lighting yet, so this measures the vertex and raster work of
- * a lit mesh without GL's lighting. Until lighting exists this is the scene
- * the "lit mesh" row of the issue stands on.
+ * is a diffuse shade from two fixed directional lights computed here in C,
+ * so this measures the vertex and raster work of a mesh without GL's
+ * lighting; lit_mesh.c is the same mesh lit by GL.
  */
 #define BENCH_PARAM_DEFAULT 50000
 #include "bench.h"
-
-#include <math.h>
+#include "height_field.h"
 
 typedef struct Mesh {
     GLsizei index_count;
@@ -20,11 +17,6 @@ typedef struct Mesh {
     GLubyte *rgba;
     GLuint *indices;
 } Mesh;
-
-static GLfloat height_at(GLfloat x, GLfloat z)
-{
-    return 0.12f * sinf(5.0f * x) * cosf(4.0f * z) + 0.05f * sinf(11.0f * x + 7.0f * z);
-}
 
 static GLubyte shade(GLfloat base, GLfloat d1, GLfloat d2)
 {
@@ -39,7 +31,7 @@ static int scene_init(Bench *b)
 {
     Mesh *m = (Mesh *)calloc(1, sizeof *m);
     long want = b->param > 0 ? b->param : BENCH_PARAM_DEFAULT;
-    int n = (int)ceil(sqrt((double)want / 2.0)); /* quads per side */
+    int n = grid_side(want);
     int i, j;
     size_t v = 0, k = 0;
     const GLfloat l1[3] = {-0.45f, 0.80f, 0.40f}; /* unit-ish light directions */
@@ -55,23 +47,14 @@ static int scene_init(Bench *b)
     }
     for (j = 0; j <= n; j++) {
         for (i = 0; i <= n; i++) {
-            GLfloat x = -1.0f + 2.0f * (GLfloat)i / (GLfloat)n;
-            GLfloat z = -1.0f + 2.0f * (GLfloat)j / (GLfloat)n;
-            GLfloat y = height_at(x, z);
-            GLfloat e = 1e-3f;
-            GLfloat dx = (height_at(x + e, z) - height_at(x - e, z)) / (2.0f * e);
-            GLfloat dz = (height_at(x, z + e) - height_at(x, z - e)) / (2.0f * e);
-            GLfloat nx = -dx, ny = 1.0f, nz = -dz;
-            GLfloat len = sqrtf(nx * nx + ny * ny + nz * nz);
-            GLfloat d1, d2;
-            nx /= len; ny /= len; nz /= len;
-            d1 = nx * l1[0] + ny * l1[1] + nz * l1[2];
-            d2 = nx * l2[0] + ny * l2[1] + nz * l2[2];
+            GLfloat nrm[3], len, d1, d2, y;
+            grid_vertex(n, i, j, m->xyz + 3 * v, nrm);
+            y = m->xyz[3 * v + 1];
+            len = sqrtf(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+            d1 = (nrm[0] * l1[0] + nrm[1] * l1[1] + nrm[2] * l1[2]) / len;
+            d2 = (nrm[0] * l2[0] + nrm[1] * l2[1] + nrm[2] * l2[2]) / len;
             d1 = d1 > 0.0f ? d1 : 0.0f;
             d2 = d2 > 0.0f ? d2 : 0.0f;
-            m->xyz[3 * v + 0] = x;
-            m->xyz[3 * v + 1] = y;
-            m->xyz[3 * v + 2] = z;
             m->rgba[4 * v + 0] = shade(0.95f, d1, d2);
             m->rgba[4 * v + 1] = shade(0.55f + 0.4f * (y + 0.17f), d1, d2);
             m->rgba[4 * v + 2] = shade(0.35f, d1, d2);
@@ -79,34 +62,11 @@ static int scene_init(Bench *b)
             v++;
         }
     }
-    for (j = 0; j < n; j++) {
-        for (i = 0; i < n; i++) {
-            GLuint a = (GLuint)(j * (n + 1) + i);
-            GLuint c = a + (GLuint)(n + 1);
-            m->indices[k++] = a;
-            m->indices[k++] = a + 1;
-            m->indices[k++] = c + 1;
-            m->indices[k++] = a;
-            m->indices[k++] = c + 1;
-            m->indices[k++] = c;
-        }
-    }
+    k = grid_indices(n, m->indices);
     m->index_count = (GLsizei)k;
     b->data = m;
 
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-0.6, 0.6, -0.6 * b->height / b->width, 0.6 * b->height / b->width, 1.0, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glTranslatef(0.0f, -0.1f, -2.4f);
-    glRotatef(35.0f, 1.0f, 0.0f, 0.0f);
-    glRotatef(20.0f, 0.0f, 1.0f, 0.0f);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glShadeModel(GL_SMOOTH);
-    glClearColor(0.15f, 0.2f, 0.3f, 1.0f);
-    glClearDepth(1.0);
+    height_field_view(b);
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, m->xyz);
