@@ -612,6 +612,20 @@ fn differential_lecture_programs_match_mesa_off_primitive_edges() {
     }
 }
 
+/// The accumulation buffer program: jittered antialiasing, motion blur
+/// with LOAD/MULT/ACCUM, and ADD with a scissored, masked RETURN, against
+/// both of Mesa's rasterizers. Accumulation is exact arithmetic on the
+/// colour buffer's values, so beyond edge placement the images agree.
+#[test]
+fn differential_accumulation_buffer_program_matches_mesa_off_primitive_edges() {
+    for driver in ["llvmpipe", "softpipe"] {
+        match differential("differential_accum", "guide/accum_blur.c", driver) {
+            Some(d) => d.assert_acceptable(),
+            None => return,
+        }
+    }
+}
+
 // ---------------------------------------------------------------- drop-in
 
 /// `ldd` of `exe` with LD_LIBRARY_PATH=`dir`: the line resolving libOSMesa.

@@ -35,8 +35,10 @@ typedef struct Scene {
     const char *out_path;
 } Scene;
 
-static inline int scene_open_panels(Scene *s, int argc, char **argv,
-                                    int width, int height, int panels)
+/* As scene_open_panels, with an accumulation buffer of accum_bits bits per
+ * component (0: none). */
+static inline int scene_open_accum(Scene *s, int argc, char **argv,
+                                   int width, int height, int panels, int accum_bits)
 {
     memset(s, 0, sizeof *s);
     if (argc < 2) {
@@ -47,7 +49,7 @@ static inline int scene_open_panels(Scene *s, int argc, char **argv,
     s->width = width;
     s->height = height;
     s->panels = panels;
-    s->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    s->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, accum_bits, NULL);
     if (!s->ctx) {
         fprintf(stderr, "OSMesaCreateContextExt failed\n");
         return 0;
@@ -64,6 +66,12 @@ static inline int scene_open_panels(Scene *s, int argc, char **argv,
     }
     printf("renderer: %s\n", (const char *)glGetString(GL_RENDERER));
     return 1;
+}
+
+static inline int scene_open_panels(Scene *s, int argc, char **argv,
+                                    int width, int height, int panels)
+{
+    return scene_open_accum(s, argc, argv, width, height, panels, 0);
 }
 
 static inline int scene_open(Scene *s, int argc, char **argv, int width, int height)
