@@ -10,6 +10,12 @@
 //!   than 4 in some channel), and edge pixels that differ are at most 2% of
 //!   the image; the counts are printed. Mesa runs as llvmpipe (and softpipe
 //!   for the osdemo-style program).
+//! - The Programming Guide gallery (`c-tests/guide/*.c`): each program's
+//!   picture is checked on what it is meant to show and written as a PNG;
+//!   every program draws the same bytes directly and from a display list
+//!   (`GUIDE_USE_LIST=1`); against llvmpipe and softpipe, pixels more than
+//!   2 steps apart are fewer than 0.1% of each image (the counts are
+//!   printed).
 //! - Drop-in: a binary linked against Debian's libOSMesa runs on softgl with
 //!   only `LD_LIBRARY_PATH` set to `target/<profile>/`.
 //! - PyOpenGL: `tests/python/pyopengl_blend.py` draws and reads back blended
@@ -528,6 +534,17 @@ impl Differential {
         self.beyond_two_steps * 1000 < self.pixels
     }
 
+    fn assert_within_two_steps(&self) {
+        assert!(
+            self.acceptable_within_two_steps(),
+            "{}: {} of {} pixels differ by more than 2 steps (the bound is 0.1%); Mesa's image is in {:?}",
+            self.what,
+            self.beyond_two_steps,
+            self.pixels,
+            self.written_to
+        );
+    }
+
     fn assert_acceptable(&self) {
         assert!(
             self.acceptable(),
@@ -598,14 +615,7 @@ fn differential_lecture_programs_match_mesa_off_primitive_edges() {
         let text = std::fs::read_to_string(src).unwrap();
         let textured_or_lit = text.contains("glTexImage2D") || text.contains("make_texture(") || text.contains("GL_LIGHTING");
         if textured_or_lit {
-            assert!(
-                d.acceptable_within_two_steps(),
-                "{}: {} of {} pixels differ by more than 2 steps (the bound is 0.1%); Mesa's image is in {:?}",
-                d.what,
-                d.beyond_two_steps,
-                d.pixels,
-                d.written_to
-            );
+            d.assert_within_two_steps();
         } else {
             d.assert_acceptable();
         }
@@ -785,6 +795,7 @@ fn every_program_renders_the_same_bytes_for_any_thread_count() {
     let mut programs = cprog::lecture_programs().unwrap();
     programs.push(source("mesa/osdemo_shapes.c"));
     programs.push(source("mesa/mipmap_plane.c"));
+    programs.extend(cprog::guide_programs().unwrap());
     for src in &programs {
         let one = render("threads", src, &Link::Softgl(lib_dir()), &[("SOFTGL_THREADS", "1")]);
         for n in ["2", "3", "7"] {
@@ -797,18 +808,50 @@ fn every_program_renders_the_same_bytes_for_any_thread_count() {
     }
 }
 
-// ---------------------------------------------------------------- the Programming Guide's style: evaluators, picking
+// ---------------------------------------------------------------- the Programming Guide gallery
+
+/// Renders a gallery program (`c-tests/guide/`) on softgl, drawn directly
+/// or, with `from_list`, from a display list (`GUIDE_USE_LIST=1`), and
+/// checks that it says which. The direct picture is also written as
+/// `<program>.png` in the test's work dir.
+fn render_guide(test: &str, rel: &str, from_list: bool) -> cprog::Rendered {
+    let env: &[(&str, &str)] = if from_list { &[("GUIDE_USE_LIST", "1")] } else { &[] };
+    let r = render(test, &source(rel), &Link::Softgl(lib_dir()), env);
+    let renderer = r.renderer.clone().unwrap_or_default();
+    assert!(renderer.contains("softgl"), "{rel} ran on {renderer:?}, not softgl");
+    let frame = if from_list { "frame: display list" } else { "frame: direct" };
+    assert!(r.stdout.lines().any(|l| l == frame), "{rel} did not print {frame:?}:\n{}", r.stdout);
+    if !from_list {
+        let png = work_dir(test).join(format!("{}.png", stem(Path::new(rel))));
+        images::save_png(&r.image, &png).unwrap();
+        println!("{rel}: {}", png.display());
+    }
+    r
+}
+
+/// What a gallery program printed besides its renderer and frame lines.
+fn printed(stdout: &str) -> String {
+    stdout
+        .lines()
+        .filter(|l| !l.starts_with("renderer:") && !l.starts_with("frame:"))
+        .map(|l| format!("{l}\n"))
+        .collect()
+}
+
+fn gallery() -> Vec<String> {
+    let programs = cprog::guide_programs().unwrap();
+    assert!(!programs.is_empty(), "no programs in c-tests/guide");
+    programs.iter().map(|src| format!("guide/{}.c", stem(src))).collect()
+}
 
 #[test]
 fn bezier_surface_is_drawn_by_eval_mesh2_and_lit_smoothly_through_auto_normal() {
-    let test = "bezier_surface";
-    let r = render(test, &source("guide/bezier_surface.c"), &Link::Softgl(lib_dir()), &[]);
+    let r = render_guide("bezier_surface", "guide/bezier_surface.c", false);
     assert!(r.stdout.contains("order: 4 x 4"), "{}", r.stdout);
     let img = r.image;
-    images::save_png(&img, &work_dir(test).join("bezier_surface.png")).unwrap();
     // Corners are background; the middle is the surface.
     for (x, y) in [(0, 0), (255, 0), (0, 255), (255, 255)] {
-        assert_eq!(gl_pixel(&img, x, y), [0, 0, 0, 0], "corner ({x}, {y})");
+        assert_eq!(at_gl(&img, x, y), [0, 0, 0, 0], "corner ({x}, {y})");
     }
     let surface: Vec<[u8; 4]> = img.pixels().map(|p| p.0).filter(|p| p[..3] != [0, 0, 0]).collect();
     assert!(surface.len() > 10_000, "the surface covers {} pixels", surface.len());
@@ -824,10 +867,7 @@ fn bezier_surface_is_drawn_by_eval_mesh2_and_lit_smoothly_through_auto_normal() 
 
 #[test]
 fn picking_program_prints_the_hit_records_of_the_squares_under_the_cursor() {
-    let test = "pick_squares";
-    let r = render(test, &source("guide/pick_squares.c"), &Link::Softgl(lib_dir()), &[]);
-    let img = r.image;
-    images::save_png(&img, &work_dir(test).join("pick_squares.png")).unwrap();
+    let r = render_guide("pick_squares", "guide/pick_squares.c", false);
     let want = "\
 pick 60 60: hits = 2
  number of names for hit = 1
@@ -842,11 +882,41 @@ pick 90 30: hits = 1
   the name is 3
 pick 4 120: hits = 0
 ";
-    let printed: String = r.stdout.lines().filter(|l| !l.starts_with("renderer:")).map(|l| format!("{l}\n")).collect();
-    assert_eq!(printed, want);
+    assert_eq!(printed(&r.stdout), want);
     // Selection drew nothing: the picture is the render pass alone. The
     // nearer red square (window z 0.25) covers the green one (0.625).
-    assert_eq!(gl_pixel(&img, 60, 60), [230, 51, 51, 255]);
-    assert_eq!(gl_pixel(&img, 100, 100), [51, 204, 77, 255]);
-    assert_eq!(gl_pixel(&img, 4, 120), [255, 255, 255, 255]);
+    let img = r.image;
+    assert_eq!(at_gl(&img, 60, 60), [230, 51, 51, 255]);
+    assert_eq!(at_gl(&img, 100, 100), [51, 204, 77, 255]);
+    assert_eq!(at_gl(&img, 4, 120), [255, 255, 255, 255]);
+}
+
+#[test]
+fn every_gallery_program_renders_the_same_bytes_drawn_directly_and_from_a_display_list() {
+    for rel in gallery() {
+        let direct = render_guide("gallery_lists", &rel, false);
+        let listed = render_guide("gallery_lists", &rel, true);
+        assert_eq!(printed(&direct.stdout), printed(&listed.stdout), "{rel}: output differs");
+        let d = images::compare(&direct.image, &listed.image, 0);
+        println!("{rel}: {} of {} pixels differ between direct and display-list drawing", d.differing, direct.image.len() / 4);
+        assert_eq!(d.differing, 0, "{rel}: {} pixels differ between direct and display-list drawing", d.differing);
+    }
+}
+
+#[test]
+fn differential_gallery_programs_differ_from_llvmpipe_and_softpipe_beyond_two_steps_on_under_0_1_percent() {
+    let mut table = Vec::new();
+    for rel in gallery() {
+        for driver in ["llvmpipe", "softpipe"] {
+            let Some(d) = differential("differential_gallery", &rel, driver) else { return };
+            table.push((rel.clone(), driver, d));
+        }
+    }
+    println!("pixels more than 2 steps from Mesa (the bound is 0.1% of the image):");
+    for (rel, driver, d) in &table {
+        println!("  {rel:28} {driver:9} {:5} of {:6} ({:.3}%)", d.beyond_two_steps, d.pixels, 100.0 * d.beyond_two_steps as f64 / d.pixels as f64);
+    }
+    for (_, _, d) in &table {
+        d.assert_within_two_steps();
+    }
 }

@@ -1,13 +1,20 @@
 /* A lit Bezier surface in the style of the OpenGL Programming Guide's
  * evaluator examples: a bicubic patch of 4x4 control points is defined with
  * glMap2f(GL_MAP2_VERTEX_3, ...), its normals come from GL_AUTO_NORMAL, and
- * glMapGrid2f/glEvalMesh2(GL_FILL) tessellate it into a 20x20 mesh, lit by
- * one local light with a specular highlight. 256x256, glOrtho(-4, 4, ...).
- * Writes the picture to argv[1].
+ * glMapGrid2f/glEvalMesh2(GL_FILL) tessellate it into a 96x96 mesh, lit by
+ * one local light with a specular highlight. The mesh is fine (the Guide
+ * uses 20x20) because per-vertex colours are interpolated across each
+ * quad along a diagonal the spec leaves to the implementation: softgl
+ * draws the QUAD_STRIP loops of GL 1.5 section 5.1, Mesa draws
+ * glEvalMesh2 as triangle strips, the other diagonal; at 20x20 that moves
+ * 1.8% of the pixels by more than 2 steps, at 96x96 0.03%. 256x256,
+ * glOrtho(-4, 4, ...). GUIDE_USE_LIST=1 draws the frame from a display
+ * list. Writes the picture to argv[1].
  */
-#include "../common/scene.h"
+#include "guide.h"
 
 #define SIZE 256
+#define GRID 96
 
 static const GLfloat ctrlpoints[4][4][3] = {
     {{-1.5f, -1.5f, 4.0f}, {-0.5f, -1.5f, 2.0f}, {0.5f, -1.5f, -1.0f}, {1.5f, -1.5f, 2.0f}},
@@ -33,6 +40,15 @@ static void init_lights(void)
     glMaterialfv(GL_FRONT, GL_SHININESS, shininess);
 }
 
+static void draw(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glPushMatrix();
+    glRotatef(85.0f, 1.0f, 1.0f, 1.0f);
+    glEvalMesh2(GL_FILL, 0, GRID, 0, GRID);
+    glPopMatrix();
+}
+
 int main(int argc, char **argv)
 {
     Scene scene;
@@ -46,7 +62,7 @@ int main(int argc, char **argv)
     glMap2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 3, 4, 0.0f, 1.0f, 12, 4, &ctrlpoints[0][0][0]);
     glEnable(GL_MAP2_VERTEX_3);
     glEnable(GL_AUTO_NORMAL);
-    glMapGrid2f(20, 0.0f, 1.0f, 20, 0.0f, 1.0f);
+    glMapGrid2f(GRID, 0.0f, 1.0f, GRID, 0.0f, 1.0f);
     init_lights();
 
     glGetMapiv(GL_MAP2_VERTEX_3, GL_ORDER, order);
@@ -58,11 +74,6 @@ int main(int argc, char **argv)
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
 
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glPushMatrix();
-    glRotatef(85.0f, 1.0f, 1.0f, 1.0f);
-    glEvalMesh2(GL_FILL, 0, 20, 0, 20);
-    glPopMatrix();
-
+    guide_frame(draw);
     return scene_close(&scene);
 }

@@ -10,9 +10,11 @@
  *     z1 is 0.25; z2 is 0.25
  *     the name is 2
  *
- * 128x128, glOrtho(0, 128, 0, 128, -1, 1). Writes the picture to argv[1].
+ * 128x128, glOrtho(0, 128, 0, 128, -1, 1). GUIDE_USE_LIST=1 draws the
+ * render pass from a display list (selection always runs directly).
+ * Writes the picture to argv[1].
  */
-#include "../common/scene.h"
+#include "guide.h"
 
 #define SIZE 128
 #define BUFSIZE 64
@@ -89,6 +91,12 @@ static void pick(int x, int y)
     process_hits(hits, buffer);
 }
 
+static void draw(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    squares(GL_RENDER);
+}
+
 int main(int argc, char **argv)
 {
     Scene scene;
@@ -102,9 +110,8 @@ int main(int argc, char **argv)
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
-    squares(GL_RENDER);
+    guide_frame(draw);
 
     pick(60, 60);   /* inside squares 1 and 2 */
     pick(90, 30);   /* inside square 3 only */

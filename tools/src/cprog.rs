@@ -21,7 +21,8 @@
 //!   PAM/PPM image it wrote and the renderer name it printed.
 //!   [`run_measured`] is [`run`] that also returns the process's wall time
 //!   and peak resident memory (`wait4` on its pid).
-//! - [`bench_programs`] lists the benchmark scenes, `c-tests/bench/*.c`.
+//! - [`bench_programs`] lists the benchmark scenes, `c-tests/bench/*.c`;
+//!   [`guide_programs`] the Programming Guide gallery, `c-tests/guide/*.c`.
 
 use std::ffi::OsStr;
 use std::fmt;
@@ -396,6 +397,11 @@ pub fn lecture_programs() -> Result<Vec<PathBuf>> {
 /// The benchmark's scene programs: every `c-tests/bench/*.c`, sorted.
 pub fn bench_programs() -> Result<Vec<PathBuf>> {
     c_files(&repo_root().join("c-tests").join("bench"))
+}
+
+/// The Programming Guide gallery: every `c-tests/guide/*.c`, sorted.
+pub fn guide_programs() -> Result<Vec<PathBuf>> {
+    c_files(&repo_root().join("c-tests").join("guide"))
 }
 
 fn c_files(dir: &Path) -> Result<Vec<PathBuf>> {
