@@ -844,6 +844,10 @@ fn gallery() -> Vec<String> {
     programs.iter().map(|src| format!("guide/{}.c", stem(src))).collect()
 }
 
+fn brightness(p: [u8; 4]) -> u32 {
+    p[..3].iter().map(|&c| u32::from(c)).sum()
+}
+
 #[test]
 fn bezier_surface_is_drawn_by_eval_mesh2_and_lit_smoothly_through_auto_normal() {
     let r = render_guide("bezier_surface", "guide/bezier_surface.c", false);
@@ -889,6 +893,69 @@ pick 4 120: hits = 0
     assert_eq!(at_gl(&img, 60, 60), [230, 51, 51, 255]);
     assert_eq!(at_gl(&img, 100, 100), [51, 204, 77, 255]);
     assert_eq!(at_gl(&img, 4, 120), [255, 255, 255, 255]);
+}
+
+#[test]
+fn materials_grid_shows_white_highlights_only_with_specular_and_ambient_and_emission_on_the_dark_side() {
+    let img = render_guide("materials", "guide/materials.c", false).image;
+    assert_eq!(img.dimensions(), (320, 240));
+    // glOrtho(0, 8, 0, 6): sphere (col, row) is centred at 40 + 80 col,
+    // 40 + 80 row, radius 32 pixels. LIGHT0 comes from (-1, 1, 1), so with
+    // the infinite viewer its highlight is where the normal is the half
+    // vector (-0.325, 0.325, 0.888): 10 pixels up and left of the centre.
+    // Down and right, where the normal is about (0.56, -0.56, 0.6), LIGHT0
+    // does not reach.
+    let at = |col: u32, row: u32, dx: i32, dy: i32| {
+        at_gl(&img, (40 + 80 * col as i32 + dx) as u32, (40 + 80 * row as i32 + dy) as u32)
+    };
+    for row in 0..3 {
+        for col in 0..4 {
+            let (lit, dark) = (at(col, row, -10, 10), at(col, row, 18, -18));
+            assert!(
+                brightness(lit) > brightness(dark) + 150,
+                "sphere ({col}, {row}): highlight {lit:?} not brighter than the unlit side {dark:?}"
+            );
+            let specular = col == 1 || col == 2;
+            let whitest = *lit[..3].iter().min().unwrap();
+            assert_eq!(whitest >= 230, specular, "sphere ({col}, {row}): highlight {lit:?}");
+        }
+        assert_eq!(at(0, row, 39, 39), [0, 26, 26, 255], "background beside row {row}");
+    }
+    // Ambient reflectance shows on the unlit side: none, grey, warm yellow.
+    let dark = |row| at(0, row, 18, -18);
+    assert!(dark(1)[0] >= dark(0)[0] + 30, "grey ambient: {:?} over {:?}", dark(1), dark(0));
+    assert!(dark(2)[0] >= dark(1)[0] + 10, "warm ambient: {:?} over {:?}", dark(2), dark(1));
+    assert!(dark(2)[2] < dark(1)[2], "warm ambient has less blue: {:?} vs {:?}", dark(2), dark(1));
+    // Emission (0.35, 0.1, 0.1) adds its red, 89 levels, there too.
+    for row in 0..3 {
+        let glow = at(3, row, 18, -18)[0] as i32 - dark(row)[0] as i32;
+        assert!((87..=92).contains(&glow), "row {row}: emission adds {glow} red");
+    }
+}
+
+#[test]
+fn spotlight_lights_a_pool_at_its_centre_and_leaves_the_floor_outside_the_cone_ambient() {
+    let img = render_guide("spotlight", "guide/spotlight.c", false).image;
+    // Outside the cone the floor has the global ambient alone:
+    // 0.15 x (0.6, 0.6, 0.7) = (22.95, 22.95, 26.775) in levels.
+    let ambient = [23, 23, 27, 255];
+    for (x, y) in [(10, 128), (245, 128), (128, 10), (20, 20)] {
+        assert_eq!(at_gl(&img, x, y), ambient, "floor outside the cone at ({x}, {y})");
+    }
+    // The pool's centre is the picture's centre: directly under the light,
+    // 3 units away, diffuse 0.7 x attenuation 1 / 0.88 over the ambient.
+    let centre = at_gl(&img, 128, 128);
+    assert!(centre[0] > 200, "pool centre {centre:?}");
+    // It fades towards the rim.
+    let across: Vec<u32> = [128, 148, 168, 188, 208].iter().map(|&x| brightness(at_gl(&img, x, 128))).collect();
+    assert!(across.windows(2).all(|w| w[0] > w[1]), "brightness across the pool {across:?}");
+    // The brightest pixel lies in the pool.
+    let (bx, by) = (0..256u32)
+        .flat_map(|y| (0..256u32).map(move |x| (x, y)))
+        .max_by_key(|&(x, y)| brightness(at_gl(&img, x, y)))
+        .unwrap();
+    let (dx, dy) = (bx as i32 - 128, by as i32 - 128);
+    assert!(dx * dx + dy * dy < 40 * 40, "brightest pixel at ({bx}, {by})");
 }
 
 #[test]
