@@ -958,6 +958,84 @@ fn spotlight_lights_a_pool_at_its_centre_and_leaves_the_floor_outside_the_cone_a
     assert!(dx * dx + dy * dy < 40 * 40, "brightest pixel at ({bx}, {by})");
 }
 
+/// `fog.c`'s fog: the factor f of GL 1.5 section 3.10 for band `k` at c.
+fn fog_factor(band: usize, c: f64) -> f64 {
+    let f = match band {
+        1 => (14.0 - c) / (14.0 - 2.0),
+        2 => (-0.15 * c).exp(),
+        3 => (-(0.12 * c) * (0.12 * c)).exp(),
+        _ => unreachable!(),
+    };
+    f.clamp(0.0, 1.0)
+}
+
+#[test]
+fn fogged_spheres_take_the_fog_colour_by_their_depth_or_fog_coordinate() {
+    let img = render_guide("fog", "guide/fog.c", false).image;
+    assert_eq!(img.dimensions(), (320, 400));
+    let fog: [f64; 3] = [0.55f32, 0.6, 0.7].map(|c| f64::from(c) * 255.0);
+    // Band k is 80 rows, the first at the top; sphere i's centre projects
+    // to x = 40 + 48 i on the band's middle row; it is 3 + 2 i away, with
+    // radius 0.25.
+    let at = |k: usize, i: usize| at_gl(&img, 40 + 48 * i as u32, 80 * (4 - k as u32) + 40);
+    let mix = |f: f64, c: u8, ch: usize| f * f64::from(c) + (1.0 - f) * fog[ch];
+    let off_fog = |p: [u8; 4]| (0..3).map(|ch| (f64::from(p[ch]) - fog[ch]).abs()).fold(0.0, f64::max);
+    assert_eq!(at_gl(&img, 2, 2), [140, 153, 178, 255], "background is the fog colour");
+    for i in 0..6 {
+        let reference = at(0, i);
+        assert!(off_fog(reference) > 60.0, "sphere {i} unfogged {reference:?}");
+        let z = 3.0 + 2.0 * i as f64;
+        for k in 1..4 {
+            // The fragment at the centre is between z - r and z away.
+            let (near, far) = (fog_factor(k, z - 0.25), fog_factor(k, z));
+            let p = at(k, i);
+            for ch in 0..3 {
+                let (a, b) = (mix(far, reference[ch], ch), mix(near, reference[ch], ch));
+                let v = f64::from(p[ch]);
+                assert!(
+                    v >= a.min(b) - 1.5 && v <= a.max(b) + 1.5,
+                    "band {k}, sphere {i}: {p:?} from {reference:?}, channel {ch} outside [{a:.1}, {b:.1}]"
+                );
+            }
+        }
+        // The fog coordinate 2 i with GL_LINEAR from 0 to 10: f = 1 - i/5.
+        let p = at(4, i);
+        let f = 1.0 - i as f64 / 5.0;
+        for ch in 0..3 {
+            let want = mix(f, reference[ch], ch);
+            assert!((f64::from(p[ch]) - want).abs() <= 1.0, "fog coordinate, sphere {i}: {p:?}, want {want:.1} in channel {ch}");
+        }
+    }
+    // The farthest spheres are nearly fog: within a sixth of the way back.
+    for k in 1..4 {
+        assert!(off_fog(at(k, 5)) < off_fog(at(0, 5)) / 6.0, "band {k}: far sphere {:?}", at(k, 5));
+    }
+}
+
+#[test]
+fn list_scene_draws_towers_in_the_materials_and_places_its_state_lists_leave_behind() {
+    let r = render_guide("list_scene", "guide/list_scene.c", false);
+    assert_eq!(printed(&r.stdout), "diffuse after the lists: 0.90 0.70 0.20\n");
+    let img = r.image;
+    // Front faces of the four towers' lowest blocks, left to right, each
+    // drawn in the material list called before it, STEP lists apart.
+    let (red, green, blue) = (at_gl(&img, 40, 100), at_gl(&img, 120, 95), at_gl(&img, 190, 85));
+    assert!(red[0] > 3 * red[1] && red[0] > 3 * red[2], "red tower {red:?}");
+    assert!(green[1] > 2 * green[0] && green[1] > 2 * green[2], "green tower {green:?}");
+    assert!(blue[2] > 2 * blue[0] && blue[2] > 2 * blue[1], "blue tower {blue:?}");
+    let (gold_front, gold_top) = (at_gl(&img, 265, 60), at_gl(&img, 260, 80));
+    for gold in [gold_front, gold_top] {
+        assert!(gold[0] > gold[1] && gold[1] > 2 * gold[2], "gold tower {gold:?}");
+    }
+    // Directional lights and an infinite viewer: one colour per face, and
+    // the top, facing the key light, is brighter than the front.
+    assert_eq!(at_gl(&img, 55, 100), red, "one colour across the red front face");
+    assert!(brightness(gold_top) > brightness(gold_front) + 100, "top {gold_top:?}, front {gold_front:?}");
+    let ground = at_gl(&img, 20, 100);
+    assert!(ground[0] == ground[1] && ground[2].abs_diff(ground[0]) <= 3, "grey ground {ground:?}");
+    assert_eq!(at_gl(&img, 300, 200), [229, 229, 217, 255], "background");
+}
+
 #[test]
 fn every_gallery_program_renders_the_same_bytes_drawn_directly_and_from_a_display_list() {
     for rel in gallery() {
