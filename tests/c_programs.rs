@@ -1036,6 +1036,54 @@ fn list_scene_draws_towers_in_the_materials_and_places_its_state_lists_leave_beh
     assert_eq!(at_gl(&img, 300, 200), [229, 229, 217, 255], "background");
 }
 
+/// The glyphs of `bitmap_text.c`'s font, read from its source: each
+/// `{'c', {"row", ... 8 rows}}`, top row first, '#' a set bit.
+fn bitmap_font(source_text: &str) -> Vec<(char, Vec<String>)> {
+    let mut font = Vec::new();
+    let mut rest = source_text;
+    while let Some(at) = rest.find("{'") {
+        let c = rest[at + 2..].chars().next().unwrap();
+        rest = &rest[at + 4..];
+        let mut rows = Vec::new();
+        while rows.len() < 8 {
+            let open = rest.find('"').expect("glyph row");
+            let close = open + 1 + rest[open + 1..].find('"').unwrap();
+            rows.push(rest[open + 1..close].to_owned());
+            rest = &rest[close + 1..];
+        }
+        font.push((c, rows));
+    }
+    font
+}
+
+#[test]
+fn bitmap_text_sets_exactly_the_font_bits_in_the_raster_colour_and_leaves_the_rest_background() {
+    let rel = "guide/bitmap_text.c";
+    let font = bitmap_font(&std::fs::read_to_string(source(rel)).unwrap());
+    assert!(font.len() >= 12, "{} glyphs", font.len());
+    let img = render_guide("bitmap_text", rel, false).image;
+    // glClearColor(0, 0, 0.2, 1); the colours current at glRasterPos2i.
+    let mut c = Canvas::new(128, 48, [0, 0, 51, 255]);
+    for (text, x0, y0, colour) in [("SOFTGL", 8, 28, [255, 204, 51, 255]), ("BITMAP FONT", 8, 8, [102, 153, 255, 255])] {
+        for (i, ch) in text.chars().enumerate() {
+            let (_, rows) = font.iter().find(|(g, _)| *g == ch).unwrap_or_else(|| panic!("no glyph {ch:?}"));
+            for (t, row) in rows.iter().enumerate() {
+                for (col, bit) in row.chars().enumerate() {
+                    if bit == '#' {
+                        c.set(x0 + 10 * i as u32 + col as u32, y0 + 7 - t as u32, colour);
+                    }
+                }
+            }
+        }
+    }
+    // The top of the S: a gap at its left, then five set bits.
+    assert_eq!(at_gl(&img, 8, 35), [0, 0, 51, 255]);
+    assert_eq!(at_gl(&img, 9, 35), [255, 204, 51, 255]);
+    // The B's upright, in the second line's colour.
+    assert_eq!(at_gl(&img, 8, 10), [102, 153, 255, 255]);
+    check_exact("bitmap_text", rel, &c.image(), &img);
+}
+
 #[test]
 fn every_gallery_program_renders_the_same_bytes_drawn_directly_and_from_a_display_list() {
     for rel in gallery() {
