@@ -10,6 +10,12 @@
 //!   than 4 in some channel), and edge pixels that differ are at most 2% of
 //!   the image; the counts are printed. Mesa runs as llvmpipe (and softpipe
 //!   for the osdemo-style program).
+//! - The Programming Guide gallery (`c-tests/guide/*.c`): each program's
+//!   picture is checked on what it is meant to show and written as a PNG;
+//!   every program draws the same bytes directly and from a display list
+//!   (`GUIDE_USE_LIST=1`); against llvmpipe and softpipe, pixels more than
+//!   2 steps apart are fewer than 0.1% of each image (the counts are
+//!   printed).
 //! - Drop-in: a binary linked against Debian's libOSMesa runs on softgl with
 //!   only `LD_LIBRARY_PATH` set to `target/<profile>/`.
 //! - PyOpenGL: `tests/python/pyopengl_blend.py` draws and reads back blended
@@ -528,6 +534,17 @@ impl Differential {
         self.beyond_two_steps * 1000 < self.pixels
     }
 
+    fn assert_within_two_steps(&self) {
+        assert!(
+            self.acceptable_within_two_steps(),
+            "{}: {} of {} pixels differ by more than 2 steps (the bound is 0.1%); Mesa's image is in {:?}",
+            self.what,
+            self.beyond_two_steps,
+            self.pixels,
+            self.written_to
+        );
+    }
+
     fn assert_acceptable(&self) {
         assert!(
             self.acceptable(),
@@ -598,14 +615,7 @@ fn differential_lecture_programs_match_mesa_off_primitive_edges() {
         let text = std::fs::read_to_string(src).unwrap();
         let textured_or_lit = text.contains("glTexImage2D") || text.contains("make_texture(") || text.contains("GL_LIGHTING");
         if textured_or_lit {
-            assert!(
-                d.acceptable_within_two_steps(),
-                "{}: {} of {} pixels differ by more than 2 steps (the bound is 0.1%); Mesa's image is in {:?}",
-                d.what,
-                d.beyond_two_steps,
-                d.pixels,
-                d.written_to
-            );
+            d.assert_within_two_steps();
         } else {
             d.assert_acceptable();
         }
@@ -799,6 +809,7 @@ fn every_program_renders_the_same_bytes_for_any_thread_count() {
     let mut programs = cprog::lecture_programs().unwrap();
     programs.push(source("mesa/osdemo_shapes.c"));
     programs.push(source("mesa/mipmap_plane.c"));
+    programs.extend(cprog::guide_programs().unwrap());
     for src in &programs {
         let one = render("threads", src, &Link::Softgl(lib_dir()), &[("SOFTGL_THREADS", "1")]);
         for n in ["2", "3", "7"] {
@@ -811,18 +822,54 @@ fn every_program_renders_the_same_bytes_for_any_thread_count() {
     }
 }
 
-// ---------------------------------------------------------------- the Programming Guide's style: evaluators, picking
+// ---------------------------------------------------------------- the Programming Guide gallery
+
+/// Renders a gallery program (`c-tests/guide/`) on softgl, drawn directly
+/// or, with `from_list`, from a display list (`GUIDE_USE_LIST=1`), and
+/// checks that it says which. The direct picture is also written as
+/// `<program>.png` in the test's work dir.
+fn render_guide(test: &str, rel: &str, from_list: bool) -> cprog::Rendered {
+    let env: &[(&str, &str)] = if from_list { &[("GUIDE_USE_LIST", "1")] } else { &[] };
+    let r = render(test, &source(rel), &Link::Softgl(lib_dir()), env);
+    let renderer = r.renderer.clone().unwrap_or_default();
+    assert!(renderer.contains("softgl"), "{rel} ran on {renderer:?}, not softgl");
+    let frame = if from_list { "frame: display list" } else { "frame: direct" };
+    assert!(r.stdout.lines().any(|l| l == frame), "{rel} did not print {frame:?}:\n{}", r.stdout);
+    if !from_list {
+        let png = work_dir(test).join(format!("{}.png", stem(Path::new(rel))));
+        images::save_png(&r.image, &png).unwrap();
+        println!("{rel}: {}", png.display());
+    }
+    r
+}
+
+/// What a gallery program printed besides its renderer and frame lines.
+fn printed(stdout: &str) -> String {
+    stdout
+        .lines()
+        .filter(|l| !l.starts_with("renderer:") && !l.starts_with("frame:"))
+        .map(|l| format!("{l}\n"))
+        .collect()
+}
+
+fn gallery() -> Vec<String> {
+    let programs = cprog::guide_programs().unwrap();
+    assert!(!programs.is_empty(), "no programs in c-tests/guide");
+    programs.iter().map(|src| format!("guide/{}.c", stem(src))).collect()
+}
+
+fn brightness(p: [u8; 4]) -> u32 {
+    p[..3].iter().map(|&c| u32::from(c)).sum()
+}
 
 #[test]
 fn bezier_surface_is_drawn_by_eval_mesh2_and_lit_smoothly_through_auto_normal() {
-    let test = "bezier_surface";
-    let r = render(test, &source("guide/bezier_surface.c"), &Link::Softgl(lib_dir()), &[]);
+    let r = render_guide("bezier_surface", "guide/bezier_surface.c", false);
     assert!(r.stdout.contains("order: 4 x 4"), "{}", r.stdout);
     let img = r.image;
-    images::save_png(&img, &work_dir(test).join("bezier_surface.png")).unwrap();
     // Corners are background; the middle is the surface.
     for (x, y) in [(0, 0), (255, 0), (0, 255), (255, 255)] {
-        assert_eq!(gl_pixel(&img, x, y), [0, 0, 0, 0], "corner ({x}, {y})");
+        assert_eq!(at_gl(&img, x, y), [0, 0, 0, 0], "corner ({x}, {y})");
     }
     let surface: Vec<[u8; 4]> = img.pixels().map(|p| p.0).filter(|p| p[..3] != [0, 0, 0]).collect();
     assert!(surface.len() > 10_000, "the surface covers {} pixels", surface.len());
@@ -838,10 +885,7 @@ fn bezier_surface_is_drawn_by_eval_mesh2_and_lit_smoothly_through_auto_normal() 
 
 #[test]
 fn picking_program_prints_the_hit_records_of_the_squares_under_the_cursor() {
-    let test = "pick_squares";
-    let r = render(test, &source("guide/pick_squares.c"), &Link::Softgl(lib_dir()), &[]);
-    let img = r.image;
-    images::save_png(&img, &work_dir(test).join("pick_squares.png")).unwrap();
+    let r = render_guide("pick_squares", "guide/pick_squares.c", false);
     let want = "\
 pick 60 60: hits = 2
  number of names for hit = 1
@@ -856,11 +900,230 @@ pick 90 30: hits = 1
   the name is 3
 pick 4 120: hits = 0
 ";
-    let printed: String = r.stdout.lines().filter(|l| !l.starts_with("renderer:")).map(|l| format!("{l}\n")).collect();
-    assert_eq!(printed, want);
+    assert_eq!(printed(&r.stdout), want);
     // Selection drew nothing: the picture is the render pass alone. The
     // nearer red square (window z 0.25) covers the green one (0.625).
-    assert_eq!(gl_pixel(&img, 60, 60), [230, 51, 51, 255]);
-    assert_eq!(gl_pixel(&img, 100, 100), [51, 204, 77, 255]);
-    assert_eq!(gl_pixel(&img, 4, 120), [255, 255, 255, 255]);
+    let img = r.image;
+    assert_eq!(at_gl(&img, 60, 60), [230, 51, 51, 255]);
+    assert_eq!(at_gl(&img, 100, 100), [51, 204, 77, 255]);
+    assert_eq!(at_gl(&img, 4, 120), [255, 255, 255, 255]);
+}
+
+#[test]
+fn materials_grid_shows_white_highlights_only_with_specular_and_ambient_and_emission_on_the_dark_side() {
+    let img = render_guide("materials", "guide/materials.c", false).image;
+    assert_eq!(img.dimensions(), (320, 240));
+    // glOrtho(0, 8, 0, 6): sphere (col, row) is centred at 40 + 80 col,
+    // 40 + 80 row, radius 32 pixels. LIGHT0 comes from (-1, 1, 1), so with
+    // the infinite viewer its highlight is where the normal is the half
+    // vector (-0.325, 0.325, 0.888): 10 pixels up and left of the centre.
+    // Down and right, where the normal is about (0.56, -0.56, 0.6), LIGHT0
+    // does not reach.
+    let at = |col: u32, row: u32, dx: i32, dy: i32| {
+        at_gl(&img, (40 + 80 * col as i32 + dx) as u32, (40 + 80 * row as i32 + dy) as u32)
+    };
+    for row in 0..3 {
+        for col in 0..4 {
+            let (lit, dark) = (at(col, row, -10, 10), at(col, row, 18, -18));
+            assert!(
+                brightness(lit) > brightness(dark) + 150,
+                "sphere ({col}, {row}): highlight {lit:?} not brighter than the unlit side {dark:?}"
+            );
+            let specular = col == 1 || col == 2;
+            let whitest = *lit[..3].iter().min().unwrap();
+            assert_eq!(whitest >= 230, specular, "sphere ({col}, {row}): highlight {lit:?}");
+        }
+        assert_eq!(at(0, row, 39, 39), [0, 26, 26, 255], "background beside row {row}");
+    }
+    // Ambient reflectance shows on the unlit side: none, grey, warm yellow.
+    let dark = |row| at(0, row, 18, -18);
+    assert!(dark(1)[0] >= dark(0)[0] + 30, "grey ambient: {:?} over {:?}", dark(1), dark(0));
+    assert!(dark(2)[0] >= dark(1)[0] + 10, "warm ambient: {:?} over {:?}", dark(2), dark(1));
+    assert!(dark(2)[2] < dark(1)[2], "warm ambient has less blue: {:?} vs {:?}", dark(2), dark(1));
+    // Emission (0.35, 0.1, 0.1) adds its red, 89 levels, there too.
+    for row in 0..3 {
+        let glow = at(3, row, 18, -18)[0] as i32 - dark(row)[0] as i32;
+        assert!((87..=92).contains(&glow), "row {row}: emission adds {glow} red");
+    }
+}
+
+#[test]
+fn spotlight_lights_a_pool_at_its_centre_and_leaves_the_floor_outside_the_cone_ambient() {
+    let img = render_guide("spotlight", "guide/spotlight.c", false).image;
+    // Outside the cone the floor has the global ambient alone:
+    // 0.15 x (0.6, 0.6, 0.7) = (22.95, 22.95, 26.775) in levels.
+    let ambient = [23, 23, 27, 255];
+    for (x, y) in [(10, 128), (245, 128), (128, 10), (20, 20)] {
+        assert_eq!(at_gl(&img, x, y), ambient, "floor outside the cone at ({x}, {y})");
+    }
+    // The pool's centre is the picture's centre: directly under the light,
+    // 3 units away, diffuse 0.7 x attenuation 1 / 0.88 over the ambient.
+    let centre = at_gl(&img, 128, 128);
+    assert!(centre[0] > 200, "pool centre {centre:?}");
+    // It fades towards the rim.
+    let across: Vec<u32> = [128, 148, 168, 188, 208].iter().map(|&x| brightness(at_gl(&img, x, 128))).collect();
+    assert!(across.windows(2).all(|w| w[0] > w[1]), "brightness across the pool {across:?}");
+    // The brightest pixel lies in the pool.
+    let (bx, by) = (0..256u32)
+        .flat_map(|y| (0..256u32).map(move |x| (x, y)))
+        .max_by_key(|&(x, y)| brightness(at_gl(&img, x, y)))
+        .unwrap();
+    let (dx, dy) = (bx as i32 - 128, by as i32 - 128);
+    assert!(dx * dx + dy * dy < 40 * 40, "brightest pixel at ({bx}, {by})");
+}
+
+/// `fog.c`'s fog: the factor f of GL 1.5 section 3.10 for band `k` at c.
+fn fog_factor(band: usize, c: f64) -> f64 {
+    let f = match band {
+        1 => (14.0 - c) / (14.0 - 2.0),
+        2 => (-0.15 * c).exp(),
+        3 => (-(0.12 * c) * (0.12 * c)).exp(),
+        _ => unreachable!(),
+    };
+    f.clamp(0.0, 1.0)
+}
+
+#[test]
+fn fogged_spheres_take_the_fog_colour_by_their_depth_or_fog_coordinate() {
+    let img = render_guide("fog", "guide/fog.c", false).image;
+    assert_eq!(img.dimensions(), (320, 400));
+    let fog: [f64; 3] = [0.55f32, 0.6, 0.7].map(|c| f64::from(c) * 255.0);
+    // Band k is 80 rows, the first at the top; sphere i's centre projects
+    // to x = 40 + 48 i on the band's middle row; it is 3 + 2 i away, with
+    // radius 0.25.
+    let at = |k: usize, i: usize| at_gl(&img, 40 + 48 * i as u32, 80 * (4 - k as u32) + 40);
+    let mix = |f: f64, c: u8, ch: usize| f * f64::from(c) + (1.0 - f) * fog[ch];
+    let off_fog = |p: [u8; 4]| (0..3).map(|ch| (f64::from(p[ch]) - fog[ch]).abs()).fold(0.0, f64::max);
+    assert_eq!(at_gl(&img, 2, 2), [140, 153, 178, 255], "background is the fog colour");
+    for i in 0..6 {
+        let reference = at(0, i);
+        assert!(off_fog(reference) > 60.0, "sphere {i} unfogged {reference:?}");
+        let z = 3.0 + 2.0 * i as f64;
+        for k in 1..4 {
+            // The fragment at the centre is between z - r and z away.
+            let (near, far) = (fog_factor(k, z - 0.25), fog_factor(k, z));
+            let p = at(k, i);
+            for ch in 0..3 {
+                let (a, b) = (mix(far, reference[ch], ch), mix(near, reference[ch], ch));
+                let v = f64::from(p[ch]);
+                assert!(
+                    v >= a.min(b) - 1.5 && v <= a.max(b) + 1.5,
+                    "band {k}, sphere {i}: {p:?} from {reference:?}, channel {ch} outside [{a:.1}, {b:.1}]"
+                );
+            }
+        }
+        // The fog coordinate 2 i with GL_LINEAR from 0 to 10: f = 1 - i/5.
+        let p = at(4, i);
+        let f = 1.0 - i as f64 / 5.0;
+        for ch in 0..3 {
+            let want = mix(f, reference[ch], ch);
+            assert!((f64::from(p[ch]) - want).abs() <= 1.0, "fog coordinate, sphere {i}: {p:?}, want {want:.1} in channel {ch}");
+        }
+    }
+    // The farthest spheres are nearly fog: within a sixth of the way back.
+    for k in 1..4 {
+        assert!(off_fog(at(k, 5)) < off_fog(at(0, 5)) / 6.0, "band {k}: far sphere {:?}", at(k, 5));
+    }
+}
+
+#[test]
+fn list_scene_draws_towers_in_the_materials_and_places_its_state_lists_leave_behind() {
+    let r = render_guide("list_scene", "guide/list_scene.c", false);
+    assert_eq!(printed(&r.stdout), "diffuse after the lists: 0.90 0.70 0.20\n");
+    let img = r.image;
+    // Front faces of the four towers' lowest blocks, left to right, each
+    // drawn in the material list called before it, STEP lists apart.
+    let (red, green, blue) = (at_gl(&img, 40, 100), at_gl(&img, 120, 95), at_gl(&img, 190, 85));
+    assert!(red[0] > 3 * red[1] && red[0] > 3 * red[2], "red tower {red:?}");
+    assert!(green[1] > 2 * green[0] && green[1] > 2 * green[2], "green tower {green:?}");
+    assert!(blue[2] > 2 * blue[0] && blue[2] > 2 * blue[1], "blue tower {blue:?}");
+    let (gold_front, gold_top) = (at_gl(&img, 265, 60), at_gl(&img, 260, 80));
+    for gold in [gold_front, gold_top] {
+        assert!(gold[0] > gold[1] && gold[1] > 2 * gold[2], "gold tower {gold:?}");
+    }
+    // Directional lights and an infinite viewer: one colour per face, and
+    // the top, facing the key light, is brighter than the front.
+    assert_eq!(at_gl(&img, 55, 100), red, "one colour across the red front face");
+    assert!(brightness(gold_top) > brightness(gold_front) + 100, "top {gold_top:?}, front {gold_front:?}");
+    let ground = at_gl(&img, 20, 100);
+    assert!(ground[0] == ground[1] && ground[2].abs_diff(ground[0]) <= 3, "grey ground {ground:?}");
+    assert_eq!(at_gl(&img, 300, 200), [229, 229, 217, 255], "background");
+}
+
+/// The glyphs of `bitmap_text.c`'s font, read from its source: each
+/// `{'c', {"row", ... 8 rows}}`, top row first, '#' a set bit.
+fn bitmap_font(source_text: &str) -> Vec<(char, Vec<String>)> {
+    let mut font = Vec::new();
+    let mut rest = source_text;
+    while let Some(at) = rest.find("{'") {
+        let c = rest[at + 2..].chars().next().unwrap();
+        rest = &rest[at + 4..];
+        let mut rows = Vec::new();
+        while rows.len() < 8 {
+            let open = rest.find('"').expect("glyph row");
+            let close = open + 1 + rest[open + 1..].find('"').unwrap();
+            rows.push(rest[open + 1..close].to_owned());
+            rest = &rest[close + 1..];
+        }
+        font.push((c, rows));
+    }
+    font
+}
+
+#[test]
+fn bitmap_text_sets_exactly_the_font_bits_in_the_raster_colour_and_leaves_the_rest_background() {
+    let rel = "guide/bitmap_text.c";
+    let font = bitmap_font(&std::fs::read_to_string(source(rel)).unwrap());
+    assert!(font.len() >= 12, "{} glyphs", font.len());
+    let img = render_guide("bitmap_text", rel, false).image;
+    // glClearColor(0, 0, 0.2, 1); the colours current at glRasterPos2i.
+    let mut c = Canvas::new(128, 48, [0, 0, 51, 255]);
+    for (text, x0, y0, colour) in [("SOFTGL", 8, 28, [255, 204, 51, 255]), ("BITMAP FONT", 8, 8, [102, 153, 255, 255])] {
+        for (i, ch) in text.chars().enumerate() {
+            let (_, rows) = font.iter().find(|(g, _)| *g == ch).unwrap_or_else(|| panic!("no glyph {ch:?}"));
+            for (t, row) in rows.iter().enumerate() {
+                for (col, bit) in row.chars().enumerate() {
+                    if bit == '#' {
+                        c.set(x0 + 10 * i as u32 + col as u32, y0 + 7 - t as u32, colour);
+                    }
+                }
+            }
+        }
+    }
+    // The top of the S: a gap at its left, then five set bits.
+    assert_eq!(at_gl(&img, 8, 35), [0, 0, 51, 255]);
+    assert_eq!(at_gl(&img, 9, 35), [255, 204, 51, 255]);
+    // The B's upright, in the second line's colour.
+    assert_eq!(at_gl(&img, 8, 10), [102, 153, 255, 255]);
+    check_exact("bitmap_text", rel, &c.image(), &img);
+}
+
+#[test]
+fn every_gallery_program_renders_the_same_bytes_drawn_directly_and_from_a_display_list() {
+    for rel in gallery() {
+        let direct = render_guide("gallery_lists", &rel, false);
+        let listed = render_guide("gallery_lists", &rel, true);
+        assert_eq!(printed(&direct.stdout), printed(&listed.stdout), "{rel}: output differs");
+        let d = images::compare(&direct.image, &listed.image, 0);
+        println!("{rel}: {} of {} pixels differ between direct and display-list drawing", d.differing, direct.image.len() / 4);
+        assert_eq!(d.differing, 0, "{rel}: {} pixels differ between direct and display-list drawing", d.differing);
+    }
+}
+
+#[test]
+fn differential_gallery_programs_differ_from_llvmpipe_and_softpipe_beyond_two_steps_on_under_0_1_percent() {
+    let mut table = Vec::new();
+    for rel in gallery() {
+        for driver in ["llvmpipe", "softpipe"] {
+            let Some(d) = differential("differential_gallery", &rel, driver) else { return };
+            table.push((rel.clone(), driver, d));
+        }
+    }
+    println!("pixels more than 2 steps from Mesa (the bound is 0.1% of the image):");
+    for (rel, driver, d) in &table {
+        println!("  {rel:28} {driver:9} {:5} of {:6} ({:.3}%)", d.beyond_two_steps, d.pixels, 100.0 * d.beyond_two_steps as f64 / d.pixels as f64);
+    }
+    for (_, _, d) in &table {
+        d.assert_within_two_steps();
+    }
 }
