@@ -15,11 +15,11 @@
  * defines the operations (the colours and alphas are chosen so that 0.1
  * added to any of them stays at most 1).
  *
- * glOrtho(0, 160, 0, 120, -1, 1). Writes the strip to argv[1].
+ * glOrtho(0, 160, 0, 120, -1, 1). Each panel is one guide_frame(), so
+ * with GUIDE_USE_LIST=1 the accumulation commands run from display lists.
+ * Writes the strip to argv[1].
  */
-#include <math.h>
-
-#include "../common/scene.h"
+#include "guide.h"
 
 #define W 160
 #define H 120
@@ -75,17 +75,10 @@ static void blur(void)
     glAccum(GL_RETURN, 1.0f);
 }
 
-int main(int argc, char **argv)
+/* 1. Antialiasing by jittered accumulation. */
+static void antialiased(void)
 {
-    Scene s;
     int k;
-    if (!scene_open_accum(&s, argc, argv, W, H, 3, 16)) {
-        return 1;
-    }
-    glClearColor(0.1f, 0.1f, 0.15f, 0.6f);
-    glClearAccum(0.0f, 0.0f, 0.0f, 0.0f);
-
-    /* 1. Antialiasing by jittered accumulation. */
     glClear(GL_ACCUM_BUFFER_BIT);
     for (k = 0; k < 8; k++) {
         ortho(jitter[k][0], jitter[k][1]);
@@ -94,14 +87,18 @@ int main(int argc, char **argv)
         glAccum(GL_ACCUM, 1.0f / 8.0f);
     }
     glAccum(GL_RETURN, 1.0f);
-    scene_end_panel(&s);
+}
 
-    /* 2. Motion blur. */
+/* 2. Motion blur. */
+static void motion_blur(void)
+{
     ortho(0.0f, 0.0f);
     blur();
-    scene_end_panel(&s);
+}
 
-    /* 3. ADD, then a scissored, masked RETURN over the panel-2 picture. */
+/* 3. ADD, then a scissored, masked RETURN over the panel-2 picture. */
+static void brightened(void)
+{
     blur();
     glAccum(GL_ADD, 0.1f);
     glEnable(GL_SCISSOR_TEST);
@@ -110,5 +107,20 @@ int main(int argc, char **argv)
     glAccum(GL_RETURN, 0.8f);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_SCISSOR_TEST);
+}
+
+int main(int argc, char **argv)
+{
+    Scene s;
+    if (!scene_open_accum(&s, argc, argv, W, H, 3, 16)) {
+        return 1;
+    }
+    glClearColor(0.1f, 0.1f, 0.15f, 0.6f);
+    glClearAccum(0.0f, 0.0f, 0.0f, 0.0f);
+    guide_frame(antialiased);
+    scene_end_panel(&s);
+    guide_frame(motion_blur);
+    scene_end_panel(&s);
+    guide_frame(brightened);
     return scene_close(&s);
 }
