@@ -367,16 +367,20 @@ pub struct CombineInputs<'a> {
     pub s: f64,
 }
 
+/// The combiner's constant colour in units of `s` levels.
+#[inline]
+pub(crate) fn constant_levels(k: &Combiner, s: f64) -> [f64; 4] {
+    let c = &k.constant;
+    [to_levels(c[0], s), to_levels(c[1], s), to_levels(c[2], s), to_levels(c[3], s)]
+}
+
 #[inline]
 fn fetch(src: Source, k: &Combiner, inp: &CombineInputs) -> [f64; 4] {
     match src {
         Source::Texture(n) => inp.textures[n.min(MAX_TEXTURE_UNITS - 1)],
         // The constant colour is converted to the buffer's levels like every
         // other colour that reaches the combiners (rounded to nearest).
-        Source::Constant => {
-            let c = &k.constant;
-            [to_levels(c[0], inp.s), to_levels(c[1], inp.s), to_levels(c[2], inp.s), to_levels(c[3], inp.s)]
-        }
+        Source::Constant => constant_levels(k, inp.s),
         Source::Primary => inp.primary,
         Source::Previous => inp.previous,
     }

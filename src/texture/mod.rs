@@ -8,9 +8,13 @@
 //! * [`mipmap`]: automatic mipmap generation (§3.8.8).
 //! * [`sample`]: what a texture unit reads for a texture coordinate and a
 //!   level of detail (§3.8.8–3.8.9): wrap modes, filters, mipmaps, cube faces.
+//! * [`sample_fast`]: the same for the common borderless 2D texture, with
+//!   the per-fragment decisions taken once per draw (bit-identical).
 //! * [`lod`]: the level of detail λ from the derivatives of the texture
 //!   coordinates (§3.8.8), for [`sample`].
 //! * [`env`]: texture environments and combiners (§3.8.13).
+//! * [`env_span`]: the same combiners evaluated over a span, lane by lane
+//!   (bit-identical to [`env`]).
 //!
 //! Stored texels are normalised `[f32; 4]` with the components the base
 //! format has in fixed places ([`BaseFormat`]): R, G, B, A for RGB(A); L in
@@ -20,11 +24,13 @@
 
 pub mod compressed;
 pub mod env;
+pub mod env_span;
 pub mod image;
 pub mod lod;
 pub mod mipmap;
 pub mod object;
 pub mod sample;
+pub mod sample_fast;
 
 /// Base internal formats (table 3.15).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -193,7 +193,7 @@ pub fn select_levels(p: &SamplerParams, lambda: f64, base: usize, q: usize) -> L
 /// (the sizes of the `level_base` image of the face sampled, on the axes it
 /// has), kept within `[level_base, MAX_LEVELS − 1]`: the value of
 /// [`TextureObject::max_level_used`], from the image already at hand.
-fn last_level(p: &SamplerParams, base_img: &Image, base: usize) -> usize {
+pub(super) fn last_level(p: &SamplerParams, base_img: &Image, base: usize) -> usize {
     let mut m = base_img.width.max(1);
     if base_img.dims >= 2 {
         m = m.max(base_img.height);
@@ -212,7 +212,7 @@ fn level_image(tex: &TextureObject, face: usize, level: usize) -> Option<&Image>
 
 /// An image [`filter`] can read without going out of bounds: sizes of at
 /// least 1 on its axes, a border of 0 or 1, and all its texels present.
-fn usable(img: &Image) -> bool {
+pub(super) fn usable(img: &Image) -> bool {
     if !(1..=3).contains(&img.dims) || !(0..=1).contains(&img.border) || img.width < 1 {
         return false;
     }
@@ -225,7 +225,7 @@ fn usable(img: &Image) -> bool {
 
 /// Wrap modes of §3.8.7.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Wrap {
+pub(super) enum Wrap {
     Repeat,
     Clamp,
     ClampToEdge,
@@ -235,7 +235,7 @@ enum Wrap {
 
 impl Wrap {
     /// An unknown enum (which `glTexParameter` refuses) is REPEAT, the default.
-    fn from_gl(e: GLenum) -> Wrap {
+    pub(super) fn from_gl(e: GLenum) -> Wrap {
         match e {
             GL_CLAMP => Wrap::Clamp,
             GL_CLAMP_TO_EDGE => Wrap::ClampToEdge,
@@ -256,7 +256,7 @@ impl Wrap {
 /// −1 < s < 0 does `s + 1` round, within 2⁻⁵³. CLAMP_TO_EDGE and
 /// CLAMP_TO_BORDER, and MIRRORED_REPEAT's final clamp to the edge, act on
 /// texel indices ([`fix_index`]), which is the same thing exactly.
-#[inline]
+#[inline(always)]
 fn wrap_coord(w: Wrap, s: f64) -> f64 {
     match w {
         Wrap::Repeat => {
@@ -289,10 +289,10 @@ fn wrap_coord(w: Wrap, s: f64) -> f64 {
 /// (s clamped to `[−1/2N, 1 + 1/2N]`); CLAMP to `[−1, size]` for LINEAR
 /// and to `[0, size − 1]` for NEAREST. Indices −1 and `size` are border
 /// texels ([`fetch`]).
-#[inline]
+#[inline(always)]
 fn fix_index(w: Wrap, i: i32, n: i32, linear: bool) -> i32 {
     match w {
-        Wrap::Repeat => i.rem_euclid(n),
+        Wrap::Repeat => repeat_index(i, n),
         Wrap::ClampToEdge | Wrap::MirroredRepeat => i.clamp(0, n - 1),
         Wrap::ClampToBorder => i.clamp(-1, n),
         Wrap::Clamp => {
@@ -305,24 +305,43 @@ fn fix_index(w: Wrap, i: i32, n: i32, linear: bool) -> i32 {
     }
 }
 
+/// `i mod n` (`rem_euclid`) for `n ≥ 1`, without a division for the
+/// indices a wrapped coordinate gives (−1 to n): one add or subtract, and
+/// the division only for anything else.
+#[inline(always)]
+fn repeat_index(i: i32, n: i32) -> i32 {
+    let r = if i < 0 {
+        i + n
+    } else if i >= n {
+        i - n
+    } else {
+        i
+    };
+    if (0..n).contains(&r) {
+        r
+    } else {
+        i.rem_euclid(n)
+    }
+}
+
 /// `u = N·s'` (§3.8.8), bounded to `[−2, N + 2]`: beyond that every wrap
 /// mode gives the same indices, and the bound keeps the integer conversion
 /// exact for ±∞ and 10³⁰.
-#[inline]
+#[inline(always)]
 fn scaled(w: Wrap, s: f64, n: i32) -> f64 {
     (wrap_coord(w, s) * n as f64).clamp(-2.0, n as f64 + 2.0)
 }
 
 /// NEAREST on one axis (§3.8.8): `i = ⌊u⌋`, wrapped.
-#[inline]
-fn nearest_index(w: Wrap, s: f64, n: i32) -> i32 {
+#[inline(always)]
+pub(super) fn nearest_index(w: Wrap, s: f64, n: i32) -> i32 {
     fix_index(w, crate::numeric::floor(scaled(w, s, n)) as i32, n, false)
 }
 
 /// LINEAR on one axis (§3.8.8): `i₀ = ⌊u − ½⌋`, `i₁ = i₀ + 1`, each
 /// wrapped, and `α = frac(u − ½)`, the weight of `i₁`.
-#[inline]
-fn linear_taps(w: Wrap, s: f64, n: i32) -> ([i32; 2], f64) {
+#[inline(always)]
+pub(super) fn linear_taps(w: Wrap, s: f64, n: i32) -> ([i32; 2], f64) {
     let x = scaled(w, s, n) - 0.5;
     let f = crate::numeric::floor(x);
     let i0 = f as i32;
@@ -1285,6 +1304,15 @@ mod tests {
         tex.params.depth_texture_mode = GL_LUMINANCE;
         let d = sample(&tex, [0.5, 0.5, 0.0], 0.0)[0];
         assert!(close(d, 0.5), "without comparison: the filtered depth, {d}");
+    }
+
+    #[test]
+    fn repeat_index_is_rem_euclid() {
+        for n in 1..70 {
+            for i in (-3 * n - 5..3 * n + 5).chain([i32::MIN, i32::MIN + 1, i32::MAX, i32::MAX - 1]) {
+                assert_eq!(repeat_index(i, n), i.rem_euclid(n), "{i} mod {n}");
+            }
+        }
     }
 
     #[test]

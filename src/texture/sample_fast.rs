@@ -1,0 +1,401 @@
+//! The specialised sampler for the common 2D texture (GL 1.5 §3.8.7–3.8.9):
+//! [`super::sample::sample`] with the per-fragment decisions taken once
+//! per draw.
+//!
+//! Contract:
+//!
+//! * **Takes** a complete texture object ([`Sampler2D::new`]) and then, per
+//!   span, the fragments' coordinates `(s, t)` already divided by q and
+//!   their λ (from [`Sampler2D::lambda`], or 0 where the level of detail
+//!   cannot matter).
+//! * **Hands on** the filtered texels as `[f32; 4]`, exactly the values
+//!   [`super::sample::sample`] returns for the same object, coordinates and
+//!   λ, bit for bit: it runs the same `f64` operations in the same order
+//!   (the wrap, tap and level-selection functions are the generic
+//!   sampler's own), without the per-fragment dispatch on target, level
+//!   validity, wrap mode and border.
+//! * **Reads** the object's sampler parameters and the images of the
+//!   levels it may select, borrowed for the draw (stored texels are
+//!   already decoded `[f32; 4]`, so there is nothing to convert).
+//! * **Accepts** only what it can run without a border texel: a 2D, non-depth
+//!   texture whose levels `level_base ..= q` (only `level_base` without
+//!   mipmaps) are present, usable and borderless, with S and T wrap modes
+//!   REPEAT, CLAMP_TO_EDGE or MIRRORED_REPEAT (their texel indices always
+//!   lie inside the image). Anything else (`None` from [`Sampler2D::new`])
+//!   stays on the generic sampler.
+//! * Never panics (indices are wrapped into the image, whose texel count
+//!   was checked) and allocates nothing.
+//!
+//! `tests` below compare it with the generic sampler over random textures,
+//! parameters, coordinates and λ, by the bits of every result.
+
+use super::lod::{self, CoordDerivatives};
+use super::object::{SamplerParams, TextureObject, MAX_LEVELS};
+use super::sample::{self, Levels, Wrap};
+use super::{BaseFormat, Target};
+use crate::ffi::*;
+
+/// One level's texels, row by row (no border).
+#[derive(Clone, Copy, Debug, Default)]
+struct Level<'a> {
+    texels: &'a [[f32; 4]],
+    width: i32,
+    height: i32,
+}
+
+/// Wrap modes as const-generic parameters of the span functions.
+const REPEAT: u8 = 0;
+const CLAMP_TO_EDGE: u8 = 1;
+const MIRRORED_REPEAT: u8 = 2;
+
+#[inline(always)]
+const fn wrap_of(k: u8) -> Wrap {
+    match k {
+        REPEAT => Wrap::Repeat,
+        CLAMP_TO_EDGE => Wrap::ClampToEdge,
+        _ => Wrap::MirroredRepeat,
+    }
+}
+
+/// A span of fragments sampled: `st[i]`, `lambda[i]` → `out[i]`.
+type SpanFn = fn(&Sampler2D<'_>, &[[f64; 2]], &[f64], &mut [[f32; 4]]);
+
+/// A 2D texture prepared for sampling a draw's fragments.
+#[derive(Clone, Debug)]
+pub struct Sampler2D<'a> {
+    params: &'a SamplerParams,
+    /// The levels `base ..= q` (the rest empty, never selected).
+    levels: [Level<'a>; MAX_LEVELS],
+    base: usize,
+    q: usize,
+    /// The switch-over point c (§3.8.9).
+    c: f64,
+    mag_linear: bool,
+    /// The `level_base` sizes as [`lod::lod`] takes them for a 2D image.
+    size: [f64; 3],
+    span: SpanFn,
+}
+
+fn wrap_kind(e: GLenum) -> Option<u8> {
+    match e {
+        GL_REPEAT => Some(REPEAT),
+        GL_CLAMP_TO_EDGE => Some(CLAMP_TO_EDGE),
+        GL_MIRRORED_REPEAT => Some(MIRRORED_REPEAT),
+        _ => None,
+    }
+}
+
+impl<'a> Sampler2D<'a> {
+    /// The sampler for `tex`, or `None` when the texture needs the generic
+    /// path (see the module contract for what is accepted).
+    pub fn new(tex: &'a TextureObject) -> Option<Sampler2D<'a>> {
+        let p = &tex.params;
+        if tex.target != Target::T2D || !(0..MAX_LEVELS as i32).contains(&p.base_level) {
+            return None;
+        }
+        let base = p.base_level as usize;
+        let level = |l: usize| -> Option<Level<'a>> {
+            let img = tex.image(0, l).filter(|i| sample::usable(i))?;
+            let plain = img.dims == 2 && img.border == 0 && img.base != BaseFormat::DepthComponent;
+            let n = img.width as usize * img.height as usize;
+            plain.then(|| Level { texels: &img.texels[..n], width: img.width, height: img.height })
+        };
+        let base_level = level(base)?;
+        let base_img = tex.image(0, base)?;
+        let q = sample::last_level(p, base_img, base);
+        let mut levels = [Level::default(); MAX_LEVELS];
+        levels[base] = base_level;
+        if tex.uses_mipmaps() {
+            for (l, slot) in levels.iter_mut().enumerate().take(q + 1).skip(base + 1) {
+                *slot = level(l)?;
+            }
+        }
+        let span = match (wrap_kind(p.wrap[0])?, wrap_kind(p.wrap[1])?) {
+            (REPEAT, REPEAT) => span_fn::<REPEAT, REPEAT> as SpanFn,
+            (REPEAT, CLAMP_TO_EDGE) => span_fn::<REPEAT, CLAMP_TO_EDGE>,
+            (REPEAT, _) => span_fn::<REPEAT, MIRRORED_REPEAT>,
+            (CLAMP_TO_EDGE, REPEAT) => span_fn::<CLAMP_TO_EDGE, REPEAT>,
+            (CLAMP_TO_EDGE, CLAMP_TO_EDGE) => span_fn::<CLAMP_TO_EDGE, CLAMP_TO_EDGE>,
+            (CLAMP_TO_EDGE, _) => span_fn::<CLAMP_TO_EDGE, MIRRORED_REPEAT>,
+            (_, REPEAT) => span_fn::<MIRRORED_REPEAT, REPEAT>,
+            (_, CLAMP_TO_EDGE) => span_fn::<MIRRORED_REPEAT, CLAMP_TO_EDGE>,
+            _ => span_fn::<MIRRORED_REPEAT, MIRRORED_REPEAT>,
+        };
+        Some(Sampler2D {
+            params: p,
+            levels,
+            base,
+            q,
+            c: sample::switch_over(p),
+            mag_linear: p.mag_filter == GL_LINEAR,
+            size: [base_img.width as f64, base_img.height as f64, 0.0],
+            span,
+        })
+    }
+
+    /// λ at a fragment: [`lod::lod`] for this texture, without looking the
+    /// `level_base` image up again.
+    #[inline]
+    pub fn lambda(&self, d: &CoordDerivatives, unit_bias: f32) -> f64 {
+        lod::lambda(lod::scale_factor(d, self.size), self.params, unit_bias)
+    }
+
+    /// Samples a span: `out[i]` is `sample(tex, [st[i].0, st[i].1, r], lambda[i])`
+    /// for any r (a 2D texture without comparison does not read it).
+    #[inline]
+    pub fn sample_span(&self, st: &[[f64; 2]], lambda: &[f64], out: &mut [[f32; 4]]) {
+        (self.span)(self, st, lambda, out)
+    }
+
+    /// [`super::sample::sample`] at one fragment.
+    #[inline(always)]
+    fn sample_one<const WS: u8, const WT: u8>(&self, st: [f64; 2], lambda: f64) -> [f32; 4] {
+        let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
+        let st = [nan0(st[0]), nan0(st[1])];
+        let v = if lambda > self.c {
+            match sample::select_levels(self.params, lambda, self.base, self.q) {
+                Levels::One { level, linear } => filter::<WS, WT>(&self.levels[level], st, linear),
+                Levels::Two { levels: [l1, l2], frac, linear } => {
+                    let t1 = filter::<WS, WT>(&self.levels[l1], st, linear);
+                    let t2 = filter::<WS, WT>(&self.levels[l2], st, linear);
+                    let mut t = [0.0; 4];
+                    for ch in 0..4 {
+                        t[ch] = (1.0 - frac) * t1[ch] + frac * t2[ch];
+                    }
+                    t
+                }
+            }
+        } else {
+            filter::<WS, WT>(&self.levels[self.base], st, self.mag_linear)
+        };
+        crate::numeric::narrow4(v)
+    }
+}
+
+fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], out: &mut [[f32; 4]]) {
+    for ((o, &c), &l) in out.iter_mut().zip(st).zip(lambda) {
+        *o = smp.sample_one::<WS, WT>(c, l);
+    }
+}
+
+/// The generic sampler's `filter` for a borderless 2D level whose indices
+/// the wrap modes keep inside it: the same taps, the same weights
+/// `w = w_s · (w_t · 1)`, summed in the same order, texels of weight 0
+/// skipped as it skips them.
+#[inline(always)]
+fn filter<const WS: u8, const WT: u8>(lv: &Level<'_>, st: [f64; 2], linear: bool) -> [f64; 4] {
+    let (ws, wt) = (wrap_of(WS), wrap_of(WT));
+    let row = |j: i32| j as usize * lv.width as usize;
+    let texel = |i: i32, r: usize| lv.texels.get(r + i as usize).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
+    let mut acc = [0.0f64; 4];
+    if linear {
+        let ([i0, i1], a) = sample::linear_taps(ws, st[0], lv.width);
+        let ([j0, j1], b) = sample::linear_taps(wt, st[1], lv.height);
+        let wi = [1.0 - a, a];
+        let taps = [(i0, i1), (i0, i1)];
+        for (jj, (j, wj)) in [(j0, 1.0 - b), (j1, b)].into_iter().enumerate() {
+            let (r, wjk) = (row(j), wj * 1.0);
+            let (ia, ib) = taps[jj];
+            for (i, wii) in [(ia, wi[0]), (ib, wi[1])] {
+                let w = wii * wjk;
+                if w == 0.0 {
+                    continue;
+                }
+                let t = texel(i, r);
+                for ch in 0..4 {
+                    acc[ch] += w * t[ch] as f64;
+                }
+            }
+        }
+    } else {
+        let i = sample::nearest_index(ws, st[0], lv.width);
+        let j = sample::nearest_index(wt, st[1], lv.height);
+        let t = texel(i, row(j));
+        for ch in 0..4 {
+            acc[ch] += 1.0 * t[ch] as f64;
+        }
+    }
+    acc
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::texture::sample::sample;
+    use crate::texture::Image;
+    use proptest::prelude::*;
+
+    const WRAPS: [GLenum; 5] = [GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_BORDER];
+    const MIN_FILTERS: [GLenum; 6] = [
+        GL_NEAREST,
+        GL_LINEAR,
+        GL_NEAREST_MIPMAP_NEAREST,
+        GL_LINEAR_MIPMAP_NEAREST,
+        GL_NEAREST_MIPMAP_LINEAR,
+        GL_LINEAR_MIPMAP_LINEAR,
+    ];
+
+    /// A texture of `w × h` with a full pyramid of 8-bit texels (or, with
+    /// `fine`, arbitrary f32 values in [0, 1]) drawn from `seed`.
+    fn texture(w: i32, h: i32, seed: u64, fine: bool) -> TextureObject {
+        let mut tex = TextureObject::new(1, Target::T2D);
+        let mut s = seed | 1;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s
+        };
+        let (mut lw, mut lh, mut level) = (w, h, 0);
+        loop {
+            let texels = (0..lw * lh)
+                .map(|_| {
+                    [0; 4].map(|_| {
+                        let v = next();
+                        if fine {
+                            (v >> 40) as f32 / (1u64 << 24) as f32
+                        } else {
+                            (v % 256) as f32 / 255.0
+                        }
+                    })
+                })
+                .collect();
+            tex.faces[0][level] = Some(Image {
+                dims: 2,
+                width: lw,
+                height: lh,
+                depth: 1,
+                border: 0,
+                internal_format: GL_RGBA8,
+                base: BaseFormat::Rgba,
+                texels,
+            });
+            if lw == 1 && lh == 1 {
+                break;
+            }
+            lw = (lw / 2).max(1);
+            lh = (lh / 2).max(1);
+            level += 1;
+        }
+        tex
+    }
+
+    fn coordinate() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            8 => -3.0f64..3.0,
+            2 => -1e7f64..1e7,
+            1 => proptest::sample::select(vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0, -0.0, 1.0, 0.5, 1e30]),
+        ]
+    }
+
+    fn lambda() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            8 => -2.0f64..12.0,
+            1 => proptest::sample::select(vec![0.0, 0.5, 1.0, 2.0, f64::INFINITY, f64::NEG_INFINITY]),
+        ]
+    }
+
+    #[derive(Debug, Clone)]
+    struct Case {
+        size: (i32, i32),
+        seed: u64,
+        fine: bool,
+        min: usize,
+        mag_linear: bool,
+        wrap: [usize; 2],
+        base_level: i32,
+        max_level: i32,
+        points: Vec<([f64; 2], f64)>,
+    }
+
+    fn case() -> impl Strategy<Value = Case> {
+        (
+            (1i32..40, 1i32..40),
+            any::<u64>(),
+            any::<bool>(),
+            0..6usize,
+            any::<bool>(),
+            [0..5usize, 0..5usize],
+            0..3i32,
+            prop_oneof![Just(1000), 0..6i32],
+            proptest::collection::vec(([coordinate(), coordinate()], lambda()), 1..64),
+        )
+            .prop_map(|(size, seed, fine, min, mag_linear, wrap, base_level, max_level, points)| Case {
+                size,
+                seed,
+                fine,
+                min,
+                mag_linear,
+                wrap,
+                base_level,
+                max_level,
+                points,
+            })
+    }
+
+    fn object(c: &Case) -> TextureObject {
+        let mut tex = texture(c.size.0, c.size.1, c.seed, c.fine);
+        let p = &mut tex.params;
+        p.min_filter = MIN_FILTERS[c.min];
+        p.mag_filter = if c.mag_linear { GL_LINEAR } else { GL_NEAREST };
+        p.wrap = [WRAPS[c.wrap[0]], WRAPS[c.wrap[1]], GL_REPEAT];
+        p.base_level = c.base_level;
+        p.max_level = c.max_level;
+        tex
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(3000))]
+
+        /// Every accepted texture samples to the generic sampler's bits.
+        #[test]
+        fn fast_sampler_gives_the_generic_samplers_bits(c in case()) {
+            let tex = object(&c);
+            let accepted = Sampler2D::new(&tex);
+            let wraps_ok = c.wrap.iter().all(|&w| w < 3);
+            let base_exists = tex.image(0, c.base_level as usize).is_some();
+            prop_assert_eq!(accepted.is_some(), wraps_ok && base_exists);
+            let Some(smp) = accepted else { return Ok(()) };
+            let st: Vec<[f64; 2]> = c.points.iter().map(|p| p.0).collect();
+            let lambdas: Vec<f64> = c.points.iter().map(|p| p.1).collect();
+            let mut out = vec![[0.0f32; 4]; st.len()];
+            smp.sample_span(&st, &lambdas, &mut out);
+            for (k, (st, l)) in c.points.iter().enumerate() {
+                let want = sample(&tex, [st[0], st[1], 0.25], *l);
+                prop_assert_eq!(out[k].map(f32::to_bits), want.map(f32::to_bits), "at {:?}, λ {}", st, l);
+            }
+        }
+
+        /// λ is [`lod::lod`]'s for the same derivatives.
+        #[test]
+        fn fast_lambda_is_the_generic_lod(c in case(), d in proptest::collection::vec(-0.5f64..0.5, 6), bias in -3.0f32..3.0) {
+            let tex = object(&c);
+            let Some(smp) = Sampler2D::new(&tex) else { return Ok(()) };
+            let d = CoordDerivatives { dx: [d[0], d[1], d[2]], dy: [d[3], d[4], d[5]] };
+            let coord = [c.points[0].0[0], c.points[0].0[1], 0.0];
+            prop_assert_eq!(smp.lambda(&d, bias).to_bits(), lod::lod(&tex, coord, &d, bias).to_bits());
+        }
+    }
+
+    #[test]
+    fn border_depth_cube_and_clamping_wraps_stay_generic() {
+        let mut tex = texture(8, 8, 3, false);
+        assert!(Sampler2D::new(&tex).is_some());
+        tex.params.wrap[0] = GL_CLAMP;
+        assert!(Sampler2D::new(&tex).is_none(), "GL_CLAMP reads the border colour");
+        tex.params.wrap[0] = GL_CLAMP_TO_BORDER;
+        assert!(Sampler2D::new(&tex).is_none());
+        tex.params.wrap[0] = GL_REPEAT;
+        if let Some(img) = tex.faces[0][0].as_mut() {
+            img.base = BaseFormat::DepthComponent;
+        }
+        assert!(Sampler2D::new(&tex).is_none(), "depth textures compare and convert");
+        let cube = TextureObject::new(2, Target::CubeMap);
+        assert!(Sampler2D::new(&cube).is_none());
+        let mut missing = texture(8, 8, 3, false);
+        missing.faces[0][2] = None;
+        assert!(Sampler2D::new(&missing).is_none(), "a mipmapped texture needs every level it may select");
+        missing.params.min_filter = GL_LINEAR;
+        assert!(Sampler2D::new(&missing).is_some(), "but not without mipmaps");
+    }
+}
