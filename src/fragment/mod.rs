@@ -211,13 +211,16 @@ pub struct FragmentPipeline<'a> {
     pub state: &'a FragmentState,
     pub textures: &'a texturing::TextureSetup<'a>,
     pub span: Box<Span>,
+    /// Working memory of the textured span path (none without texturing).
+    pub texture_scratch: Option<Box<texturing::Scratch>>,
     /// Fragments that passed the alpha, stencil and depth tests.
     pub samples_passed: u64,
 }
 
 impl<'a> FragmentPipeline<'a> {
     pub fn new(fb: &'a mut Framebuffer, state: &'a FragmentState, textures: &'a texturing::TextureSetup<'a>) -> Self {
-        FragmentPipeline { fb, state, textures, span: Box::default(), samples_passed: 0 }
+        let texture_scratch = textures.is_active().then(texturing::Scratch::new);
+        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, samples_passed: 0 }
     }
 }
 
@@ -227,8 +230,8 @@ impl FragmentSink for FragmentPipeline<'_> {
     }
 
     fn flush_scratch(&mut self) {
-        if self.textures.is_active() {
-            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0));
+        if let Some(scratch) = self.texture_scratch.as_deref_mut() {
+            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), scratch);
         }
         let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
         self.samples_passed += process_span(fb, fs, span) as u64;
@@ -265,7 +268,7 @@ pub fn compare<T: PartialOrd>(func: GLenum, a: T, b: T) -> bool {
 
 /// `SOFTGL_GENERIC=1` runs every state on the generic path (for comparing
 /// against it and measuring what the specialisations gain).
-fn force_generic() -> bool {
+pub(crate) fn force_generic() -> bool {
     static FORCE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
     *FORCE.get_or_init(|| std::env::var_os("SOFTGL_GENERIC").is_some_and(|v| v != "0"))
 }

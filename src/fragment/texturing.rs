@@ -7,16 +7,26 @@
 //! colour in units of the colour buffer's levels. Hands on: the textured
 //! colour in the same units. Reads: the texture state, through the
 //! per-draw [`TextureSetup`].
+//!
+//! Two paths give the same bits: [`TextureSetup::shade`] runs one fragment
+//! through the generic sampler ([`sample::sample`], [`lod::lod`]) and
+//! combiner ([`env::evaluate`]); when every unit's texture is one
+//! [`Sampler2D`] accepts, a span goes unit by unit through the specialised
+//! sampler and then through the combiners lane by lane
+//! ([`crate::texture::env_span`]). `SOFTGL_GENERIC=1` keeps every draw on
+//! the first (the tests below compare the two over random states).
 
 use crate::state::texture::TextureState;
 use crate::state::transform::MAX_TEXTURE_UNITS;
 use crate::texture::env::{self, CombineInputs, Combiner};
+use crate::texture::env_span::{self, Lanes};
 use crate::texture::object::TextureObject;
 use crate::texture::lod::{self, CoordDerivatives, Plane};
+use crate::texture::sample_fast::Sampler2D;
 use crate::texture::{sample, BaseFormat};
 use crate::vertex::slot;
 
-use super::Span;
+use super::{Span, SPAN_MAX};
 
 /// A unit that applies a texture.
 #[derive(Clone, Debug)]
@@ -33,19 +43,57 @@ pub struct ActiveUnit<'a> {
     /// True when the level of detail cannot change the sample: no mipmaps,
     /// and the same filter for magnification and minification.
     pub lod_free: bool,
+    /// The specialised sampler, where the texture is one it accepts.
+    pub fast: Option<Sampler2D<'a>>,
+}
+
+/// Working memory of the specialised span path, kept by the fragment
+/// pipeline so that no span allocates or clears it. Lanes of units that
+/// apply no texture are never read (those units' readers do not blend).
+pub struct Scratch {
+    st: [[f64; 2]; SPAN_MAX],
+    lambda: [f64; SPAN_MAX],
+    texels: [[f32; 4]; SPAN_MAX],
+    textures: [Lanes; MAX_TEXTURE_UNITS],
+    primary: Lanes,
+    previous: Lanes,
+    next: Lanes,
+}
+
+impl Scratch {
+    pub fn new() -> Box<Scratch> {
+        let lanes = [[0.0; SPAN_MAX]; 4];
+        Box::new(Scratch {
+            st: [[0.0; 2]; SPAN_MAX],
+            lambda: [0.0; SPAN_MAX],
+            texels: [[0.0; 4]; SPAN_MAX],
+            textures: [lanes; MAX_TEXTURE_UNITS],
+            primary: lanes,
+            previous: lanes,
+            next: lanes,
+        })
+    }
 }
 
 /// The texturing of one draw call, resolved from the texture state.
 #[derive(Clone, Debug, Default)]
 pub struct TextureSetup<'a> {
     pub units: Vec<ActiveUnit<'a>>,
+    /// Every unit has a specialised sampler: spans take [`Self::apply_fast`].
+    pub all_fast: bool,
 }
 
 impl<'a> TextureSetup<'a> {
     /// The units that apply a texture: enabled, and with a complete texture
     /// object bound to the enabled target of highest precedence (§3.8.10,
-    /// §3.8.15).
+    /// §3.8.15). Specialised samplers are used where they apply, except
+    /// under `SOFTGL_GENERIC=1`.
     pub fn new(state: &'a TextureState) -> Self {
+        Self::with_fast_paths(state, !super::force_generic())
+    }
+
+    /// [`Self::new`], with the specialised samplers only when `fast`.
+    pub fn with_fast_paths(state: &'a TextureState, fast: bool) -> Self {
         let mut units = Vec::new();
         for (u, tu) in state.units.iter().enumerate() {
             let Some(target) = tu.active_target() else { continue };
@@ -62,13 +110,15 @@ impl<'a> TextureSetup<'a> {
                 lod_bias: tu.env.lod_bias as f64,
                 blends: true,
                 lod_free: !object.uses_mipmaps() && object.params.min_filter == object.params.mag_filter,
+                fast: if fast { Sampler2D::new(object) } else { None },
             });
         }
         let applying: Vec<usize> = units.iter().map(|a| a.unit).collect();
         for a in &mut units {
             a.blends = (0..MAX_TEXTURE_UNITS).all(|n| !a.combiner.reads_texture(n) || applying.contains(&n));
         }
-        TextureSetup { units }
+        let all_fast = !units.is_empty() && units.iter().all(|a| a.fast.is_some());
+        TextureSetup { units, all_fast }
     }
 
     pub fn is_active(&self) -> bool {
@@ -83,12 +133,66 @@ impl<'a> TextureSetup<'a> {
     /// Textures every fragment of `span`: its primary colour (in units of
     /// `levels`) is replaced by the textured colour, so the fragment
     /// operations that follow, generic or specialised, see one input.
-    pub fn apply_to_span(&self, span: &mut Span, levels: f64) {
+    /// `scratch` is working memory for the specialised path.
+    pub fn apply_to_span(&self, span: &mut Span, levels: f64, scratch: &mut Scratch) {
+        if self.all_fast {
+            self.apply_fast(span, levels, scratch);
+            return;
+        }
         for i in 0..span.len {
             let primary = crate::numeric::widen4(span.color(i));
             let c = self.shade(span, i, primary, levels);
             for (k, v) in c.iter().enumerate() {
                 span.attrs[slot::COLOR + k][i] = *v as f32;
+            }
+        }
+        span.constant &= !(0xF << slot::COLOR);
+    }
+
+    /// [`Self::apply_to_span`] unit by unit over the span, with the
+    /// specialised samplers and the combiners evaluated lane by lane
+    /// ([`env_span`]): the same coordinates, λ, texels and combiner
+    /// arithmetic as [`Self::shade`] gives each fragment.
+    fn apply_fast(&self, span: &mut Span, s: f64, w: &mut Scratch) {
+        let len = span.len.min(SPAN_MAX);
+        for a in &self.units {
+            let Some(smp) = &a.fast else { continue };
+            let base = slot::TEX + 4 * a.unit;
+            if a.lod_free {
+                let (sa, ta, qa) = (&span.attrs[base][..len], &span.attrs[base + 1][..len], &span.attrs[base + 3][..len]);
+                for i in 0..len {
+                    let q = qa[i] as f64;
+                    let (sv, tv) = (sa[i] as f64, ta[i] as f64);
+                    w.st[i] = if q != 0.0 { [sv / q, tv / q] } else { [sv, tv] };
+                }
+                w.lambda[..len].fill(0.0);
+            } else {
+                for i in 0..len {
+                    let (coord, deriv) = coords_and_derivatives(a.unit, span, i);
+                    w.st[i] = [coord[0], coord[1]];
+                    w.lambda[i] = smp.lambda(&deriv, a.lod_bias as f32);
+                }
+            }
+            smp.sample_span(&w.st[..len], &w.lambda[..len], &mut w.texels[..len]);
+            env_span::texture_source_span(&w.texels[..len], a.base, s, &mut w.textures[a.unit]);
+        }
+        for c in 0..4 {
+            for (p, &v) in w.primary[c][..len].iter_mut().zip(&span.attrs[slot::COLOR + c][..len]) {
+                *p = v as f64;
+            }
+        }
+        let Scratch { primary, previous, next, textures, .. } = w;
+        previous.copy_from_slice(&primary[..]);
+        for a in &self.units {
+            if a.blends {
+                let inputs = env_span::SpanInputs { primary, previous, textures, s, len };
+                env_span::evaluate_span(&a.combiner, &inputs, next);
+                std::mem::swap(previous, next);
+            }
+        }
+        for c in 0..4 {
+            for (o, &v) in span.attrs[slot::COLOR + c][..len].iter_mut().zip(&previous[c][..len]) {
+                *o = v as f32;
             }
         }
         span.constant &= !(0xF << slot::COLOR);
@@ -148,4 +252,236 @@ fn sample_unit(a: &ActiveUnit, span: &Span, i: usize) -> [f32; 4] {
     let (coord, deriv) = coords_and_derivatives(a.unit, span, i);
     let lambda = lod::lod(a.object, coord, &deriv, a.lod_bias as f32);
     sample::sample(a.object, coord, lambda)
+}
+
+#[cfg(test)]
+mod tests {
+    //! The specialised span path against the per-fragment generic path, over
+    //! random units, textures, environments and spans: every fragment's
+    //! textured colour must have the same bits.
+
+    use super::*;
+    use crate::ffi::enums::*;
+    use crate::ffi::ext_enums::*;
+    use crate::ffi::types::GLenum;
+    use crate::texture::{Image, Target};
+    use proptest::prelude::*;
+
+    const BASES: [BaseFormat; 6] = [
+        BaseFormat::Rgba,
+        BaseFormat::Rgb,
+        BaseFormat::Luminance,
+        BaseFormat::LuminanceAlpha,
+        BaseFormat::Alpha,
+        BaseFormat::Intensity,
+    ];
+    const MIN_FILTERS: [GLenum; 6] = [
+        GL_NEAREST,
+        GL_LINEAR,
+        GL_NEAREST_MIPMAP_NEAREST,
+        GL_LINEAR_MIPMAP_NEAREST,
+        GL_NEAREST_MIPMAP_LINEAR,
+        GL_LINEAR_MIPMAP_LINEAR,
+    ];
+    const WRAPS: [GLenum; 4] = [GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_REPEAT];
+    const MODES: [GLenum; 6] = [GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE];
+    const RGB_FUNCS: [GLenum; 10] = [
+        GL_REPLACE,
+        GL_MODULATE,
+        GL_ADD,
+        GL_ADD_SIGNED,
+        GL_INTERPOLATE,
+        GL_SUBTRACT,
+        GL_DOT3_RGB,
+        GL_DOT3_RGBA,
+        GL_DOT3_RGB_EXT,
+        GL_DOT3_RGBA_EXT,
+    ];
+    const SOURCES: [GLenum; 8] =
+        [GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_TEXTURE0, GL_TEXTURE1, GL_TEXTURE2, GL_TEXTURE3];
+    const OPERANDS: [GLenum; 4] = [GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA];
+
+    /// A texture of `w × h` and base format `base`, with a full pyramid of
+    /// 8-bit texels from `seed` in the stored layout of [`BaseFormat`].
+    fn texture(name: u32, (w, h): (i32, i32), base: BaseFormat, seed: u64) -> TextureObject {
+        let mut tex = TextureObject::new(name, Target::T2D);
+        let mut s = seed | 1;
+        let mut level8 = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s % 256) as f32 / 255.0
+        };
+        let (mut lw, mut lh, mut level) = (w, h, 0);
+        loop {
+            let texels = (0..lw * lh)
+                .map(|_| {
+                    let [r, g, b, a] = [level8(), level8(), level8(), level8()];
+                    match base {
+                        BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
+                        BaseFormat::Luminance | BaseFormat::Intensity => [r, 0.0, 0.0, 1.0],
+                        BaseFormat::LuminanceAlpha => [r, 0.0, 0.0, a],
+                        BaseFormat::Rgb => [r, g, b, 1.0],
+                        _ => [r, g, b, a],
+                    }
+                })
+                .collect();
+            let img = Image { dims: 2, width: lw, height: lh, depth: 1, border: 0, internal_format: GL_RGBA8, base, texels };
+            tex.faces[0][level] = Some(img);
+            if lw == 1 && lh == 1 {
+                break;
+            }
+            (lw, lh, level) = ((lw / 2).max(1), (lh / 2).max(1), level + 1);
+        }
+        tex
+    }
+
+    #[derive(Debug, Clone)]
+    struct UnitCase {
+        size: (i32, i32),
+        base: usize,
+        seed: u64,
+        filters: (usize, bool),
+        wrap: [usize; 2],
+        mode: usize,
+        /// combine RGB and alpha functions, three sources and operands of
+        /// each, RGB and alpha scale.
+        combine: (usize, usize, [usize; 6], [usize; 6], [u8; 2]),
+        color: [u8; 4],
+        lod_bias: f32,
+    }
+
+    fn unit_case() -> impl Strategy<Value = UnitCase> {
+        (
+            (1i32..33, 1i32..33),
+            0..6usize,
+            any::<u64>(),
+            (0..6usize, any::<bool>()),
+            [0..4usize, 0..4usize],
+            0..6usize,
+            (0..10usize, 0..6usize, [(); 6].map(|_| 0..8usize), [(); 6].map(|_| 0..4usize), [0..3u8, 0..3u8]),
+            any::<[u8; 4]>(),
+            -2.0f32..2.0,
+        )
+            .prop_map(|(size, base, seed, filters, wrap, mode, combine, color, lod_bias)| UnitCase {
+                size,
+                base,
+                seed,
+                filters,
+                wrap,
+                mode,
+                combine,
+                color,
+                lod_bias,
+            })
+    }
+
+    #[derive(Debug, Clone)]
+    struct Case {
+        units: Vec<Option<UnitCase>>,
+        len: usize,
+        colors: Vec<[f32; 4]>,
+        /// Per unit and fragment: s, t, r, q (already times 1/w).
+        coords: Vec<[f32; 16]>,
+        inv_w: Vec<f64>,
+        grads: Vec<f64>,
+    }
+
+    fn case() -> impl Strategy<Value = Case> {
+        (
+            proptest::collection::vec(proptest::option::of(unit_case()), MAX_TEXTURE_UNITS),
+            1..=SPAN_MAX,
+            proptest::collection::vec(
+                [0u32..=255, 0u32..=255, 0u32..=255, 0u32..=255].prop_map(|c| c.map(|v| v as f32)),
+                SPAN_MAX,
+            ),
+            proptest::collection::vec(
+                prop_oneof![8 => -4.0f32..4.0, 1 => -1e6f32..1e6, 1 => Just(0.0f32)],
+                16 * SPAN_MAX,
+            ),
+            proptest::collection::vec(0.01f64..4.0, SPAN_MAX),
+            proptest::collection::vec(-0.05f64..0.05, 2 * 16),
+        )
+            .prop_map(|(units, len, colors, flat, inv_w, grads)| Case {
+                units,
+                len,
+                colors,
+                coords: flat.chunks(16).map(|c| c.try_into().unwrap()).collect(),
+                inv_w,
+                grads,
+            })
+    }
+
+    fn state(c: &Case) -> TextureState {
+        let mut st = TextureState::default();
+        for (u, uc) in c.units.iter().enumerate() {
+            let Some(uc) = uc else { continue };
+            let name = u as u32 + 1;
+            let mut tex = texture(name, uc.size, BASES[uc.base], uc.seed);
+            tex.params.min_filter = MIN_FILTERS[uc.filters.0];
+            tex.params.mag_filter = if uc.filters.1 { GL_LINEAR } else { GL_NEAREST };
+            tex.params.wrap = [WRAPS[uc.wrap[0]], WRAPS[uc.wrap[1]], GL_REPEAT];
+            st.objects.insert(name, tex);
+            let unit = &mut st.units[u];
+            unit.enabled[Target::T2D.index()] = true;
+            unit.bound[Target::T2D.index()] = name;
+            let env = &mut unit.env;
+            env.mode = MODES[uc.mode];
+            env.color = uc.color.map(|v| v as f32 / 255.0);
+            env.lod_bias = uc.lod_bias;
+            let (rgb, alpha, src, op, scale) = uc.combine;
+            let _ = env.set(GL_COMBINE_RGB, RGB_FUNCS[rgb] as f64);
+            let _ = env.set(GL_COMBINE_ALPHA, RGB_FUNCS[alpha] as f64);
+            for k in 0..3 {
+                let _ = env.set(GL_SOURCE0_RGB + k as GLenum, SOURCES[src[k]] as f64);
+                let _ = env.set(GL_SOURCE0_ALPHA + k as GLenum, SOURCES[src[3 + k]] as f64);
+                let _ = env.set(GL_OPERAND0_RGB + k as GLenum, OPERANDS[op[k]] as f64);
+                let _ = env.set(GL_OPERAND0_ALPHA + k as GLenum, OPERANDS[2 + op[3 + k] % 2] as f64);
+            }
+            let _ = env.set(GL_RGB_SCALE, (1u32 << scale[0]) as f64);
+            let _ = env.set(GL_ALPHA_SCALE, (1u32 << scale[1]) as f64);
+        }
+        st
+    }
+
+    fn span(c: &Case) -> Box<Span> {
+        let mut sp = Box::new(Span::new());
+        sp.begin(3, 5, c.len);
+        for i in 0..c.len {
+            for k in 0..4 {
+                sp.attrs[slot::COLOR + k][i] = c.colors[i][k];
+            }
+            for k in 0..16 {
+                sp.attrs[slot::TEX + k][i] = c.coords[i][k];
+            }
+            sp.inv_w[i] = c.inv_w[i];
+        }
+        for k in 0..16 {
+            sp.grad[slot::TEX + k] = [c.grads[2 * k], c.grads[2 * k + 1]];
+        }
+        sp
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(1500))]
+
+        #[test]
+        fn fast_texturing_gives_the_generic_paths_bits(c in case()) {
+            let st = state(&c);
+            let generic = TextureSetup::with_fast_paths(&st, false);
+            let fast = TextureSetup::with_fast_paths(&st, true);
+            prop_assert!(!generic.all_fast);
+            let any_unit = c.units.iter().any(|u| u.is_some());
+            prop_assert_eq!(fast.all_fast, any_unit, "every generated texture is one the fast sampler takes");
+            let mut scratch = Scratch::new();
+            let (mut a, mut b) = (span(&c), span(&c));
+            generic.apply_to_span(&mut a, 255.0, &mut scratch);
+            fast.apply_to_span(&mut b, 255.0, &mut scratch);
+            for k in 0..4 {
+                let (ga, fa) = (&a.attrs[slot::COLOR + k][..c.len], &b.attrs[slot::COLOR + k][..c.len]);
+                prop_assert_eq!(ga.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), fa.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), "channel {}", k);
+            }
+            prop_assert_eq!(a.constant, b.constant);
+        }
+    }
 }
