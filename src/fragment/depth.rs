@@ -16,12 +16,17 @@ pub fn test_and_update(test: &DepthTest, z: u32, stored: &mut u32) -> bool {
 }
 
 /// The depth test over a span: `live[i]` becomes whether fragment `i`
-/// passes; passing values are written if writes are on. One loop per
-/// comparison function, so the comparison is not re-dispatched per pixel.
+/// passes; passing values are written if writes are on. A fragment that
+/// arrives with `live[i]` false (discarded by an earlier test) stays so
+/// and leaves its depth untouched. One loop per comparison function, so
+/// the comparison is not re-dispatched per pixel.
 pub fn test_span(test: &DepthTest, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool]) {
     #[inline(always)]
     fn run(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
         for ((&zi, s), l) in z.iter().zip(stored.iter_mut()).zip(live.iter_mut()) {
+            if !*l {
+                continue;
+            }
             let v = conv.convert(zi);
             *l = pass(v, *s);
             if *l && write {

@@ -1,8 +1,11 @@
 //! The specialised span path for 8-bit, four-channel colour buffers (RGBA,
-//! BGRA, ARGB), the common OSMesa case: depth test (any function) and
-//! blending with factors that are multiples of 1/255 (everything but the
-//! `CONSTANT_*` factors), with integer arithmetic, and no alpha test,
-//! stencil, logic op, colour mask, colour sum or fog.
+//! BGRA, ARGB), the common OSMesa case: alpha test (any function), depth
+//! test (any function) and blending with factors that are multiples of
+//! 1/255 (everything but the `CONSTANT_*` factors), with integer
+//! arithmetic, and no stencil, logic op, colour mask, colour sum or fog.
+//! The alpha test compares the converted alpha `k/255` with the reference
+//! in `f64` as the generic path does, before the depth test, so a
+//! fragment it discards leaves the depth buffer alone (§4.1.4–4.1.6).
 //!
 //! It must produce the same bytes as [`super::generic`] for every state it
 //! accepts (tested over random states below). The integer blend is exact:
@@ -32,7 +35,6 @@ pub fn select(fs: &FragmentState) -> Option<Rgba8Path> {
     });
     let accepted = four_channel_u8
         && fs.has_color_buffer
-        && fs.alpha_test.is_none()
         && fs.stencil.is_none()
         && fs.logic_op.is_none()
         && fs.color_mask == [true; 4]
@@ -65,22 +67,13 @@ fn to_u8(c: f32) -> u32 {
     ((c as f64).max(0.0).min(255.0) + 0.5) as u32
 }
 
-/// Returns how many fragments passed the depth test (all without one).
+/// Returns how many fragments passed the alpha and depth tests (all
+/// without them).
 pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> u32 {
     let Some(cb) = fb.color.as_mut() else { return 0 };
     let len = span.len;
     let x0 = span.x as usize;
     let y = span.y;
-
-    // Depth: which fragments survive.
-    let mut live = [true; SPAN_MAX];
-    if DEPTH {
-        if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
-            let conv = db.to_fixed_fn();
-            let drow = &mut db.row_mut(y)[x0..x0 + len];
-            depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]);
-        }
-    }
 
     // Colour conversion, channel by channel (element-wise loops), or once
     // for a constant colour.
@@ -93,6 +86,21 @@ pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, 
             for (o, &v) in out.iter_mut().zip(input) {
                 *o = to_u8(v);
             }
+        }
+    }
+
+    // Alpha test, then depth: which fragments survive.
+    let mut live = [true; SPAN_MAX];
+    if let Some((func, reference)) = fs.alpha_test {
+        for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
+            *l = super::compare(func, a as f64 / 255.0, reference);
+        }
+    }
+    if DEPTH {
+        if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
+            let conv = db.to_fixed_fn();
+            let drow = &mut db.row_mut(y)[x0..x0 + len];
+            depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]);
         }
     }
 
@@ -115,7 +123,7 @@ pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, 
         _ => src,
     };
     for (i, px) in row.chunks_exact_mut(4).enumerate() {
-        if DEPTH && !live[i] {
+        if !live[i] {
             continue;
         }
         let word = (out[0][i] << shift[0]) | (out[1][i] << shift[1]) | (out[2][i] << shift[2]) | (out[3][i] << shift[3]);
@@ -223,6 +231,8 @@ mod tests {
         layout: usize,
         depth: Option<(GLenum, bool)>,
         blend: Option<([usize; 4], [usize; 2])>,
+        /// Alpha function and reference (a level k/255, or any value).
+        alpha: Option<(GLenum, f32)>,
         dst: Vec<u8>,
         depth_values: Vec<u32>,
         colors: Vec<[f32; 4]>,
@@ -237,13 +247,14 @@ mod tests {
             0..3usize,
             proptest::option::of((GL_NEVER..=GL_ALWAYS, any::<bool>())),
             proptest::option::of(([0..11usize, 0..10usize, 0..11usize, 0..10usize], [0..5usize, 0..5usize])),
+            proptest::option::of((GL_NEVER..=GL_ALWAYS, prop_oneof![(0u32..=255).prop_map(|k| k as f32 / 255.0), -0.5f32..1.5])),
             proptest::collection::vec(any::<u8>(), 4 * n),
             proptest::collection::vec(0u32..=0xFF_FFFF, n),
             proptest::collection::vec([-50f32..300.0, -50f32..300.0, -50f32..300.0, -50f32..300.0], n),
             proptest::collection::vec(-0.1f64..1.1, n),
             any::<bool>(),
         )
-            .prop_map(|(layout, depth, blend, dst, depth_values, colors, z, flat)| Case { layout, depth, blend, dst, depth_values, colors, z, flat })
+            .prop_map(|(layout, depth, blend, alpha, dst, depth_values, colors, z, flat)| Case { layout, depth, blend, alpha, dst, depth_values, colors, z, flat })
     }
 
     /// Runs one span of `case` on `path`; returns the colour and depth bytes.
@@ -271,6 +282,10 @@ mod tests {
             pf.blend = true;
             pf.set_blend_func(FACTORS[f[0]], dst[f[1]], FACTORS[f[2]], dst[f[3]]).unwrap();
             pf.set_blend_equation(EQUATIONS[e[0]], EQUATIONS[e[1]]).unwrap();
+        }
+        if let Some((func, reference)) = case.alpha {
+            pf.alpha_test = true;
+            pf.set_alpha_func(func, reference).unwrap();
         }
         let mut fs = FragmentState::derive(&state, &fb);
         if !generic_path {
@@ -310,7 +325,7 @@ mod tests {
     }
 
     #[test]
-    fn constant_factors_alpha_test_and_masks_stay_on_the_generic_path() {
+    fn constant_factors_and_masks_stay_on_the_generic_path() {
         let mut mem = vec![0u8; 4 * W as usize];
         let ext = unsafe { ExternalBuffer::new(mem.as_mut_ptr(), mem.len()) }.unwrap();
         let fb = Framebuffer { color: ColorBuffer::new(ext, W, 1, PixelLayout::RGBA, ChannelType::U8), depth: None, stencil: None, accum: None, width: W, height: 1 };
@@ -320,9 +335,6 @@ mod tests {
         state.per_fragment.set_blend_func(GL_CONSTANT_COLOR, GL_ZERO, GL_ONE, GL_ZERO).unwrap();
         assert!(select(&FragmentState::derive(&state, &fb)).is_none());
         state.per_fragment.blend = false;
-        state.per_fragment.alpha_test = true;
-        assert!(select(&FragmentState::derive(&state, &fb)).is_none());
-        state.per_fragment.alpha_test = false;
         state.per_fragment.color_mask = [true, false, true, true];
         assert!(select(&FragmentState::derive(&state, &fb)).is_none());
     }
