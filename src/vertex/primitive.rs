@@ -387,7 +387,13 @@ enum Job {
 /// Primitives gathered before they are rasterized together.
 const JOB_BATCH: usize = 4096;
 
-/// Pixels of work (bounding boxes) below which one thread draws a batch:
+/// How many untextured pixels of work one texture unit adds to a pixel,
+/// for the thread threshold (a bilinear sample and a combiner cost a few
+/// times what the rest of a fragment does).
+const TEXTURED_PIXEL_WEIGHT: f64 = 3.0;
+
+/// Pixels of work (bounding boxes, a textured pixel counting
+/// `1 + 3 × units`) below which one thread draws a batch:
 /// `SOFTGL_THREAD_MIN_PIXELS`, by default 65,536 (starting threads costs
 /// tens of microseconds; 0 threads every batch, which the tests use).
 fn thread_threshold() -> f64 {
@@ -410,9 +416,10 @@ fn thread_count() -> usize {
     })
 }
 
-/// The pixels a job's bounding box covers within `rect` (a cost estimate).
-fn job_area(job: &Job, rect: &PixelRect) -> f64 {
-    let (x0, x1, y0, y1) = match job {
+/// A job's bounding box `(x0, x1, y0, y1)` in window coordinates (a cost
+/// estimate: it decides nothing but how work is shared).
+fn job_bounds(job: &Job) -> (f64, f64, f64, f64) {
+    match job {
         Job::Point(v, s) => (v.x - *s as f64, v.x + *s as f64, v.y - *s as f64, v.y + *s as f64),
         Job::Line(a, b, w, _) => (a.x.min(b.x), a.x.max(b.x) + *w as f64, a.y.min(b.y), a.y.max(b.y) + *w as f64),
         Job::Triangle(t) => (
@@ -421,10 +428,61 @@ fn job_area(job: &Job, rect: &PixelRect) -> f64 {
             t.iter().map(|v| v.y).fold(f64::INFINITY, f64::min),
             t.iter().map(|v| v.y).fold(f64::NEG_INFINITY, f64::max),
         ),
-    };
+    }
+}
+
+/// The pixels a job's bounding box covers within `rect` (a cost estimate).
+fn job_area(job: &Job, rect: &PixelRect) -> f64 {
+    let (x0, x1, y0, y1) = job_bounds(job);
     let w = (x1.min(rect.x1 as f64) - x0.max(rect.x0 as f64)).max(0.0);
     let h = (y1.min(rect.y1 as f64) - y0.max(rect.y0 as f64)).max(0.0);
     w * h
+}
+
+/// Rows `y0..y1` (at least `2n` of them) cut into `n` consecutive bands
+/// of at least one row each, with about equal work: each job's bounding
+/// box spreads its width over its rows (a difference array, so the cost is
+/// one pass over the jobs and one over the rows). Where the cuts fall
+/// changes no pixel, only how the threads share the batch.
+fn balanced_bands(jobs: &[Job], rect: &PixelRect, y0: i32, y1: i32, n: usize) -> Vec<(i32, i32)> {
+    let rows = (y1 - y0).max(0) as usize;
+    let mut diff = vec![0.0f64; rows + 1];
+    for job in jobs {
+        let (x0, x1, b0, b1) = job_bounds(job);
+        let w = (x1.min(rect.x1 as f64) - x0.max(rect.x0 as f64)).max(0.0) + 1.0;
+        let row = |y: f64| ((y - y0 as f64).max(0.0).min(rows as f64)) as usize;
+        let (r0, r1) = (row(b0.floor()), row(b1.ceil() + 1.0));
+        if r0 < r1 && w.is_finite() {
+            diff[r0] += w;
+            diff[r1] -= w;
+        }
+    }
+    let mut work = Vec::with_capacity(rows);
+    let mut acc = 0.0;
+    for d in &diff[..rows] {
+        acc += d;
+        work.push(acc.max(0.0) + 1.0);
+    }
+    let total: f64 = work.iter().sum();
+    let mut bands = Vec::with_capacity(n);
+    let (mut start, mut row, mut done) = (0usize, 0usize, 0.0f64);
+    for k in 1..=n {
+        let end = if k == n {
+            rows
+        } else {
+            let goal = total * k as f64 / n as f64;
+            // At least one row for this band and for each one after it.
+            let (lo, hi) = (start + 1, rows - (n - k));
+            while row < hi && (row < lo || done + work[row] <= goal) {
+                done += work[row];
+                row += 1;
+            }
+            row
+        };
+        bands.push((y0 + start as i32, y0 + end as i32));
+        start = end;
+    }
+    bands
 }
 
 /// Rasterizes every job into the rows `band` of `fb`, in order.
@@ -451,21 +509,21 @@ fn render(jobs: &[Job], fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentS
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
     let n = thread_count();
     let (y0, y1) = (rect.y0.max(0), rect.y1.min(fb.height));
-    let work: f64 = if n > 1 { jobs.iter().map(|j| job_area(j, &rect)).sum() } else { 0.0 };
+    // A textured fragment costs several untextured ones.
+    let weight = 1.0 + TEXTURED_PIXEL_WEIGHT * textures.units.len() as f64;
+    let work: f64 = if n > 1 { weight * jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() } else { 0.0 };
     if n <= 1 || work < thread_threshold() || y1 - y0 < 2 * n as i32 {
         return rasterize_jobs(jobs, fb, fs, textures, tri_rect, rect, all, stipple);
     }
-    // Bands of the rows the batch may touch; the rest of the framebuffer
-    // stays in bands of their own that nothing draws to.
-    let rows = y1 - y0;
+    // Bands of the rows the batch may touch, one per thread and of about
+    // equal work; the rest of the framebuffer stays in bands of their own
+    // that nothing draws to.
     let mut bands: Vec<(i32, i32)> = Vec::new();
     if y0 > 0 {
         bands.push((0, y0));
     }
     let first_work_band = bands.len();
-    for k in 0..n as i32 {
-        bands.push((y0 + rows * k / n as i32, y0 + rows * (k + 1) / n as i32));
-    }
+    bands.extend(balanced_bands(jobs, &rect, y0, y1, n));
     if y1 < fb.height {
         bands.push((y1, fb.height));
     }
