@@ -5,21 +5,22 @@
 //! value an integer conversion holds exactly, and defers to `f64::floor`
 //! for the rest (huge values, infinities, NaN), so results are identical.
 
-/// `x.floor()`, bit for bit, without a libm call for |x| < 2⁵².
+/// `x.floor()`, bit for bit, without a libm call and without branches.
+///
+/// For |x| < 2⁵², `x + c − c` with `c = ±2⁵²` of x's sign rounds x to an
+/// integer exactly (the sum has a spacing of 1, the difference is exact),
+/// and one step down where that went up gives the floor. Every other f64
+/// (|x| ≥ 2⁵², ±∞, NaN) is its own floor. The floor has the sign of x
+/// (−0.0 stays −0.0). Only selects, no jumps, so loops over it can be
+/// vectorised.
 #[inline(always)]
 pub fn floor(x: f64) -> f64 {
-    if x.abs() < 4_503_599_627_370_496.0 {
-        let t = x as i64 as f64;
-        let f = if t > x { t - 1.0 } else { t };
-        // Keep the sign of zero as floor does (−0.0 stays −0.0).
-        if f == 0.0 && x.is_sign_negative() {
-            -0.0
-        } else {
-            f
-        }
-    } else {
-        x.floor()
-    }
+    const TWO52: f64 = 4_503_599_627_370_496.0;
+    let c = TWO52.copysign(x);
+    let t = (x + c) - c;
+    let f = if t > x { t - 1.0 } else { t };
+    let f = if x.abs() < TWO52 { f } else { x };
+    f.copysign(x)
 }
 
 #[cfg(test)]
@@ -29,6 +30,12 @@ mod tests {
     #[test]
     fn floor_matches_the_standard_floor_bit_for_bit() {
         let mut v = vec![0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 1e-300, -1e-300, 2.5, -2.5, 4.5e15, -4.5e15, 1e300, -1e300];
+        // Around 2⁵² and the halves, where rounding to an integer ties.
+        for k in -64i64..64 {
+            let near = 4_503_599_627_370_496.0 + k as f64 * 0.5;
+            v.extend([near, -near, k as f64 * 0.5, k as f64 * 0.5 + 1e-9, k as f64 * 0.5 - 1e-9]);
+            v.extend([f64::from_bits(0.5f64.to_bits().wrapping_add(k as u64)), 2f64.powi(51) + k as f64 * 0.25]);
+        }
         v.extend([f64::INFINITY, f64::NEG_INFINITY, f64::MAX, f64::MIN, 0.49999999999999994, -0.49999999999999994]);
         let mut s = 0x1234_5678_9abc_def0u64;
         for _ in 0..100_000 {
