@@ -231,11 +231,34 @@ impl FragmentSink for FragmentPipeline<'_> {
 
     fn flush_scratch(&mut self) {
         if let Some(scratch) = self.texture_scratch.as_deref_mut() {
-            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), scratch);
+            let live = early_depth(self.fb, self.state, &self.span);
+            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), scratch, &live);
         }
         let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
         self.samples_passed += process_span(fb, fs, span) as u64;
     }
+}
+
+/// The early depth test: which fragments of `span` can still pass the
+/// depth test, judged against the depth buffer as it is (read, not
+/// written). Texturing skips the others, which the depth test discards
+/// whatever their colour. Without stencil only: with it, the alpha test
+/// decides whether a depth-failing fragment updates the stencil buffer
+/// (§4.1.4–4.1.6), so its colour still matters. Nothing writes depth
+/// between this and the real test, and a span's pixels are distinct, so
+/// the two agree.
+fn early_depth(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> [bool; SPAN_MAX] {
+    let mut live = [true; SPAN_MAX];
+    let len = span.len.min(SPAN_MAX);
+    if let (None, Some(dt), Some(db)) = (&fs.stencil, &fs.depth, fb.depth.as_mut()) {
+        let read_only = DepthTest { write: false, ..*dt };
+        let conv = db.to_fixed_fn();
+        let x0 = span.x.max(0) as usize;
+        if let Some(row) = db.row_mut(span.y).get_mut(x0..x0 + len) {
+            depth::test_span(&read_only, &conv, &span.z[..len], row, &mut live[..len]);
+        }
+    }
+    live
 }
 
 /// Runs a span through the fragment operations on the path `fs` selected;

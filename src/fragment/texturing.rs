@@ -133,13 +133,19 @@ impl<'a> TextureSetup<'a> {
     /// Textures every fragment of `span`: its primary colour (in units of
     /// `levels`) is replaced by the textured colour, so the fragment
     /// operations that follow, generic or specialised, see one input.
-    /// `scratch` is working memory for the specialised path.
-    pub fn apply_to_span(&self, span: &mut Span, levels: f64, scratch: &mut Scratch) {
+    /// `scratch` is working memory for the specialised path. Fragments
+    /// with `live[i]` false (which a later test is known to discard) need
+    /// no texture: they are not sampled, and their colour is left
+    /// unspecified.
+    pub fn apply_to_span(&self, span: &mut Span, levels: f64, scratch: &mut Scratch, live: &[bool; SPAN_MAX]) {
         if self.all_fast {
-            self.apply_fast(span, levels, scratch);
+            self.apply_fast(span, levels, scratch, live);
             return;
         }
-        for i in 0..span.len {
+        for i in 0..span.len.min(SPAN_MAX) {
+            if !live[i] {
+                continue;
+            }
             let primary = crate::numeric::widen4(span.color(i));
             let c = self.shade(span, i, primary, levels);
             for (k, v) in c.iter().enumerate() {
@@ -153,7 +159,7 @@ impl<'a> TextureSetup<'a> {
     /// specialised samplers and the combiners evaluated lane by lane
     /// ([`env_span`]): the same coordinates, λ, texels and combiner
     /// arithmetic as [`Self::shade`] gives each fragment.
-    fn apply_fast(&self, span: &mut Span, s: f64, w: &mut Scratch) {
+    fn apply_fast(&self, span: &mut Span, s: f64, w: &mut Scratch, live: &[bool; SPAN_MAX]) {
         let len = span.len.min(SPAN_MAX);
         for a in &self.units {
             let Some(smp) = &a.fast else { continue };
@@ -173,7 +179,7 @@ impl<'a> TextureSetup<'a> {
                     w.lambda[i] = smp.lambda(&deriv, a.lod_bias as f32);
                 }
             }
-            smp.sample_span(&w.st[..len], &w.lambda[..len], &mut w.texels[..len]);
+            smp.sample_span(&w.st[..len], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
             env_span::texture_source_span(&w.texels[..len], a.base, s, &mut w.textures[a.unit]);
         }
         for c in 0..4 {
@@ -385,6 +391,8 @@ mod tests {
         coords: Vec<[f32; 16]>,
         inv_w: Vec<f64>,
         grads: Vec<f64>,
+        /// Fragments an early test has discarded (their colour is free).
+        dead: Vec<bool>,
     }
 
     fn case() -> impl Strategy<Value = Case> {
@@ -401,18 +409,20 @@ mod tests {
             ),
             proptest::collection::vec(0.01f64..4.0, SPAN_MAX),
             proptest::collection::vec(-0.05f64..0.05, 2 * 16),
+            proptest::collection::vec(proptest::bool::weighted(0.2), SPAN_MAX),
         )
-            .prop_map(|(units, len, colors, flat, inv_w, grads)| Case {
+            .prop_map(|(units, len, colors, flat, inv_w, grads, dead)| Case {
                 units,
                 len,
                 colors,
                 coords: flat.chunks(16).map(|c| c.try_into().unwrap()).collect(),
                 inv_w,
                 grads,
+                dead,
             })
     }
 
-    fn state(c: &Case) -> TextureState {
+    fn texture_state(c: &Case) -> TextureState {
         let mut st = TextureState::default();
         for (u, uc) in c.units.iter().enumerate() {
             let Some(uc) = uc else { continue };
@@ -467,7 +477,7 @@ mod tests {
 
         #[test]
         fn fast_texturing_gives_the_generic_paths_bits(c in case()) {
-            let st = state(&c);
+            let st = texture_state(&c);
             let generic = TextureSetup::with_fast_paths(&st, false);
             let fast = TextureSetup::with_fast_paths(&st, true);
             prop_assert!(!generic.all_fast);
@@ -475,13 +485,117 @@ mod tests {
             prop_assert_eq!(fast.all_fast, any_unit, "every generated texture is one the fast sampler takes");
             let mut scratch = Scratch::new();
             let (mut a, mut b) = (span(&c), span(&c));
-            generic.apply_to_span(&mut a, 255.0, &mut scratch);
-            fast.apply_to_span(&mut b, 255.0, &mut scratch);
+            let mut live = [true; SPAN_MAX];
+            for (l, &d) in live.iter_mut().zip(&c.dead) {
+                *l = !d;
+            }
+            generic.apply_to_span(&mut a, 255.0, &mut scratch, &live);
+            fast.apply_to_span(&mut b, 255.0, &mut scratch, &live);
+            let bits = |sp: &Span, k: usize| -> Vec<Option<u32>> {
+                (0..c.len).map(|i| live[i].then(|| sp.attrs[slot::COLOR + k][i].to_bits())).collect()
+            };
             for k in 0..4 {
-                let (ga, fa) = (&a.attrs[slot::COLOR + k][..c.len], &b.attrs[slot::COLOR + k][..c.len]);
-                prop_assert_eq!(ga.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), fa.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), "channel {}", k);
+                prop_assert_eq!(bits(&a, k), bits(&b, k), "channel {}", k);
             }
             prop_assert_eq!(a.constant, b.constant);
+        }
+    }
+
+    /// A run of spans over the same pixels through the fragment pipeline,
+    /// which skips texturing where the early depth test fails, against
+    /// texturing every fragment and then the fragment operations: the same
+    /// colour and depth bytes and the same sample counts.
+    #[derive(Debug, Clone)]
+    struct DepthCase {
+        unit: UnitCase,
+        depth: (GLenum, bool),
+        alpha: Option<(GLenum, u8)>,
+        blend: bool,
+        spans: Vec<(Vec<f64>, Vec<[f32; 4]>, Vec<[f32; 2]>)>,
+    }
+
+    fn depth_case() -> impl Strategy<Value = DepthCase> {
+        let span = (
+            proptest::collection::vec(0.0f64..1.0, 16),
+            proptest::collection::vec([0u32..=255, 0u32..=255, 0u32..=255, 0u32..=255].prop_map(|c| c.map(|v| v as f32)), 16),
+            proptest::collection::vec([-2.0f32..2.0, -2.0f32..2.0], 16),
+        );
+        (
+            unit_case(),
+            (GL_NEVER..=GL_ALWAYS, any::<bool>()),
+            proptest::option::of((GL_NEVER..=GL_ALWAYS, any::<u8>())),
+            any::<bool>(),
+            proptest::collection::vec(span, 1..6),
+        )
+            .prop_map(|(unit, depth, alpha, blend, spans)| DepthCase { unit, depth, alpha, blend, spans })
+    }
+
+    fn run_depth_case(c: &DepthCase, early: bool) -> (Vec<u8>, Vec<u32>, u64) {
+        use crate::ffi::boundary::ExternalBuffer;
+        use crate::fragment::{FragmentPipeline, FragmentSink, FragmentState};
+        use crate::framebuffer::{ChannelType, ColorBuffer, DepthBuffer, Framebuffer, PixelLayout};
+        const W: usize = 16;
+        let mut mem = vec![7u8; 4 * W];
+        let ext = unsafe { ExternalBuffer::new(mem.as_mut_ptr(), mem.len()) }.unwrap();
+        let mut fb = Framebuffer {
+            color: ColorBuffer::new(ext, W as i32, 1, PixelLayout::RGBA, ChannelType::U8),
+            depth: Some(DepthBuffer::new(24, W as i32, 1)),
+            stencil: None,
+            accum: None,
+            width: W as i32,
+            height: 1,
+        };
+        fb.depth.as_mut().unwrap().data.fill(0x80_0000);
+        let mut state = crate::state::State::new(W as i32, 1);
+        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![] };
+        state.texture = texture_state(&tc);
+        let pf = &mut state.per_fragment;
+        pf.depth_test = true;
+        (pf.depth_func, pf.depth_mask) = c.depth;
+        if let Some((func, r)) = c.alpha {
+            pf.alpha_test = true;
+            pf.set_alpha_func(func, r as f32 / 255.0).unwrap();
+        }
+        if c.blend {
+            pf.blend = true;
+            pf.set_blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA).unwrap();
+        }
+        let fs = FragmentState::new(&state, &fb);
+        let textures = TextureSetup::new(&state.texture);
+        let mut samples = 0;
+        for (z, colors, st) in &c.spans {
+            let mut pipe = FragmentPipeline::new(&mut fb, &fs, &textures);
+            let sp = pipe.scratch();
+            sp.begin(0, 0, W);
+            for i in 0..W {
+                sp.z[i] = z[i];
+                for k in 0..4 {
+                    sp.attrs[slot::COLOR + k][i] = colors[i][k];
+                }
+                sp.attrs[slot::TEX][i] = st[i][0];
+                sp.attrs[slot::TEX + 1][i] = st[i][1];
+                sp.attrs[slot::TEX + 3][i] = 1.0;
+            }
+            if early {
+                pipe.flush_scratch();
+            } else {
+                let mut scratch = Scratch::new();
+                textures.apply_to_span(&mut pipe.span, 255.0, &mut scratch, &[true; SPAN_MAX]);
+                pipe.samples_passed += crate::fragment::process_span(pipe.fb, pipe.state, &pipe.span) as u64;
+            }
+            samples += pipe.samples_passed;
+        }
+        let depth = fb.depth.take().unwrap().data.to_vec();
+        drop(fb);
+        (mem, depth, samples)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(500))]
+
+        #[test]
+        fn early_depth_test_changes_no_byte(c in depth_case()) {
+            prop_assert_eq!(run_depth_case(&c, true), run_depth_case(&c, false));
         }
     }
 }

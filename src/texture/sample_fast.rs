@@ -57,8 +57,8 @@ const fn wrap_of(k: u8) -> Wrap {
     }
 }
 
-/// A span of fragments sampled: `st[i]`, `lambda[i]` → `out[i]`.
-type SpanFn = fn(&Sampler2D<'_>, &[[f64; 2]], &[f64], &mut [[f32; 4]]);
+/// A span of fragments sampled: `st[i]`, `lambda[i]` → `out[i]` where `live[i]`.
+type SpanFn = fn(&Sampler2D<'_>, &[[f64; 2]], &[f64], &[bool], &mut [[f32; 4]]);
 
 /// A 2D texture prepared for sampling a draw's fragments.
 #[derive(Clone, Debug)]
@@ -141,10 +141,11 @@ impl<'a> Sampler2D<'a> {
     }
 
     /// Samples a span: `out[i]` is `sample(tex, [st[i].0, st[i].1, r], lambda[i])`
-    /// for any r (a 2D texture without comparison does not read it).
+    /// for any r (a 2D texture without comparison does not read it), for
+    /// each fragment with `live[i]`; the others get opaque black unsampled.
     #[inline]
-    pub fn sample_span(&self, st: &[[f64; 2]], lambda: &[f64], out: &mut [[f32; 4]]) {
-        (self.span)(self, st, lambda, out)
+    pub fn sample_span(&self, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f32; 4]]) {
+        (self.span)(self, st, lambda, live, out)
     }
 
     /// [`super::sample::sample`] at one fragment.
@@ -172,9 +173,9 @@ impl<'a> Sampler2D<'a> {
     }
 }
 
-fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], out: &mut [[f32; 4]]) {
-    for ((o, &c), &l) in out.iter_mut().zip(st).zip(lambda) {
-        *o = smp.sample_one::<WS, WT>(c, l);
+fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f32; 4]]) {
+    for (((o, &c), &l), &on) in out.iter_mut().zip(st).zip(lambda).zip(live) {
+        *o = if on { smp.sample_one::<WS, WT>(c, l) } else { [0.0, 0.0, 0.0, 1.0] };
     }
 }
 
@@ -359,7 +360,7 @@ mod tests {
             let st: Vec<[f64; 2]> = c.points.iter().map(|p| p.0).collect();
             let lambdas: Vec<f64> = c.points.iter().map(|p| p.1).collect();
             let mut out = vec![[0.0f32; 4]; st.len()];
-            smp.sample_span(&st, &lambdas, &mut out);
+            smp.sample_span(&st, &lambdas, &vec![true; st.len()], &mut out);
             for (k, (st, l)) in c.points.iter().enumerate() {
                 let want = sample(&tex, [st[0], st[1], 0.25], *l);
                 prop_assert_eq!(out[k].map(f32::to_bits), want.map(f32::to_bits), "at {:?}, λ {}", st, l);
