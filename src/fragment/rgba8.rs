@@ -61,10 +61,12 @@ fn round255(num: i32) -> u8 {
 }
 
 /// A colour channel (in units of 1/255) to 8 bits exactly as the generic
-/// path converts it.
+/// path converts it. The sum lies in [0.5, 255.5] (a NaN is taken as 0 by
+/// `max`), so the truncation through `i32` is the `u32` one without its
+/// saturation checks.
 #[inline]
 fn to_u8(c: f32) -> u32 {
-    ((c as f64).max(0.0).min(255.0) + 0.5) as u32
+    ((c as f64).max(0.0).min(255.0) + 0.5) as i32 as u32
 }
 
 /// Returns how many fragments passed the alpha and depth tests (all

@@ -346,10 +346,18 @@ pub fn texture_source(texel: [f32; 4], base: BaseFormat, s: f64) -> [f64; 4] {
 /// level) is that level exactly, so 8-bit texels and constants enter the
 /// combiners as the integers they stand for; filtered values between levels
 /// are kept as they are.
-#[inline]
-fn to_levels(c: f32, s: f64) -> f64 {
+///
+/// The level is `x` rounded to an integer by `x + c − c` with `c = ±2⁵²`
+/// of x's sign (to nearest, exact for |x| < 2⁵¹): where x lies within
+/// 1/1000 of an integer that is the integer `⌊x + ½⌋` names, and anywhere
+/// else (halfway, or |x| ≥ 2⁵¹ where both are x or an integer off by at
+/// least ½) the result is x either way; the test below checks it against
+/// the `⌊x + ½⌋` form.
+#[inline(always)]
+pub(crate) fn to_levels(c: f32, s: f64) -> f64 {
     let x = c as f64 * s;
-    let k = crate::numeric::floor(x + 0.5);
+    let big = 4_503_599_627_370_496.0f64.copysign(x);
+    let k = (x + big) - big;
     if s > 1.0 && (x - k).abs() < 1e-3 {
         k
     } else {
@@ -481,5 +489,42 @@ impl crate::context::Context {
             (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => Ok(vec![env.lod_bias as f64]),
             _ => Err(GL_INVALID_ENUM),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::to_levels;
+
+    /// The `⌊x + ½⌋` form `to_levels` replaces.
+    fn by_floor(c: f32, s: f64) -> f64 {
+        let x = c as f64 * s;
+        let k = (x + 0.5).floor();
+        if s > 1.0 && (x - k).abs() < 1e-3 {
+            k
+        } else {
+            x
+        }
+    }
+
+    #[test]
+    fn to_levels_is_the_nearest_level_by_floor_bit_for_bit() {
+        let mut v: Vec<f32> = vec![0.0, -0.0, 1.0, -1.0, 0.5, f32::INFINITY, f32::NEG_INFINITY, f32::MAX, f32::MIN, f32::MIN_POSITIVE];
+        v.extend((0..=65535).map(|k| k as f32 / 65535.0));
+        v.extend((0..=255).flat_map(|k| [k as f32 / 255.0, (k as f32 + 0.5) / 255.0, (k as f32 + 0.0005) / 255.0, (k as f32 - 0.001) / 255.0]));
+        let mut x = 0x2545_f491u32;
+        for _ in 0..200_000 {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            v.push(f32::from_bits(x));
+        }
+        for s in [1.0, 3.0, 15.0, 255.0, 1023.0, 65535.0, 16_777_215.0, 2f64.powi(40), 2f64.powi(60)] {
+            for &c in &v {
+                let (a, b) = (to_levels(c, s), by_floor(c, s));
+                assert!(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()), "{c:e} at {s}: {a:e} vs {b:e}");
+            }
+        }
+        assert!(to_levels(f32::NAN, 255.0).is_nan());
     }
 }

@@ -35,12 +35,48 @@ pub struct SpanInputs<'a> {
     pub len: usize,
 }
 
-/// [`env::texture_source`] of each texel, into lanes.
+/// [`env::texture_source`] of each texel, into lanes: the base format is
+/// matched once per span, and only the components it keeps are converted
+/// (the others are constants of table 3.21).
 pub fn texture_source_span(texels: &[[f32; 4]], base: BaseFormat, s: f64, out: &mut Lanes) {
-    for (i, &t) in texels.iter().enumerate().take(SPAN_MAX) {
-        let v = env::texture_source(t, base, s);
-        for c in 0..4 {
-            out[c][i] = v[c];
+    let n = texels.len().min(SPAN_MAX);
+    let texels = &texels[..n];
+    let [r, g, b, a] = out;
+    let (r, g, b, a) = (&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]);
+    let level = |c: f32| env::to_levels(c, s);
+    match base {
+        BaseFormat::Rgba | BaseFormat::Rgb => {
+            for (i, t) in texels.iter().enumerate() {
+                r[i] = level(t[0]);
+                g[i] = level(t[1]);
+                b[i] = level(t[2]);
+            }
+            if base == BaseFormat::Rgba {
+                for (a, t) in a.iter_mut().zip(texels) {
+                    *a = level(t[3]);
+                }
+            } else {
+                a.fill(s);
+            }
+        }
+        BaseFormat::Alpha => {
+            r.fill(0.0);
+            g.fill(0.0);
+            b.fill(0.0);
+            for (a, t) in a.iter_mut().zip(texels) {
+                *a = level(t[3]);
+            }
+        }
+        BaseFormat::Luminance | BaseFormat::DepthComponent | BaseFormat::LuminanceAlpha | BaseFormat::Intensity => {
+            for (i, t) in texels.iter().enumerate() {
+                let l = level(t[0]);
+                (r[i], g[i], b[i]) = (l, l, l);
+                a[i] = match base {
+                    BaseFormat::LuminanceAlpha => level(t[3]),
+                    BaseFormat::Intensity => l,
+                    _ => s,
+                };
+            }
         }
     }
 }
