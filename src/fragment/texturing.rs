@@ -56,8 +56,8 @@ pub struct Scratch {
     texels: [[f32; 4]; SPAN_MAX],
     textures: [Lanes; MAX_TEXTURE_UNITS],
     primary: Lanes,
-    previous: Lanes,
-    next: Lanes,
+    /// Two buffers for the units' results, used in turn.
+    results: [Lanes; 2],
 }
 
 impl Scratch {
@@ -69,8 +69,7 @@ impl Scratch {
             texels: [[0.0; 4]; SPAN_MAX],
             textures: [lanes; MAX_TEXTURE_UNITS],
             primary: lanes,
-            previous: lanes,
-            next: lanes,
+            results: [lanes; 2],
         })
     }
 }
@@ -187,17 +186,22 @@ impl<'a> TextureSetup<'a> {
                 *p = v as f64;
             }
         }
-        let Scratch { primary, previous, next, textures, .. } = w;
-        previous.copy_from_slice(&primary[..]);
-        for a in &self.units {
-            if a.blends {
-                let inputs = env_span::SpanInputs { primary, previous, textures, s, len };
-                env_span::evaluate_span(&a.combiner, &inputs, next);
-                std::mem::swap(previous, next);
-            }
+        // Unit results alternate between the two result buffers; the first
+        // unit's previous colour is the primary colour itself.
+        let Scratch { primary, results, textures, .. } = w;
+        let mut last: Option<usize> = None;
+        for a in self.units.iter().filter(|a| a.blends) {
+            let k = last.map_or(0, |l| 1 - l);
+            let (lo, hi) = results.split_at_mut(1);
+            let (out, other) = if k == 0 { (&mut lo[0], &hi[0]) } else { (&mut hi[0], &lo[0]) };
+            let previous = if last.is_some() { other } else { &*primary };
+            let inputs = env_span::SpanInputs { primary, previous, textures, s, len };
+            env_span::evaluate_span(&a.combiner, &inputs, out);
+            last = Some(k);
         }
+        let result = last.map_or(&*primary, |k| &results[k]);
         for c in 0..4 {
-            for (o, &v) in span.attrs[slot::COLOR + c][..len].iter_mut().zip(&previous[c][..len]) {
+            for (o, &v) in span.attrs[slot::COLOR + c][..len].iter_mut().zip(&result[c][..len]) {
                 *o = v as f32;
             }
         }

@@ -82,8 +82,10 @@ pub fn texture_source_span(texels: &[[f32; 4]], base: BaseFormat, s: f64, out: &
 }
 
 /// Argument `k`'s lane for channel `channel` (3 is alpha): table 3.25's
-/// operand of the source, as [`super::env`] takes it.
-fn operand_lane(src: Source, op: Operand, channel: usize, k: &Combiner, inp: &SpanInputs, out: &mut Lane) {
+/// operand of the source, as [`super::env`] takes it. A plain colour or
+/// alpha operand is the source's own lane; the others are computed into
+/// `scratch`.
+fn operand_lane<'a>(src: Source, op: Operand, channel: usize, k: &Combiner, inp: &'a SpanInputs, scratch: &'a mut Lane) -> &'a [f64] {
     let len = inp.len.min(SPAN_MAX);
     let s = inp.s;
     let lanes: &Lanes = match src {
@@ -98,26 +100,33 @@ fn operand_lane(src: Source, op: Operand, channel: usize, k: &Combiner, inp: &Sp
                 Operand::Alpha => c[3],
                 Operand::OneMinusAlpha => s - c[3],
             };
-            out[..len].fill(v);
-            return;
+            scratch[..len].fill(v);
+            return &scratch[..len];
         }
     };
-    let (o, (v, minus)) = (
-        &mut out[..len],
-        match op {
-            Operand::Color => (&lanes[channel][..len], false),
-            Operand::OneMinusColor => (&lanes[channel][..len], true),
-            Operand::Alpha => (&lanes[3][..len], false),
-            Operand::OneMinusAlpha => (&lanes[3][..len], true),
-        },
-    );
-    if minus {
-        for (o, &v) in o.iter_mut().zip(v) {
-            *o = s - v;
-        }
-    } else {
-        o.copy_from_slice(v);
+    let (v, minus) = match op {
+        Operand::Color => (&lanes[channel][..len], false),
+        Operand::OneMinusColor => (&lanes[channel][..len], true),
+        Operand::Alpha => (&lanes[3][..len], false),
+        Operand::OneMinusAlpha => (&lanes[3][..len], true),
+    };
+    if !minus {
+        return v;
     }
+    for (o, &v) in scratch[..len].iter_mut().zip(v) {
+        *o = s - v;
+    }
+    &scratch[..len]
+}
+
+/// The lanes of a function's arguments (up to three) for one channel.
+fn arguments<'a>(f: Func, src: &[Source; 3], op: &[Operand; 3], channel: usize, k: &Combiner, inp: &'a SpanInputs, scratch: &'a mut [Lane; 3]) -> [&'a [f64]; 3] {
+    let [s0, s1, s2] = scratch;
+    let n = arity(f);
+    let a0 = operand_lane(src[0], op[0], channel, k, inp, s0);
+    let a1 = if n > 1 { operand_lane(src[1], op[1], channel, k, inp, s1) } else { &[] };
+    let a2 = if n > 2 { operand_lane(src[2], op[2], channel, k, inp, s2) } else { &[] };
+    [a0, a1, a2]
 }
 
 /// How many arguments a function reads.
@@ -129,35 +138,40 @@ fn arity(f: Func) -> usize {
     }
 }
 
-/// `f(a0, a1, a2)` of table 3.24 over a lane, as `env`'s `apply` computes it.
-fn apply_lane(f: Func, a: &[Lane; 3], s: f64, len: usize, out: &mut [f64]) {
-    let (a0, a1, a2) = (&a[0][..len], &a[1][..len], &a[2][..len]);
-    let o = &mut out[..len];
+/// `f(a0, a1, a2)` of table 3.24 over a lane, as `env`'s `apply` computes
+/// it; `a` holds the lanes [`arguments`] gave (as many as the function reads).
+fn apply_lane(f: Func, a: [&[f64]; 3], s: f64, len: usize, out: &mut [f64]) {
+    let o = &mut out[..len.min(SPAN_MAX)];
+    let [a0, a1, a2] = a;
     match f {
-        Func::Replace | Func::Dot3 | Func::Dot3Ext => o.copy_from_slice(a0),
+        Func::Replace | Func::Dot3 | Func::Dot3Ext => {
+            for (o, &x) in o.iter_mut().zip(a0) {
+                *o = x;
+            }
+        }
         Func::Modulate => {
-            for i in 0..len {
-                o[i] = a0[i] * a1[i] / s;
+            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                *o = x * y / s;
             }
         }
         Func::Add => {
-            for i in 0..len {
-                o[i] = a0[i] + a1[i];
+            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                *o = x + y;
             }
         }
         Func::AddSigned => {
-            for i in 0..len {
-                o[i] = a0[i] + a1[i] - s / 2.0;
+            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                *o = x + y - s / 2.0;
             }
         }
         Func::Interpolate => {
-            for i in 0..len {
-                o[i] = (a0[i] * a2[i] + a1[i] * (s - a2[i])) / s;
+            for (((o, &x), &y), &z) in o.iter_mut().zip(a0).zip(a1).zip(a2) {
+                *o = (x * z + y * (s - z)) / s;
             }
         }
         Func::Subtract => {
-            for i in 0..len {
-                o[i] = a0[i] - a1[i];
+            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                *o = x - y;
             }
         }
     }
@@ -173,11 +187,9 @@ pub fn evaluate_span(k: &Combiner, inp: &SpanInputs, out: &mut Lanes) {
         // 4·Σ(a0 − ½)(a1 − ½) in units of s: Σ(2a0 − s)(2a1 − s) / s.
         let mut sum = [0.0f64; SPAN_MAX];
         for c in 0..3 {
-            let [a0, a1, _] = &mut args;
-            operand_lane(k.src_rgb[0], k.op_rgb[0], c, k, inp, a0);
-            operand_lane(k.src_rgb[1], k.op_rgb[1], c, k, inp, a1);
-            for i in 0..len {
-                sum[i] += (2.0 * a0[i] - s) * (2.0 * a1[i] - s);
+            let [a0, a1, _] = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, &mut args);
+            for ((sum, &x), &y) in sum[..len].iter_mut().zip(a0).zip(a1) {
+                *sum += (2.0 * x - s) * (2.0 * y - s);
             }
         }
         for i in 0..len {
@@ -191,17 +203,13 @@ pub fn evaluate_span(k: &Combiner, inp: &SpanInputs, out: &mut Lanes) {
         }
     } else {
         for c in 0..3 {
-            for n in 0..arity(k.rgb) {
-                operand_lane(k.src_rgb[n], k.op_rgb[n], c, k, inp, &mut args[n]);
-            }
-            apply_lane(k.rgb, &args, s, len, &mut out[c]);
+            let a = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, &mut args);
+            apply_lane(k.rgb, a, s, len, &mut out[c]);
         }
     }
     if !k.dot3_alpha {
-        for n in 0..arity(k.alpha) {
-            operand_lane(k.src_alpha[n], k.op_alpha[n], 3, k, inp, &mut args[n]);
-        }
-        apply_lane(k.alpha, &args, s, len, &mut out[3]);
+        let a = arguments(k.alpha, &k.src_alpha, &k.op_alpha, 3, k, inp, &mut args);
+        apply_lane(k.alpha, a, s, len, &mut out[3]);
     }
     // EXT dot3 results are never scaled; everything else by RGB_SCALE and
     // ALPHA_SCALE (§3.8.13), as `env::evaluate` does.
