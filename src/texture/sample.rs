@@ -326,10 +326,15 @@ fn repeat_index(i: i32, n: i32) -> i32 {
 
 /// `u = N·s'` (§3.8.8), bounded to `[−2, N + 2]`: beyond that every wrap
 /// mode gives the same indices, and the bound keeps the integer conversion
-/// exact for ±∞ and 10³⁰.
+/// exact for ±∞ and 10³⁰. REPEAT and MIRRORED_REPEAT need no bound: their
+/// s' lies in [0, 1] (a difference of a value and a floor below it by less
+/// than one, rounded, or 0 for NaN), so u is already in `[0, N]`.
 #[inline(always)]
 fn scaled(w: Wrap, s: f64, n: i32) -> f64 {
-    (wrap_coord(w, s) * n as f64).clamp(-2.0, n as f64 + 2.0)
+    match w {
+        Wrap::Repeat | Wrap::MirroredRepeat => wrap_coord(w, s) * n as f64,
+        _ => (wrap_coord(w, s) * n as f64).clamp(-2.0, n as f64 + 2.0),
+    }
 }
 
 /// NEAREST on one axis (§3.8.8): `i = ⌊u⌋`, wrapped.
