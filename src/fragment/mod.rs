@@ -11,6 +11,10 @@
 //! [`alpha_test`], [`stencil`], [`depth`], [`blend`] (or [`logic_op`]),
 //! dithering, and the colour mask. [`generic`] runs them for any state; it
 //! is the reference that any specialised path must match bit for bit.
+//! Before texturing, an early depth test reads (never writes) the depth
+//! buffer so that fragments it is bound to discard are not textured
+//! (without stencil only; it changes no byte, see `early_depth`).
+//! [`rgba8`] is the 8-bit specialisation, for textured fragments too.
 
 pub mod alpha_test;
 pub mod blend;
