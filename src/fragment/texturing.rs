@@ -78,7 +78,7 @@ impl Scratch {
 #[derive(Clone, Debug, Default)]
 pub struct TextureSetup<'a> {
     pub units: Vec<ActiveUnit<'a>>,
-    /// Every unit has a specialised sampler: spans take [`Self::apply_fast`].
+    /// Every unit has a specialised sampler: spans take the lane-by-lane path.
     pub all_fast: bool,
 }
 

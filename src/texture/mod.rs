@@ -14,7 +14,7 @@
 //!   coordinates (§3.8.8), for [`sample`].
 //! * [`env`]: texture environments and combiners (§3.8.13).
 //! * [`env_span`]: the same combiners evaluated over a span, lane by lane
-//!   (bit-identical to [`env`]).
+//!   (bit-identical to [`env`](mod@env)).
 //!
 //! Stored texels are normalised `[f32; 4]` with the components the base
 //! format has in fixed places ([`BaseFormat`]): R, G, B, A for RGB(A); L in
