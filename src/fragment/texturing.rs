@@ -274,7 +274,8 @@ mod tests {
     use crate::ffi::enums::*;
     use crate::ffi::ext_enums::*;
     use crate::ffi::types::GLenum;
-    use crate::texture::{Image, Target};
+    use crate::texture::test_support::{pyramid, MIN_FILTERS};
+    use crate::texture::Target;
     use proptest::prelude::*;
 
     const BASES: [BaseFormat; 6] = [
@@ -284,14 +285,6 @@ mod tests {
         BaseFormat::LuminanceAlpha,
         BaseFormat::Alpha,
         BaseFormat::Intensity,
-    ];
-    const MIN_FILTERS: [GLenum; 6] = [
-        GL_NEAREST,
-        GL_LINEAR,
-        GL_NEAREST_MIPMAP_NEAREST,
-        GL_LINEAR_MIPMAP_NEAREST,
-        GL_NEAREST_MIPMAP_LINEAR,
-        GL_LINEAR_MIPMAP_LINEAR,
     ];
     const WRAPS: [GLenum; 4] = [GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_REPEAT];
     const MODES: [GLenum; 6] = [GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE];
@@ -310,41 +303,6 @@ mod tests {
     const SOURCES: [GLenum; 8] =
         [GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_TEXTURE0, GL_TEXTURE1, GL_TEXTURE2, GL_TEXTURE3];
     const OPERANDS: [GLenum; 4] = [GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA];
-
-    /// A texture of `w × h` and base format `base`, with a full pyramid of
-    /// 8-bit texels from `seed` in the stored layout of [`BaseFormat`].
-    fn texture(name: u32, (w, h): (i32, i32), base: BaseFormat, seed: u64) -> TextureObject {
-        let mut tex = TextureObject::new(name, Target::T2D);
-        let mut s = seed | 1;
-        let mut level8 = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s % 256) as f32 / 255.0
-        };
-        let (mut lw, mut lh, mut level) = (w, h, 0);
-        loop {
-            let texels = (0..lw * lh)
-                .map(|_| {
-                    let [r, g, b, a] = [level8(), level8(), level8(), level8()];
-                    match base {
-                        BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
-                        BaseFormat::Luminance | BaseFormat::Intensity => [r, 0.0, 0.0, 1.0],
-                        BaseFormat::LuminanceAlpha => [r, 0.0, 0.0, a],
-                        BaseFormat::Rgb => [r, g, b, 1.0],
-                        _ => [r, g, b, a],
-                    }
-                })
-                .collect();
-            let img = Image { dims: 2, width: lw, height: lh, depth: 1, border: 0, internal_format: GL_RGBA8, base, texels };
-            tex.faces[0][level] = Some(img);
-            if lw == 1 && lh == 1 {
-                break;
-            }
-            (lw, lh, level) = ((lw / 2).max(1), (lh / 2).max(1), level + 1);
-        }
-        tex
-    }
 
     #[derive(Debug, Clone)]
     struct UnitCase {
@@ -431,7 +389,7 @@ mod tests {
         for (u, uc) in c.units.iter().enumerate() {
             let Some(uc) = uc else { continue };
             let name = u as u32 + 1;
-            let mut tex = texture(name, uc.size, BASES[uc.base], uc.seed);
+            let mut tex = pyramid(name, uc.size, BASES[uc.base], uc.seed, false);
             tex.params.min_filter = MIN_FILTERS[uc.filters.0];
             tex.params.mag_filter = if uc.filters.1 { GL_LINEAR } else { GL_NEAREST };
             tex.params.wrap = [WRAPS[uc.wrap[0]], WRAPS[uc.wrap[1]], GL_REPEAT];

@@ -31,6 +31,8 @@ pub mod mipmap;
 pub mod object;
 pub mod sample;
 pub mod sample_fast;
+#[cfg(test)]
+pub(crate) mod test_support;
 
 /// Base internal formats (table 3.15).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

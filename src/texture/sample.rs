@@ -595,14 +595,7 @@ mod tests {
     }
 
     const WRAPS: [GLenum; 5] = [GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT];
-    const MIN_FILTERS: [GLenum; 6] = [
-        GL_NEAREST,
-        GL_LINEAR,
-        GL_NEAREST_MIPMAP_NEAREST,
-        GL_LINEAR_MIPMAP_NEAREST,
-        GL_NEAREST_MIPMAP_LINEAR,
-        GL_LINEAR_MIPMAP_LINEAR,
-    ];
+    use crate::texture::test_support::MIN_FILTERS;
     const COMPARE_FUNCS: [GLenum; 8] =
         [GL_LEQUAL, GL_GEQUAL, GL_LESS, GL_GREATER, GL_EQUAL, GL_NOTEQUAL, GL_ALWAYS, GL_NEVER];
 

@@ -223,62 +223,12 @@ fn filter<const WS: u8, const WT: u8>(lv: &Level<'_>, st: [f64; 2], linear: bool
 mod tests {
     use super::*;
     use crate::texture::sample::sample;
-    use crate::texture::Image;
+    use crate::texture::test_support::{pyramid, MIN_FILTERS};
     use proptest::prelude::*;
 
     const WRAPS: [GLenum; 5] = [GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_BORDER];
-    const MIN_FILTERS: [GLenum; 6] = [
-        GL_NEAREST,
-        GL_LINEAR,
-        GL_NEAREST_MIPMAP_NEAREST,
-        GL_LINEAR_MIPMAP_NEAREST,
-        GL_NEAREST_MIPMAP_LINEAR,
-        GL_LINEAR_MIPMAP_LINEAR,
-    ];
-
-    /// A texture of `w × h` with a full pyramid of 8-bit texels (or, with
-    /// `fine`, arbitrary f32 values in [0, 1]) drawn from `seed`.
     fn texture(w: i32, h: i32, seed: u64, fine: bool) -> TextureObject {
-        let mut tex = TextureObject::new(1, Target::T2D);
-        let mut s = seed | 1;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s
-        };
-        let (mut lw, mut lh, mut level) = (w, h, 0);
-        loop {
-            let texels = (0..lw * lh)
-                .map(|_| {
-                    [0; 4].map(|_| {
-                        let v = next();
-                        if fine {
-                            (v >> 40) as f32 / (1u64 << 24) as f32
-                        } else {
-                            (v % 256) as f32 / 255.0
-                        }
-                    })
-                })
-                .collect();
-            tex.faces[0][level] = Some(Image {
-                dims: 2,
-                width: lw,
-                height: lh,
-                depth: 1,
-                border: 0,
-                internal_format: GL_RGBA8,
-                base: BaseFormat::Rgba,
-                texels,
-            });
-            if lw == 1 && lh == 1 {
-                break;
-            }
-            lw = (lw / 2).max(1);
-            lh = (lh / 2).max(1);
-            level += 1;
-        }
-        tex
+        pyramid(1, (w, h), BaseFormat::Rgba, seed, fine)
     }
 
     fn coordinate() -> impl Strategy<Value = f64> {
