@@ -58,6 +58,8 @@ pub struct Scratch {
     primary: Lanes,
     /// Two buffers for the units' results, used in turn.
     results: [Lanes; 2],
+    /// Computed combiner operands.
+    args: [env_span::Lane; 3],
 }
 
 impl Scratch {
@@ -70,6 +72,7 @@ impl Scratch {
             textures: [lanes; MAX_TEXTURE_UNITS],
             primary: lanes,
             results: [lanes; 2],
+            args: [[0.0; SPAN_MAX]; 3],
         })
     }
 }
@@ -188,7 +191,7 @@ impl<'a> TextureSetup<'a> {
         }
         // Unit results alternate between the two result buffers; the first
         // unit's previous colour is the primary colour itself.
-        let Scratch { primary, results, textures, .. } = w;
+        let Scratch { primary, results, textures, args, .. } = w;
         let mut last: Option<usize> = None;
         for a in self.units.iter().filter(|a| a.blends) {
             let k = last.map_or(0, |l| 1 - l);
@@ -196,7 +199,7 @@ impl<'a> TextureSetup<'a> {
             let (out, other) = if k == 0 { (&mut lo[0], &hi[0]) } else { (&mut hi[0], &lo[0]) };
             let previous = if last.is_some() { other } else { &*primary };
             let inputs = env_span::SpanInputs { primary, previous, textures, s, len };
-            env_span::evaluate_span(&a.combiner, &inputs, out);
+            env_span::evaluate_span(&a.combiner, &inputs, out, args);
             last = Some(k);
         }
         let result = last.map_or(&*primary, |k| &results[k]);

@@ -178,16 +178,16 @@ fn apply_lane(f: Func, a: [&[f64]; 3], s: f64, len: usize, out: &mut [f64]) {
 }
 
 /// [`env::evaluate`] for every fragment of the span: the unit's result
-/// lanes in `out`, clamped to `[0, s]`.
-pub fn evaluate_span(k: &Combiner, inp: &SpanInputs, out: &mut Lanes) {
+/// lanes in `out`, clamped to `[0, s]`. `args` is working memory for
+/// computed operands (its contents do not matter).
+pub fn evaluate_span(k: &Combiner, inp: &SpanInputs, out: &mut Lanes, args: &mut [Lane; 3]) {
     let len = inp.len.min(SPAN_MAX);
     let s = inp.s;
-    let mut args = [[0.0f64; SPAN_MAX]; 3];
     if matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
         // 4·Σ(a0 − ½)(a1 − ½) in units of s: Σ(2a0 − s)(2a1 − s) / s.
         let mut sum = [0.0f64; SPAN_MAX];
         for c in 0..3 {
-            let [a0, a1, _] = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, &mut args);
+            let [a0, a1, _] = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, args);
             for ((sum, &x), &y) in sum[..len].iter_mut().zip(a0).zip(a1) {
                 *sum += (2.0 * x - s) * (2.0 * y - s);
             }
@@ -203,12 +203,12 @@ pub fn evaluate_span(k: &Combiner, inp: &SpanInputs, out: &mut Lanes) {
         }
     } else {
         for c in 0..3 {
-            let a = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, &mut args);
+            let a = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, args);
             apply_lane(k.rgb, a, s, len, &mut out[c]);
         }
     }
     if !k.dot3_alpha {
-        let a = arguments(k.alpha, &k.src_alpha, &k.op_alpha, 3, k, inp, &mut args);
+        let a = arguments(k.alpha, &k.src_alpha, &k.op_alpha, 3, k, inp, args);
         apply_lane(k.alpha, a, s, len, &mut out[3]);
     }
     // EXT dot3 results are never scaled; everything else by RGB_SCALE and
