@@ -11,6 +11,10 @@
 //! [`alpha_test`], [`stencil`], [`depth`], [`blend`] (or [`logic_op`]),
 //! dithering, and the colour mask. [`generic`] runs them for any state; it
 //! is the reference that any specialised path must match bit for bit.
+//! Before texturing, an early depth test reads (never writes) the depth
+//! buffer so that fragments it is bound to discard are not textured
+//! (without stencil only; it changes no byte, see `early_depth`).
+//! [`rgba8`] is the 8-bit specialisation, for textured fragments too.
 
 pub mod alpha_test;
 pub mod blend;
@@ -211,13 +215,16 @@ pub struct FragmentPipeline<'a> {
     pub state: &'a FragmentState,
     pub textures: &'a texturing::TextureSetup<'a>,
     pub span: Box<Span>,
+    /// Working memory of the textured span path (none without texturing).
+    pub texture_scratch: Option<Box<texturing::Scratch>>,
     /// Fragments that passed the alpha, stencil and depth tests.
     pub samples_passed: u64,
 }
 
 impl<'a> FragmentPipeline<'a> {
     pub fn new(fb: &'a mut Framebuffer, state: &'a FragmentState, textures: &'a texturing::TextureSetup<'a>) -> Self {
-        FragmentPipeline { fb, state, textures, span: Box::default(), samples_passed: 0 }
+        let texture_scratch = textures.is_active().then(texturing::Scratch::new);
+        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, samples_passed: 0 }
     }
 }
 
@@ -227,12 +234,35 @@ impl FragmentSink for FragmentPipeline<'_> {
     }
 
     fn flush_scratch(&mut self) {
-        if self.textures.is_active() {
-            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0));
+        if let Some(scratch) = self.texture_scratch.as_deref_mut() {
+            let live = early_depth(self.fb, self.state, &self.span);
+            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), scratch, &live);
         }
         let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
         self.samples_passed += process_span(fb, fs, span) as u64;
     }
+}
+
+/// The early depth test: which fragments of `span` can still pass the
+/// depth test, judged against the depth buffer as it is (read, not
+/// written). Texturing skips the others, which the depth test discards
+/// whatever their colour. Without stencil only: with it, the alpha test
+/// decides whether a depth-failing fragment updates the stencil buffer
+/// (§4.1.4–4.1.6), so its colour still matters. Nothing writes depth
+/// between this and the real test, and a span's pixels are distinct, so
+/// the two agree.
+fn early_depth(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> [bool; SPAN_MAX] {
+    let mut live = [true; SPAN_MAX];
+    let len = span.len.min(SPAN_MAX);
+    if let (None, Some(dt), Some(db)) = (&fs.stencil, &fs.depth, fb.depth.as_mut()) {
+        let read_only = DepthTest { write: false, ..*dt };
+        let conv = db.to_fixed_fn();
+        let x0 = span.x.max(0) as usize;
+        if let Some(row) = db.row_mut(span.y).get_mut(x0..x0 + len) {
+            depth::test_span(&read_only, &conv, &span.z[..len], row, &mut live[..len]);
+        }
+    }
+    live
 }
 
 /// Runs a span through the fragment operations on the path `fs` selected;
@@ -265,7 +295,7 @@ pub fn compare<T: PartialOrd>(func: GLenum, a: T, b: T) -> bool {
 
 /// `SOFTGL_GENERIC=1` runs every state on the generic path (for comparing
 /// against it and measuring what the specialisations gain).
-fn force_generic() -> bool {
+pub(crate) fn force_generic() -> bool {
     static FORCE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
     *FORCE.get_or_init(|| std::env::var_os("SOFTGL_GENERIC").is_some_and(|v| v != "0"))
 }

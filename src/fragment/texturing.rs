@@ -7,16 +7,26 @@
 //! colour in units of the colour buffer's levels. Hands on: the textured
 //! colour in the same units. Reads: the texture state, through the
 //! per-draw [`TextureSetup`].
+//!
+//! Two paths give the same bits: [`TextureSetup::shade`] runs one fragment
+//! through the generic sampler ([`sample::sample`], [`lod::lod`]) and
+//! combiner ([`env::evaluate`]); when every unit's texture is one
+//! [`Sampler2D`] accepts, a span goes unit by unit through the specialised
+//! sampler and then through the combiners lane by lane
+//! ([`crate::texture::env_span`]). `SOFTGL_GENERIC=1` keeps every draw on
+//! the first (the tests below compare the two over random states).
 
 use crate::state::texture::TextureState;
 use crate::state::transform::MAX_TEXTURE_UNITS;
 use crate::texture::env::{self, CombineInputs, Combiner};
+use crate::texture::env_span::{self, Lanes};
 use crate::texture::object::TextureObject;
 use crate::texture::lod::{self, CoordDerivatives, Plane};
+use crate::texture::sample_fast::Sampler2D;
 use crate::texture::{sample, BaseFormat};
 use crate::vertex::slot;
 
-use super::Span;
+use super::{Span, SPAN_MAX};
 
 /// A unit that applies a texture.
 #[derive(Clone, Debug)]
@@ -33,19 +43,59 @@ pub struct ActiveUnit<'a> {
     /// True when the level of detail cannot change the sample: no mipmaps,
     /// and the same filter for magnification and minification.
     pub lod_free: bool,
+    /// The specialised sampler, where the texture is one it accepts.
+    pub fast: Option<Sampler2D<'a>>,
+}
+
+/// Working memory of the specialised span path, kept by the fragment
+/// pipeline so that no span allocates or clears it. Lanes of units that
+/// apply no texture are never read (those units' readers do not blend).
+pub struct Scratch {
+    st: [[f64; 2]; SPAN_MAX],
+    lambda: [f64; SPAN_MAX],
+    texels: [[f32; 4]; SPAN_MAX],
+    textures: [Lanes; MAX_TEXTURE_UNITS],
+    primary: Lanes,
+    /// Two buffers for the units' results, used in turn.
+    results: [Lanes; 2],
+    /// Computed combiner operands.
+    args: [env_span::Lane; 3],
+}
+
+impl Scratch {
+    pub fn new() -> Box<Scratch> {
+        let lanes = [[0.0; SPAN_MAX]; 4];
+        Box::new(Scratch {
+            st: [[0.0; 2]; SPAN_MAX],
+            lambda: [0.0; SPAN_MAX],
+            texels: [[0.0; 4]; SPAN_MAX],
+            textures: [lanes; MAX_TEXTURE_UNITS],
+            primary: lanes,
+            results: [lanes; 2],
+            args: [[0.0; SPAN_MAX]; 3],
+        })
+    }
 }
 
 /// The texturing of one draw call, resolved from the texture state.
 #[derive(Clone, Debug, Default)]
 pub struct TextureSetup<'a> {
     pub units: Vec<ActiveUnit<'a>>,
+    /// Every unit has a specialised sampler: spans take the lane-by-lane path.
+    pub all_fast: bool,
 }
 
 impl<'a> TextureSetup<'a> {
     /// The units that apply a texture: enabled, and with a complete texture
     /// object bound to the enabled target of highest precedence (§3.8.10,
-    /// §3.8.15).
+    /// §3.8.15). Specialised samplers are used where they apply, except
+    /// under `SOFTGL_GENERIC=1`.
     pub fn new(state: &'a TextureState) -> Self {
+        Self::with_fast_paths(state, !super::force_generic())
+    }
+
+    /// [`Self::new`], with the specialised samplers only when `fast`.
+    pub fn with_fast_paths(state: &'a TextureState, fast: bool) -> Self {
         let mut units = Vec::new();
         for (u, tu) in state.units.iter().enumerate() {
             let Some(target) = tu.active_target() else { continue };
@@ -62,13 +112,15 @@ impl<'a> TextureSetup<'a> {
                 lod_bias: tu.env.lod_bias as f64,
                 blends: true,
                 lod_free: !object.uses_mipmaps() && object.params.min_filter == object.params.mag_filter,
+                fast: if fast { Sampler2D::new(object) } else { None },
             });
         }
         let applying: Vec<usize> = units.iter().map(|a| a.unit).collect();
         for a in &mut units {
             a.blends = (0..MAX_TEXTURE_UNITS).all(|n| !a.combiner.reads_texture(n) || applying.contains(&n));
         }
-        TextureSetup { units }
+        let all_fast = !units.is_empty() && units.iter().all(|a| a.fast.is_some());
+        TextureSetup { units, all_fast }
     }
 
     pub fn is_active(&self) -> bool {
@@ -83,12 +135,77 @@ impl<'a> TextureSetup<'a> {
     /// Textures every fragment of `span`: its primary colour (in units of
     /// `levels`) is replaced by the textured colour, so the fragment
     /// operations that follow, generic or specialised, see one input.
-    pub fn apply_to_span(&self, span: &mut Span, levels: f64) {
-        for i in 0..span.len {
+    /// `scratch` is working memory for the specialised path. Fragments
+    /// with `live[i]` false (which a later test is known to discard) need
+    /// no texture: they are not sampled, and their colour is left
+    /// unspecified.
+    pub fn apply_to_span(&self, span: &mut Span, levels: f64, scratch: &mut Scratch, live: &[bool; SPAN_MAX]) {
+        if self.all_fast {
+            self.apply_fast(span, levels, scratch, live);
+            return;
+        }
+        for i in 0..span.len.min(SPAN_MAX) {
+            if !live[i] {
+                continue;
+            }
             let primary = crate::numeric::widen4(span.color(i));
             let c = self.shade(span, i, primary, levels);
             for (k, v) in c.iter().enumerate() {
                 span.attrs[slot::COLOR + k][i] = *v as f32;
+            }
+        }
+        span.constant &= !(0xF << slot::COLOR);
+    }
+
+    /// [`Self::apply_to_span`] unit by unit over the span, with the
+    /// specialised samplers and the combiners evaluated lane by lane
+    /// ([`env_span`]): the same coordinates, λ, texels and combiner
+    /// arithmetic as [`Self::shade`] gives each fragment.
+    fn apply_fast(&self, span: &mut Span, s: f64, w: &mut Scratch, live: &[bool; SPAN_MAX]) {
+        let len = span.len.min(SPAN_MAX);
+        for a in &self.units {
+            let Some(smp) = &a.fast else { continue };
+            let base = slot::TEX + 4 * a.unit;
+            if a.lod_free {
+                let (sa, ta, qa) = (&span.attrs[base][..len], &span.attrs[base + 1][..len], &span.attrs[base + 3][..len]);
+                for i in 0..len {
+                    let q = qa[i] as f64;
+                    let (sv, tv) = (sa[i] as f64, ta[i] as f64);
+                    w.st[i] = if q != 0.0 { [sv / q, tv / q] } else { [sv, tv] };
+                }
+                w.lambda[..len].fill(0.0);
+            } else {
+                for i in 0..len {
+                    let (coord, deriv) = coords_and_derivatives(a.unit, span, i);
+                    w.st[i] = [coord[0], coord[1]];
+                    w.lambda[i] = smp.lambda(&deriv, a.lod_bias as f32);
+                }
+            }
+            smp.sample_span(&w.st[..len], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
+            env_span::texture_source_span(&w.texels[..len], a.base, s, &mut w.textures[a.unit]);
+        }
+        for c in 0..4 {
+            for (p, &v) in w.primary[c][..len].iter_mut().zip(&span.attrs[slot::COLOR + c][..len]) {
+                *p = v as f64;
+            }
+        }
+        // Unit results alternate between the two result buffers; the first
+        // unit's previous colour is the primary colour itself.
+        let Scratch { primary, results, textures, args, .. } = w;
+        let mut last: Option<usize> = None;
+        for a in self.units.iter().filter(|a| a.blends) {
+            let k = last.map_or(0, |l| 1 - l);
+            let (lo, hi) = results.split_at_mut(1);
+            let (out, other) = if k == 0 { (&mut lo[0], &hi[0]) } else { (&mut hi[0], &lo[0]) };
+            let previous = if last.is_some() { other } else { &*primary };
+            let inputs = env_span::SpanInputs { primary, previous, textures, s, len };
+            env_span::evaluate_span(&a.combiner, &inputs, out, args);
+            last = Some(k);
+        }
+        let result = last.map_or(&*primary, |k| &results[k]);
+        for c in 0..4 {
+            for (o, &v) in span.attrs[slot::COLOR + c][..len].iter_mut().zip(&result[c][..len]) {
+                *o = v as f32;
             }
         }
         span.constant &= !(0xF << slot::COLOR);
@@ -148,4 +265,302 @@ fn sample_unit(a: &ActiveUnit, span: &Span, i: usize) -> [f32; 4] {
     let (coord, deriv) = coords_and_derivatives(a.unit, span, i);
     let lambda = lod::lod(a.object, coord, &deriv, a.lod_bias as f32);
     sample::sample(a.object, coord, lambda)
+}
+
+#[cfg(test)]
+mod tests {
+    //! The specialised span path against the per-fragment generic path, over
+    //! random units, textures, environments and spans: every fragment's
+    //! textured colour must have the same bits.
+
+    use super::*;
+    use crate::ffi::enums::*;
+    use crate::ffi::ext_enums::*;
+    use crate::ffi::types::GLenum;
+    use crate::texture::test_support::{pyramid, MIN_FILTERS};
+    use crate::texture::Target;
+    use proptest::prelude::*;
+
+    const BASES: [BaseFormat; 6] = [
+        BaseFormat::Rgba,
+        BaseFormat::Rgb,
+        BaseFormat::Luminance,
+        BaseFormat::LuminanceAlpha,
+        BaseFormat::Alpha,
+        BaseFormat::Intensity,
+    ];
+    const WRAPS: [GLenum; 4] = [GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_REPEAT];
+    const MODES: [GLenum; 6] = [GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE];
+    const RGB_FUNCS: [GLenum; 10] = [
+        GL_REPLACE,
+        GL_MODULATE,
+        GL_ADD,
+        GL_ADD_SIGNED,
+        GL_INTERPOLATE,
+        GL_SUBTRACT,
+        GL_DOT3_RGB,
+        GL_DOT3_RGBA,
+        GL_DOT3_RGB_EXT,
+        GL_DOT3_RGBA_EXT,
+    ];
+    const SOURCES: [GLenum; 8] =
+        [GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_TEXTURE0, GL_TEXTURE1, GL_TEXTURE2, GL_TEXTURE3];
+    const OPERANDS: [GLenum; 4] = [GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA];
+
+    #[derive(Debug, Clone)]
+    struct UnitCase {
+        size: (i32, i32),
+        base: usize,
+        seed: u64,
+        filters: (usize, bool),
+        wrap: [usize; 2],
+        mode: usize,
+        /// combine RGB and alpha functions, three sources and operands of
+        /// each, RGB and alpha scale.
+        combine: (usize, usize, [usize; 6], [usize; 6], [u8; 2]),
+        color: [u8; 4],
+        lod_bias: f32,
+    }
+
+    fn unit_case() -> impl Strategy<Value = UnitCase> {
+        (
+            (1i32..33, 1i32..33),
+            0..6usize,
+            any::<u64>(),
+            (0..6usize, any::<bool>()),
+            [0..4usize, 0..4usize],
+            0..6usize,
+            (0..10usize, 0..6usize, [(); 6].map(|_| 0..8usize), [(); 6].map(|_| 0..4usize), [0..3u8, 0..3u8]),
+            any::<[u8; 4]>(),
+            -2.0f32..2.0,
+        )
+            .prop_map(|(size, base, seed, filters, wrap, mode, combine, color, lod_bias)| UnitCase {
+                size,
+                base,
+                seed,
+                filters,
+                wrap,
+                mode,
+                combine,
+                color,
+                lod_bias,
+            })
+    }
+
+    #[derive(Debug, Clone)]
+    struct Case {
+        units: Vec<Option<UnitCase>>,
+        len: usize,
+        colors: Vec<[f32; 4]>,
+        /// Per unit and fragment: s, t, r, q (already times 1/w).
+        coords: Vec<[f32; 16]>,
+        inv_w: Vec<f64>,
+        grads: Vec<f64>,
+        /// Fragments an early test has discarded (their colour is free).
+        dead: Vec<bool>,
+    }
+
+    fn case() -> impl Strategy<Value = Case> {
+        (
+            proptest::collection::vec(proptest::option::of(unit_case()), MAX_TEXTURE_UNITS),
+            1..=SPAN_MAX,
+            proptest::collection::vec(
+                [0u32..=255, 0u32..=255, 0u32..=255, 0u32..=255].prop_map(|c| c.map(|v| v as f32)),
+                SPAN_MAX,
+            ),
+            proptest::collection::vec(
+                prop_oneof![8 => -4.0f32..4.0, 1 => -1e6f32..1e6, 1 => Just(0.0f32)],
+                16 * SPAN_MAX,
+            ),
+            proptest::collection::vec(0.01f64..4.0, SPAN_MAX),
+            proptest::collection::vec(-0.05f64..0.05, 2 * 16),
+            proptest::collection::vec(proptest::bool::weighted(0.2), SPAN_MAX),
+        )
+            .prop_map(|(units, len, colors, flat, inv_w, grads, dead)| Case {
+                units,
+                len,
+                colors,
+                coords: flat.chunks(16).map(|c| c.try_into().unwrap()).collect(),
+                inv_w,
+                grads,
+                dead,
+            })
+    }
+
+    fn texture_state(c: &Case) -> TextureState {
+        let mut st = TextureState::default();
+        for (u, uc) in c.units.iter().enumerate() {
+            let Some(uc) = uc else { continue };
+            let name = u as u32 + 1;
+            let mut tex = pyramid(name, uc.size, BASES[uc.base], uc.seed, false);
+            tex.params.min_filter = MIN_FILTERS[uc.filters.0];
+            tex.params.mag_filter = if uc.filters.1 { GL_LINEAR } else { GL_NEAREST };
+            tex.params.wrap = [WRAPS[uc.wrap[0]], WRAPS[uc.wrap[1]], GL_REPEAT];
+            st.objects.insert(name, tex);
+            let unit = &mut st.units[u];
+            unit.enabled[Target::T2D.index()] = true;
+            unit.bound[Target::T2D.index()] = name;
+            let env = &mut unit.env;
+            env.mode = MODES[uc.mode];
+            env.color = uc.color.map(|v| v as f32 / 255.0);
+            env.lod_bias = uc.lod_bias;
+            let (rgb, alpha, src, op, scale) = uc.combine;
+            let _ = env.set(GL_COMBINE_RGB, RGB_FUNCS[rgb] as f64);
+            let _ = env.set(GL_COMBINE_ALPHA, RGB_FUNCS[alpha] as f64);
+            for k in 0..3 {
+                let _ = env.set(GL_SOURCE0_RGB + k as GLenum, SOURCES[src[k]] as f64);
+                let _ = env.set(GL_SOURCE0_ALPHA + k as GLenum, SOURCES[src[3 + k]] as f64);
+                let _ = env.set(GL_OPERAND0_RGB + k as GLenum, OPERANDS[op[k]] as f64);
+                let _ = env.set(GL_OPERAND0_ALPHA + k as GLenum, OPERANDS[2 + op[3 + k] % 2] as f64);
+            }
+            let _ = env.set(GL_RGB_SCALE, (1u32 << scale[0]) as f64);
+            let _ = env.set(GL_ALPHA_SCALE, (1u32 << scale[1]) as f64);
+        }
+        st
+    }
+
+    fn span(c: &Case) -> Box<Span> {
+        let mut sp = Box::new(Span::new());
+        sp.begin(3, 5, c.len);
+        for i in 0..c.len {
+            for k in 0..4 {
+                sp.attrs[slot::COLOR + k][i] = c.colors[i][k];
+            }
+            for k in 0..16 {
+                sp.attrs[slot::TEX + k][i] = c.coords[i][k];
+            }
+            sp.inv_w[i] = c.inv_w[i];
+        }
+        for k in 0..16 {
+            sp.grad[slot::TEX + k] = [c.grads[2 * k], c.grads[2 * k + 1]];
+        }
+        sp
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(1500))]
+
+        #[test]
+        fn fast_texturing_gives_the_generic_paths_bits(c in case()) {
+            let st = texture_state(&c);
+            let generic = TextureSetup::with_fast_paths(&st, false);
+            let fast = TextureSetup::with_fast_paths(&st, true);
+            prop_assert!(!generic.all_fast);
+            let any_unit = c.units.iter().any(|u| u.is_some());
+            prop_assert_eq!(fast.all_fast, any_unit, "every generated texture is one the fast sampler takes");
+            let mut scratch = Scratch::new();
+            let (mut a, mut b) = (span(&c), span(&c));
+            let mut live = [true; SPAN_MAX];
+            for (l, &d) in live.iter_mut().zip(&c.dead) {
+                *l = !d;
+            }
+            generic.apply_to_span(&mut a, 255.0, &mut scratch, &live);
+            fast.apply_to_span(&mut b, 255.0, &mut scratch, &live);
+            let bits = |sp: &Span, k: usize| -> Vec<Option<u32>> {
+                (0..c.len).map(|i| live[i].then(|| sp.attrs[slot::COLOR + k][i].to_bits())).collect()
+            };
+            for k in 0..4 {
+                prop_assert_eq!(bits(&a, k), bits(&b, k), "channel {}", k);
+            }
+            prop_assert_eq!(a.constant, b.constant);
+        }
+    }
+
+    /// A run of spans over the same pixels through the fragment pipeline,
+    /// which skips texturing where the early depth test fails, against
+    /// texturing every fragment and then the fragment operations: the same
+    /// colour and depth bytes and the same sample counts.
+    #[derive(Debug, Clone)]
+    struct DepthCase {
+        unit: UnitCase,
+        depth: (GLenum, bool),
+        alpha: Option<(GLenum, u8)>,
+        blend: bool,
+        spans: Vec<(Vec<f64>, Vec<[f32; 4]>, Vec<[f32; 2]>)>,
+    }
+
+    fn depth_case() -> impl Strategy<Value = DepthCase> {
+        let span = (
+            proptest::collection::vec(0.0f64..1.0, 16),
+            proptest::collection::vec([0u32..=255, 0u32..=255, 0u32..=255, 0u32..=255].prop_map(|c| c.map(|v| v as f32)), 16),
+            proptest::collection::vec([-2.0f32..2.0, -2.0f32..2.0], 16),
+        );
+        (
+            unit_case(),
+            (GL_NEVER..=GL_ALWAYS, any::<bool>()),
+            proptest::option::of((GL_NEVER..=GL_ALWAYS, any::<u8>())),
+            any::<bool>(),
+            proptest::collection::vec(span, 1..6),
+        )
+            .prop_map(|(unit, depth, alpha, blend, spans)| DepthCase { unit, depth, alpha, blend, spans })
+    }
+
+    fn run_depth_case(c: &DepthCase, early: bool) -> (Vec<u8>, Vec<u32>, u64) {
+        use crate::ffi::boundary::ExternalBuffer;
+        use crate::fragment::{FragmentPipeline, FragmentSink, FragmentState};
+        use crate::framebuffer::{ChannelType, ColorBuffer, DepthBuffer, Framebuffer, PixelLayout};
+        const W: usize = 16;
+        let mut mem = vec![7u8; 4 * W];
+        let ext = unsafe { ExternalBuffer::new(mem.as_mut_ptr(), mem.len()) }.unwrap();
+        let mut fb = Framebuffer {
+            color: ColorBuffer::new(ext, W as i32, 1, PixelLayout::RGBA, ChannelType::U8),
+            depth: Some(DepthBuffer::new(24, W as i32, 1)),
+            stencil: None,
+            accum: None,
+            width: W as i32,
+            height: 1,
+        };
+        fb.depth.as_mut().unwrap().data.fill(0x80_0000);
+        let mut state = crate::state::State::new(W as i32, 1);
+        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![] };
+        state.texture = texture_state(&tc);
+        let pf = &mut state.per_fragment;
+        pf.depth_test = true;
+        (pf.depth_func, pf.depth_mask) = c.depth;
+        if let Some((func, r)) = c.alpha {
+            pf.alpha_test = true;
+            pf.set_alpha_func(func, r as f32 / 255.0).unwrap();
+        }
+        if c.blend {
+            pf.blend = true;
+            pf.set_blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA).unwrap();
+        }
+        let fs = FragmentState::new(&state, &fb);
+        let textures = TextureSetup::new(&state.texture);
+        let mut samples = 0;
+        for (z, colors, st) in &c.spans {
+            let mut pipe = FragmentPipeline::new(&mut fb, &fs, &textures);
+            let sp = pipe.scratch();
+            sp.begin(0, 0, W);
+            for i in 0..W {
+                sp.z[i] = z[i];
+                for k in 0..4 {
+                    sp.attrs[slot::COLOR + k][i] = colors[i][k];
+                }
+                sp.attrs[slot::TEX][i] = st[i][0];
+                sp.attrs[slot::TEX + 1][i] = st[i][1];
+                sp.attrs[slot::TEX + 3][i] = 1.0;
+            }
+            if early {
+                pipe.flush_scratch();
+            } else {
+                let mut scratch = Scratch::new();
+                textures.apply_to_span(&mut pipe.span, 255.0, &mut scratch, &[true; SPAN_MAX]);
+                pipe.samples_passed += crate::fragment::process_span(pipe.fb, pipe.state, &pipe.span) as u64;
+            }
+            samples += pipe.samples_passed;
+        }
+        let depth = fb.depth.take().unwrap().data.to_vec();
+        drop(fb);
+        (mem, depth, samples)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(500))]
+
+        #[test]
+        fn early_depth_test_changes_no_byte(c in depth_case()) {
+            prop_assert_eq!(run_depth_case(&c, true), run_depth_case(&c, false));
+        }
+    }
 }
