@@ -124,12 +124,19 @@ pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, 
         }
         _ => src,
     };
-    for (i, px) in row.chunks_exact_mut(4).enumerate() {
-        if !live[i] {
-            continue;
+    let word = |i: usize| (out[0][i] << shift[0]) | (out[1][i] << shift[1]) | (out[2][i] << shift[2]) | (out[3][i] << shift[3]);
+    // Without a test every fragment lives: the store loop then has no
+    // branch (and vectorises).
+    if !DEPTH && fs.alpha_test.is_none() {
+        for (i, px) in row.chunks_exact_mut(4).enumerate() {
+            px.copy_from_slice(&word(i).to_le_bytes());
         }
-        let word = (out[0][i] << shift[0]) | (out[1][i] << shift[1]) | (out[2][i] << shift[2]) | (out[3][i] << shift[3]);
-        px.copy_from_slice(&word.to_le_bytes());
+        return len as u32;
+    }
+    for (i, px) in row.chunks_exact_mut(4).enumerate() {
+        if live[i] {
+            px.copy_from_slice(&word(i).to_le_bytes());
+        }
     }
     live[..len].iter().filter(|&&l| l).count() as u32
 }
