@@ -61,10 +61,8 @@ fn the_index_array_is_client_state_that_feeds_the_current_index_only() {
     o.pixel_projection();
     let idx: [i16; 3] = [4, 5, 6];
     let pos: [f32; 6] = [0.5, 0.5, 1.5, 0.5, 0.5, 0.5];
-    unsafe {
-        glIndexPointer(GL_SHORT, 0, idx.as_ptr().cast());
-        glVertexPointer(2, GL_FLOAT, 0, pos.as_ptr().cast());
-    }
+    glIndexPointer(GL_SHORT, 0, idx.as_ptr().cast());
+    glVertexPointer(2, GL_FLOAT, 0, pos.as_ptr().cast());
     glEnableClientState(GL_INDEX_ARRAY);
     glEnableClientState(GL_VERTEX_ARRAY);
     assert_eq!(glIsEnabled(GL_INDEX_ARRAY), GL_TRUE);
@@ -77,14 +75,14 @@ fn the_index_array_is_client_state_that_feeds_the_current_index_only() {
     assert_eq!(o.pixel(0, 0), [255, 0, 0, 255], "indices do not colour RGBA fragments");
     glArrayElement(2);
     assert_eq!(float(GL_CURRENT_INDEX), 6.0);
-    unsafe { glIndexPointer(GL_UNSIGNED_INT, 0, idx.as_ptr().cast()) };
+    glIndexPointer(GL_UNSIGNED_INT, 0, idx.as_ptr().cast());
     assert_eq!(glGetError(), GL_INVALID_ENUM);
-    unsafe { glIndexPointer(GL_INT, -4, idx.as_ptr().cast()) };
+    glIndexPointer(GL_INT, -4, idx.as_ptr().cast());
     assert_eq!(glGetError(), GL_INVALID_VALUE);
     glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
     glDisableClientState(GL_INDEX_ARRAY);
     glPopClientAttrib();
     assert_eq!(glIsEnabled(GL_INDEX_ARRAY), GL_TRUE);
-    unsafe { glInterleavedArrays(GL_V2F, 0, pos.as_ptr().cast()) };
+    glInterleavedArrays(GL_V2F, 0, pos.as_ptr().cast());
     assert_eq!(glIsEnabled(GL_INDEX_ARRAY), GL_FALSE, "glInterleavedArrays disables it");
 }
