@@ -48,25 +48,32 @@ fn is_constant_factor(f: GLenum) -> bool {
     matches!(f, GL_CONSTANT_COLOR | GL_ONE_MINUS_CONSTANT_COLOR | GL_CONSTANT_ALPHA | GL_ONE_MINUS_CONSTANT_ALPHA)
 }
 
-/// `round(num / 255)` of a sum of 8-bit products, clamped to [0, 255].
+/// `round(num / 255)` of a sum of 8-bit products, clamped to [0, 255]:
+/// `⌊(num + 127) / 255⌋` of the clamped sum (no sum of products lies
+/// halfway), computed as `(t + (t >> 8)) >> 8` with `t = num + 128`, which
+/// equals it on [0, 255²] (checked exhaustively below) and has no branch
+/// or division, so span loops vectorise.
 #[inline]
 fn round255(num: i32) -> u8 {
-    if num <= 0 {
-        0
-    } else if num >= 255 * 255 {
-        255
-    } else {
-        ((num + 127) / 255) as u8
-    }
+    let t = num.clamp(0, 255 * 255) as u32 + 128;
+    ((t + (t >> 8)) >> 8) as u8
 }
 
 /// A colour channel (in units of 1/255) to 8 bits exactly as the generic
 /// path converts it. The sum lies in [0.5, 255.5] (a NaN is taken as 0 by
 /// `max`), so the truncation through `i32` is the `u32` one without its
-/// saturation checks.
+/// saturation checks. (In `f32` the sum would round up to the next integer
+/// just below a half, 0.49999997 + 0.5 giving 1, so it stays `f64`.)
 #[inline]
 fn to_u8(c: f32) -> u32 {
-    ((c as f64).max(0.0).min(255.0) + 0.5) as i32 as u32
+    // `max`/`min` written as comparisons: a NaN fails `c > 0` and becomes
+    // 0, as with `f64::max`, and the loops over a span vectorise.
+    let c = c as f64;
+    let c = if c > 0.0 { c } else { 0.0 };
+    let c = if c < 255.0 { c } else { 255.0 };
+    // SAFETY: c + 0.5 lies in [0.5, 255.5], within i32; without the
+    // saturating conversion's NaN check the loops vectorise.
+    unsafe { (c + 0.5).to_int_unchecked::<i32>() as u32 }
 }
 
 /// Returns how many fragments passed the alpha and depth tests (all
@@ -330,6 +337,22 @@ mod tests {
             prop_assert_eq!(g_color, f_color);
             prop_assert_eq!(g_depth, f_depth);
             prop_assert_eq!(g_passed, f_passed, "occlusion-query counts differ");
+        }
+    }
+
+    #[test]
+    fn round255_is_the_rounded_quotient_on_every_sum_of_products() {
+        let reference = |num: i32| -> u8 {
+            if num <= 0 {
+                0
+            } else if num >= 255 * 255 {
+                255
+            } else {
+                ((num + 127) / 255) as u8
+            }
+        };
+        for num in -2 * 255 * 255..=2 * 255 * 255 {
+            assert_eq!(round255(num), reference(num), "{num}");
         }
     }
 

@@ -54,12 +54,21 @@ impl DepthBuffer {
 /// Window z to depth-buffer fixed point: `round(clamp(z) · (2ⁿ − 1))`.
 #[derive(Clone, Copy, Debug)]
 pub struct DepthConversion {
+    /// 2ᵇ − 1 for a b-bit buffer (b ≤ 32).
     max: f64,
 }
 
 impl DepthConversion {
+    /// `⌊clamp(z, 0, 1)·max + ½⌋` (a NaN counts as 0, as `f64::max`
+    /// gives), the window z as a stored depth.
     #[inline]
     pub fn convert(&self, z: f64) -> u32 {
-        (super::color::clamp01(z) * self.max + 0.5) as u32
+        // The clamp as comparisons (a NaN fails `z > 0`): no NaN checks in
+        // span loops.
+        let z = if z > 0.0 { z } else { 0.0 };
+        let z = if z < 1.0 { z } else { 1.0 };
+        // SAFETY: the value lies in [0.5, max + 0.5] with max ≤ 2³² − 1, so
+        // its truncation fits u32.
+        unsafe { (z * self.max + 0.5).to_int_unchecked::<u32>() }
     }
 }
