@@ -40,10 +40,12 @@ impl Rng {
     }
     /// A GL enum: usually a real one, sometimes garbage.
     fn enumerant(&mut self) -> GLenum {
-        const REAL: [GLenum; 24] = [
+        const REAL: [GLenum; 36] = [
             GL_TEXTURE_2D, GL_BLEND, GL_DEPTH_TEST, GL_RGBA, GL_RGB, GL_UNSIGNED_BYTE, GL_FLOAT, GL_TRIANGLES, GL_QUADS,
             GL_LINES, GL_POINTS, GL_POLYGON, GL_SRC_ALPHA, GL_ONE, GL_LESS, GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE,
-            GL_LIGHTING, GL_LIGHT0, GL_FOG, GL_ARRAY_BUFFER, GL_COMBINE, GL_DOT3_RGB_EXT,
+            GL_LIGHTING, GL_LIGHT0, GL_FOG, GL_ARRAY_BUFFER, GL_COMBINE, GL_DOT3_RGB_EXT, GL_COMPILE_AND_EXECUTE,
+            GL_ACCUM, GL_RETURN, GL_COLOR, GL_DEPTH, GL_STENCIL, GL_MAP_COLOR, GL_PIXEL_MAP_R_TO_R, GL_MAP1_VERTEX_3,
+            GL_FILL, GL_SELECT, GL_FEEDBACK,
         ];
         if self.below(4) == 0 {
             self.next() as GLenum
@@ -69,7 +71,7 @@ fn twenty_thousand_random_calls_never_crash_and_leave_a_working_context() {
         let p = if r.below(3) == 0 { std::ptr::null_mut() } else { scratch.as_mut_ptr() };
         let fp = if r.below(3) == 0 { std::ptr::null() } else { floats.as_ptr() };
         unsafe {
-            match r.below(40) {
+            match r.below(54) {
                 0 => glEnable(e1),
                 1 => glDisable(e1),
                 2 => glBegin(e1),
@@ -109,6 +111,42 @@ fn twenty_thousand_random_calls_never_crash_and_leave_a_working_context() {
                 36 => glRasterPos3f(f1, f2, f3),
                 37 => glPolygonMode(e1, e2),
                 38 => glClipPlane(e1, [f1 as f64, f2 as f64, f3 as f64, 1.0].as_ptr()),
+                39 => glNewList(1 + r.below(4) as u32, if r.below(2) == 0 { GL_COMPILE } else { e1 }),
+                40 => glEndList(),
+                41 => {
+                    // Only outside a list: a list calling itself twice would
+                    // recurse exponentially (legal, and as slow in any GL).
+                    let mut compiling = 0;
+                    glGetIntegerv(GL_LIST_INDEX, &mut compiling);
+                    if compiling == 0 {
+                        glCallList(r.below(6) as u32);
+                    }
+                }
+                42 => glDeleteLists(r.below(6) as u32, i1 % 8),
+                43 => {
+                    let _ = glGenLists(i1 % 4);
+                }
+                44 => glAccum(e1, f1),
+                45 => glCopyPixels(i1 % 32, i2 % 32, r.int() % 32, r.int() % 32, e1),
+                46 => glPixelTransferf(e1, f1),
+                47 => glPixelMapfv(e1, i1 % 17, fp),
+                48 => glMap1f(e1, f1, f2, i1 % 8, i2 % 10, fp),
+                49 => glEvalMesh2(e1, i1 % 9, i2 % 9, r.int() % 9, r.int() % 9),
+                50 => glMapGrid2f(i1 % 9, f1, f2, i2 % 9, f3, f1),
+                51 => {
+                    // The buffers hold at most 1024 values of `scratch`;
+                    // render mode goes back to GL_RENDER before it is freed.
+                    let n = i1 % 1025;
+                    if r.below(2) == 0 {
+                        glSelectBuffer(n, p.cast());
+                    } else {
+                        glFeedbackBuffer(n, e1, p.cast());
+                    }
+                }
+                52 => {
+                    let _ = glRenderMode(e1);
+                }
+                53 => glPushName(i1 as u32),
                 _ => glTexGeni(e1, e2, i1),
             }
         }
@@ -118,8 +156,11 @@ fn twenty_thousand_random_calls_never_crash_and_leave_a_working_context() {
         // what the panic boundary records for a caught panic, i.e. a bug.
         assert_ne!(err, GL_OUT_OF_MEMORY, "a command panicked");
     }
-    // Whatever state was left: close any glBegin, reset, and draw.
+    // Whatever state was left: close any glBegin and list, back to
+    // rendering, reset, and draw.
     glEnd();
+    glEndList();
+    glRenderMode(GL_RENDER);
     while glGetError() != GL_NO_ERROR {}
     for _ in 0..40 {
         glPopAttrib();
