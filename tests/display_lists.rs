@@ -180,7 +180,6 @@ fn a_scene_from_a_list_matches_the_scene_drawn_directly_even_after_its_client_me
     unsafe { scene(&m) };
     assert_eq!(glGetError(), GL_NO_ERROR);
     let direct = frame(&o);
-    let fresh = Offscreen::new(W, H);
     assert!(direct.pixels().any(|p| *p != direct.get_pixel(0, 0).to_owned()), "the scene draws something");
 
     for mode in [GL_COMPILE, GL_COMPILE_AND_EXECUTE] {
@@ -204,7 +203,6 @@ fn a_scene_from_a_list_matches_the_scene_drawn_directly_even_after_its_client_me
         assert_same(&format!("list compiled in mode {mode:#x} replays the direct frame"), &direct, &frame(&o));
         m = saved;
     }
-    drop(fresh);
 }
 
 #[test]

@@ -102,10 +102,12 @@ impl Elements {
         }
     }
 
-    fn iter(&self) -> Box<dyn Iterator<Item = usize> + '_> {
+    /// The elements in order, without a dynamic call per element (the
+    /// draw reads one per vertex).
+    fn iter(&self) -> ElementsIter<'_> {
         match self {
-            Elements::Range(r) => Box::new(r.clone()),
-            Elements::List(v) => Box::new(v.iter().copied()),
+            Elements::Range(r) => ElementsIter::Range(r.clone()),
+            Elements::List(v) => ElementsIter::List(v.iter()),
         }
     }
 
@@ -113,6 +115,23 @@ impl Elements {
         match self {
             Elements::Range(r) => r.clone().next_back(),
             Elements::List(v) => v.iter().max().copied(),
+        }
+    }
+}
+
+enum ElementsIter<'a> {
+    Range(std::ops::Range<usize>),
+    List(std::slice::Iter<'a, usize>),
+}
+
+impl Iterator for ElementsIter<'_> {
+    type Item = usize;
+
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        match self {
+            ElementsIter::Range(r) => r.next(),
+            ElementsIter::List(l) => l.next().copied(),
         }
     }
 }

@@ -27,7 +27,7 @@ pub extern "C" fn glCallList(list: GLuint) {
 /// `lists` is NULL or points to `n` elements of `type_`.
 #[no_mangle]
 pub unsafe extern "C" fn glCallLists(n: GLsizei, type_: GLenum, lists: *const GLvoid) {
-    let offsets = |_: &mut crate::context::Context| -> Result<Vec<u32>, GLenum> {
+    let offsets = || -> Result<Vec<u32>, GLenum> {
         if n < 0 {
             return Err(super::enums::GL_INVALID_VALUE);
         }
@@ -38,11 +38,11 @@ pub unsafe extern "C" fn glCallLists(n: GLsizei, type_: GLenum, lists: *const GL
     compiled_from_memory(
         true,
         |c| {
-            let o = offsets(c)?;
+            let o = offsets()?;
             c.call_lists(&o)
         },
-        |c| {
-            let o = offsets(c)?;
+        |_| {
+            let o = offsets()?;
             Ok(move |c: &mut crate::context::Context| c.call_lists(&o))
         },
     )

@@ -17,20 +17,12 @@ use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
 use crate::state::GlResult;
 
-/// The framebuffer values a copy reads.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PixelSource {
-    Color,
-    Depth,
-    Stencil,
-}
-
 impl Context {
     /// Window pixel `(x, y)` of `source` after the pixel-transfer
     /// operations: RGBA, or the depth or stencil index in the first
     /// component; `None` outside the buffer or when there is no such
     /// buffer.
-    pub(crate) fn read_transferred(&self, source: PixelSource, x: i64, y: i64) -> Option<[f64; 4]> {
+    pub(crate) fn read_transferred(&self, source: GroupKind, x: i64, y: i64) -> Option<[f64; 4]> {
         let fb = &self.framebuffer;
         if x < 0 || y < 0 || x >= fb.width as i64 || y >= fb.height as i64 {
             return None;
@@ -38,12 +30,12 @@ impl Context {
         let (x, y) = (x as i32, y as i32);
         let t = &self.state.pixel_transfer;
         match source {
-            PixelSource::Color => fb.color.as_ref().map(|cb| t.color(cb.read(x, y))),
-            PixelSource::Depth => fb.depth.as_ref().map(|db| {
+            GroupKind::Color => fb.color.as_ref().map(|cb| t.color(cb.read(x, y))),
+            GroupKind::Depth => fb.depth.as_ref().map(|db| {
                 let z = db.data[db.index(x, y)] as f64 / db.max_value() as f64;
                 [t.depth(z), 0.0, 0.0, 0.0]
             }),
-            PixelSource::Stencil => fb.stencil.as_ref().map(|sb| [t.stencil(sb.data[sb.index(x, y)] as f64), 0.0, 0.0, 0.0]),
+            GroupKind::Stencil => fb.stencil.as_ref().map(|sb| [t.stencil(sb.data[sb.index(x, y)] as f64), 0.0, 0.0, 0.0]),
         }
     }
 
@@ -53,22 +45,16 @@ impl Context {
     /// the drawable has no buffer of that type. An invalid raster position
     /// copies nothing.
     pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
-        let (source, kind) = match ty {
-            GL_COLOR => (PixelSource::Color, GroupKind::Color),
-            GL_DEPTH => (PixelSource::Depth, GroupKind::Depth),
-            GL_STENCIL => (PixelSource::Stencil, GroupKind::Stencil),
+        let kind = match ty {
+            GL_COLOR => GroupKind::Color,
+            GL_DEPTH => GroupKind::Depth,
+            GL_STENCIL => GroupKind::Stencil,
             _ => return Err(GL_INVALID_ENUM),
         };
         if width < 0 || height < 0 {
             return Err(GL_INVALID_VALUE);
         }
-        let fb = &self.framebuffer;
-        let present = match source {
-            PixelSource::Color => true,
-            PixelSource::Depth => fb.depth.is_some(),
-            PixelSource::Stencil => fb.stencil.is_some(),
-        };
-        if !present {
+        if !kind.has_buffer_in(&self.framebuffer) {
             return Err(GL_INVALID_OPERATION);
         }
         // In feedback and selection modes the copy is reported, not drawn.
@@ -89,7 +75,7 @@ impl Context {
         groups.try_reserve_exact(w * rows.len()).map_err(|_| GL_OUT_OF_MEMORY)?;
         for j in rows.clone() {
             for i in cols.clone() {
-                groups.push(self.read_transferred(source, x as i64 + i as i64, y as i64 + j as i64));
+                groups.push(self.read_transferred(kind, x as i64 + i as i64, y as i64 + j as i64));
             }
         }
         let (i0, j0) = (cols.start, rows.start);

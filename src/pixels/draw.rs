@@ -172,8 +172,7 @@ impl Context {
             Source::Stencil => GroupKind::Stencil,
             _ => GroupKind::Color,
         };
-        let fb = &self.framebuffer;
-        if (kind == GroupKind::Depth && fb.depth.is_none()) || (kind == GroupKind::Stencil && fb.stencil.is_none()) {
+        if !kind.has_buffer_in(&self.framebuffer) {
             return Err(GL_INVALID_OPERATION);
         }
         if !self.pixel_rectangle(GL_DRAW_PIXEL_TOKEN) {
@@ -269,12 +268,26 @@ impl Context {
     }
 }
 
-/// What the groups of a pixel rectangle are.
+/// What the groups of a pixel rectangle are, and so which framebuffer
+/// values a copy reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GroupKind {
     Color,
     Depth,
     Stencil,
+}
+
+impl GroupKind {
+    /// Whether the framebuffer has the buffer these groups need: a depth
+    /// or stencil image without one is `GL_INVALID_OPERATION` (§3.6.4,
+    /// §4.3.3); colour groups always have a place to go.
+    pub fn has_buffer_in(self, fb: &crate::framebuffer::Framebuffer) -> bool {
+        match self {
+            GroupKind::Color => true,
+            GroupKind::Depth => fb.depth.is_some(),
+            GroupKind::Stencil => fb.stencil.is_some(),
+        }
+    }
 }
 
 impl Context {

@@ -36,7 +36,7 @@ use crate::ffi::enums::*;
 use crate::ffi::ext_enums::*;
 use crate::ffi::types::GLenum;
 use crate::framebuffer::color::clamp01;
-use crate::pixels::copy::PixelSource;
+use crate::pixels::draw::GroupKind;
 use crate::pixels::format::{self, check_type, color_channels, Element, Source};
 use crate::pixels::read::{components, store_components};
 use crate::pixels::unpack;
@@ -410,11 +410,11 @@ impl Context {
 
     /// The buffer a copy into a texture of `base` reads, or
     /// `GL_INVALID_OPERATION` when the drawable has none.
-    fn copy_source(&self, base: BaseFormat) -> GlResult<PixelSource> {
+    fn copy_source(&self, base: BaseFormat) -> GlResult<GroupKind> {
         if base == BaseFormat::DepthComponent {
-            self.framebuffer.depth.as_ref().map(|_| PixelSource::Depth).ok_or(GL_INVALID_OPERATION)
+            self.framebuffer.depth.as_ref().map(|_| GroupKind::Depth).ok_or(GL_INVALID_OPERATION)
         } else {
-            self.framebuffer.color.as_ref().map(|_| PixelSource::Color).ok_or(GL_INVALID_OPERATION)
+            self.framebuffer.color.as_ref().map(|_| GroupKind::Color).ok_or(GL_INVALID_OPERATION)
         }
     }
 
