@@ -573,13 +573,14 @@ fn differential_osdemo_style_program_matches_mesa_off_primitive_edges() {
 }
 
 /// The mipmapped plane: level-of-detail arithmetic is where implementations
-/// differ by design (the spec allows approximations of ρ and λ; softgl
-/// computes them exactly per fragment, llvmpipe and softpipe per 2 × 2 quad
-/// with their own approximations), so a pixel on a level boundary can take a
-/// neighbouring level. The bar: softgl differs from llvmpipe by more than 2
-/// steps on no more pixels than softpipe, Mesa's other rasterizer, does.
+/// differ by design (§3.8.8 allows approximations of ρ). By default softgl
+/// evaluates λ once per 2 × 2 pixel quad, as llvmpipe does (forward
+/// differences, a logarithm linear between powers of two; see
+/// `texture::lod::LodEvaluation`), so the bar is the issue's: fewer than
+/// 0.1 % of pixels more than 2 steps from llvmpipe. softpipe, whose ρ is
+/// the spec's cruder max-of-components bound, is reported beside it.
 #[test]
-fn differential_mipmapped_tilted_plane_differs_from_llvmpipe_no_more_than_softpipe_does() {
+fn differential_mipmapped_tilted_plane_differs_from_llvmpipe_beyond_two_steps_on_under_0_1_percent() {
     let rel = "mesa/mipmap_plane.c";
     let Some(d) = differential("differential_mipmap", rel, "llvmpipe") else { return };
     let src = source(rel);
@@ -591,10 +592,11 @@ fn differential_mipmapped_tilted_plane_differs_from_llvmpipe_no_more_than_softpi
         d.beyond_two_steps, mesa_spread, d.pixels
     );
     assert!(
-        d.beyond_two_steps <= mesa_spread,
-        "{}: {} pixels beyond 2 steps from llvmpipe, more than softpipe's {}",
+        d.beyond_two_steps * 1000 < d.pixels,
+        "{}: {} of {} pixels beyond 2 steps from llvmpipe (softpipe: {})",
         d.what,
         d.beyond_two_steps,
+        d.pixels,
         mesa_spread
     );
 }

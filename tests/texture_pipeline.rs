@@ -170,3 +170,63 @@ fn multitexture_units_apply_in_order_with_their_own_coordinates() {
     // 255 · 128/255 = 128 exactly; alpha 255 · 255/255.
     assert_eq!(quadrants(&o), [[128, 0, 0, 255], [0, 128, 0, 255], [0, 0, 128, 255], [128, 128, 128, 255]]);
 }
+
+/// A floor receding from the viewer, textured with a 64 × 64 pyramid whose
+/// level k is one solid grey (40·k), NEAREST_MIPMAP_NEAREST, under the
+/// given `GL_PERSPECTIVE_CORRECTION_HINT`: which level each pixel took.
+fn levels_on_a_tilted_plane(hint: GLenum) -> Vec<Vec<u8>> {
+    let o = Offscreen::new(64, 64);
+    let mut name = 0;
+    unsafe { glGenTextures(1, &mut name) };
+    glBindTexture(GL_TEXTURE_2D, name);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for level in 0..7 {
+        let size = 64 >> level;
+        let texels = vec![(40 * level) as u8; size * size];
+        unsafe { glTexImage2D(GL_TEXTURE_2D, level as i32, GL_LUMINANCE as i32, size as i32, size as i32, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels.as_ptr().cast()) };
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as i32);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    glEnable(GL_TEXTURE_2D);
+    glHint(GL_PERSPECTIVE_CORRECTION_HINT, hint);
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 100.0);
+    glMatrixMode(GL_MODELVIEW);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (s, t, x, z) in [(0.0, 0.0, -2.0, -1.0), (8.0, 0.0, 2.0, -1.0), (8.0, 64.0, 2.0, -40.0), (0.0, 64.0, -2.0, -40.0)] {
+        glTexCoord2f(s, t);
+        glVertex3f(x, -0.6, z);
+    }
+    glEnd();
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    (0..64).map(|y| (0..64).map(|x| o.pixel(x, y)[0] / 40).collect()).collect()
+}
+
+/// Aligned 2 × 2 quads of covered pixels whose pixels took different levels.
+fn quads_with_two_levels(levels: &[Vec<u8>]) -> usize {
+    let mut mixed = 0;
+    for y in (0..64).step_by(2) {
+        for x in (0..64).step_by(2) {
+            let q = [levels[y][x], levels[y][x + 1], levels[y + 1][x], levels[y + 1][x + 1]];
+            if q.iter().all(|&l| l > 0) && q.iter().any(|&l| l != q[0]) {
+                mixed += 1;
+            }
+        }
+    }
+    mixed
+}
+
+#[test]
+fn level_of_detail_is_one_per_pixel_quad_by_default_and_per_fragment_under_the_nicest_hint() {
+    let quad = levels_on_a_tilted_plane(GL_DONT_CARE);
+    let shown: std::collections::BTreeSet<u8> = quad.iter().flatten().copied().collect();
+    assert!(shown.len() >= 4, "several levels on the plane: {shown:?}");
+    assert_eq!(quads_with_two_levels(&quad), 0, "one level per 2 × 2 quad by default");
+    assert_eq!(levels_on_a_tilted_plane(GL_FASTEST), quad);
+    let exact = levels_on_a_tilted_plane(GL_NICEST);
+    assert!(quads_with_two_levels(&exact) > 0, "per-fragment λ crosses level boundaries inside quads");
+    let differing = quad.iter().flatten().zip(exact.iter().flatten()).filter(|(a, b)| a != b).count();
+    assert!(differing > 0 && differing < 64 * 64 / 10, "the two forms differ only along level boundaries: {differing}");
+}

@@ -21,7 +21,7 @@ use crate::state::transform::MAX_TEXTURE_UNITS;
 use crate::texture::env::{self, CombineInputs, Combiner};
 use crate::texture::env_span::{self, Lanes};
 use crate::texture::object::TextureObject;
-use crate::texture::lod::{self, CoordDerivatives, Plane};
+use crate::texture::lod::{self, CoordDerivatives, LodEvaluation, Plane};
 use crate::texture::sample_fast::Sampler2D;
 use crate::texture::{sample, BaseFormat};
 use crate::vertex::slot;
@@ -45,6 +45,8 @@ pub struct ActiveUnit<'a> {
     pub lod_free: bool,
     /// The specialised sampler, where the texture is one it accepts.
     pub fast: Option<Sampler2D<'a>>,
+    /// Per fragment or per quad ([`LodEvaluation`]).
+    pub lod_eval: LodEvaluation,
 }
 
 /// Working memory of the specialised span path, kept by the fragment
@@ -89,13 +91,14 @@ impl<'a> TextureSetup<'a> {
     /// The units that apply a texture: enabled, and with a complete texture
     /// object bound to the enabled target of highest precedence (§3.8.10,
     /// §3.8.15). Specialised samplers are used where they apply, except
-    /// under `SOFTGL_GENERIC=1`.
-    pub fn new(state: &'a TextureState) -> Self {
-        Self::with_fast_paths(state, !super::force_generic())
+    /// under `SOFTGL_GENERIC=1`. λ is evaluated as `lod_eval` says (from
+    /// `GL_PERSPECTIVE_CORRECTION_HINT`, [`LodEvaluation::from_hint`]).
+    pub fn new(state: &'a TextureState, lod_eval: LodEvaluation) -> Self {
+        Self::with_fast_paths(state, lod_eval, !super::force_generic())
     }
 
     /// [`Self::new`], with the specialised samplers only when `fast`.
-    pub fn with_fast_paths(state: &'a TextureState, fast: bool) -> Self {
+    pub fn with_fast_paths(state: &'a TextureState, lod_eval: LodEvaluation, fast: bool) -> Self {
         let mut units = Vec::new();
         for (u, tu) in state.units.iter().enumerate() {
             let Some(target) = tu.active_target() else { continue };
@@ -113,6 +116,7 @@ impl<'a> TextureSetup<'a> {
                 blends: true,
                 lod_free: !object.uses_mipmaps() && object.params.min_filter == object.params.mag_filter,
                 fast: if fast { Sampler2D::new(object) } else { None },
+                lod_eval,
             });
         }
         let applying: Vec<usize> = units.iter().map(|a| a.unit).collect();
@@ -175,10 +179,24 @@ impl<'a> TextureSetup<'a> {
                 }
                 w.lambda[..len].fill(0.0);
             } else {
-                for i in 0..len {
-                    let (coord, deriv) = coords_and_derivatives(a.unit, span, i);
+                let q = &span.attrs[base + 3];
+                let mut i = 0;
+                while i < len {
+                    let (coord, deriv) = coords_and_derivatives(a.unit, a.lod_eval, span, i);
                     w.st[i] = [coord[0], coord[1]];
-                    w.lambda[i] = smp.lambda(&deriv, a.lod_bias as f32);
+                    w.lambda[i] = smp.lambda(&deriv, a.lod_bias as f32, a.lod_eval);
+                    // The quad's right fragment has the same derivatives
+                    // (unless a q of 0 gives either none).
+                    let pair = a.lod_eval == LodEvaluation::PerQuad && i + 1 < len && quad_source(span, i + 1) == i;
+                    if pair && q[i] != 0.0 && q[i + 1] != 0.0 {
+                        let (num, den) = planes(base, span, i + 1);
+                        let c = lod::divided(num, den);
+                        w.st[i + 1] = [c[0], c[1]];
+                        w.lambda[i + 1] = w.lambda[i];
+                        i += 2;
+                    } else {
+                        i += 1;
+                    }
                 }
             }
             smp.sample_span(&w.st[..len], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
@@ -230,22 +248,51 @@ impl<'a> TextureSetup<'a> {
     }
 }
 
-/// The unit's texture coordinates at fragment `i`, divided by q, and their
-/// derivatives in window x and y: the planes of attribute/w that the
-/// rasterizer hands on, through the exact quotient rule of
-/// [`lod::derivatives_projective`] (§3.8.8 asks for ∂u/∂x and friends).
-fn coords_and_derivatives(unit: usize, span: &Span, i: usize) -> ([f64; 3], CoordDerivatives) {
-    let base = slot::TEX + 4 * unit;
+/// The planes of unit slots `base..base + 4` (`s/w, t/w, r/w, q/w`) at
+/// fragment `i`: values there and gradients.
+fn planes(base: usize, span: &Span, i: usize) -> ([Plane; 3], Plane) {
     let inv_w = span.inv_w[i];
     let plane = |s: usize| Plane { value: span.attrs[s][i] as f64 * inv_w, dx: span.grad[s][0], dy: span.grad[s][1] };
-    let (coord, d) = lod::derivatives_projective([plane(base), plane(base + 1), plane(base + 2)], plane(base + 3));
+    ([plane(base), plane(base + 1), plane(base + 2)], plane(base + 3))
+}
+
+/// The fragment whose planes give fragment `i` its quad's derivatives: the
+/// quad's left (even x) fragment when the span holds it, else `i` itself.
+/// The two fragments of a quad in one span so share λ bit for bit, and
+/// the span path computes it once for both.
+fn quad_source(span: &Span, i: usize) -> usize {
+    let x = span.x.wrapping_add(i as i32);
+    if x & 1 == 1 && i > 0 {
+        i - 1
+    } else {
+        i
+    }
+}
+
+/// The unit's texture coordinates at fragment `i`, divided by q, and their
+/// derivatives in window x and y (§3.8.8 asks for ∂u/∂x and friends), from
+/// the planes of attribute/w that the rasterizer hands on: through the
+/// exact quotient rule of [`lod::derivatives_projective`], or as the
+/// differences across the fragment's 2 × 2 quad of [`lod::derivatives_quad`]
+/// (taken from [`quad_source`]'s planes).
+fn coords_and_derivatives(unit: usize, eval: LodEvaluation, span: &Span, i: usize) -> ([f64; 3], CoordDerivatives) {
+    let base = slot::TEX + 4 * unit;
     // q = 0 is legal input (a degenerate projection); its coordinates are
     // taken undivided rather than infinite.
     if span.attrs[base + 3][i] == 0.0 {
         let raw = [0, 1, 2].map(|c| span.attrs[base + c][i] as f64);
         return (raw, CoordDerivatives::default());
     }
-    (coord, d)
+    let (num, den) = planes(base, span, i);
+    match eval {
+        LodEvaluation::PerFragment => lod::derivatives_projective(num, den),
+        LodEvaluation::PerQuad => {
+            let j = quad_source(span, i);
+            let (qnum, qden) = planes(base, span, j);
+            let x = span.x.wrapping_add(j as i32);
+            (lod::divided(num, den), lod::derivatives_quad(qnum, qden, [(x & 1) as f64, (span.y & 1) as f64]))
+        }
+    }
 }
 
 fn sample_unit(a: &ActiveUnit, span: &Span, i: usize) -> [f32; 4] {
@@ -262,8 +309,8 @@ fn sample_unit(a: &ActiveUnit, span: &Span, i: usize) -> [f32; 4] {
         });
         return sample::sample(a.object, coord, 0.0);
     }
-    let (coord, deriv) = coords_and_derivatives(a.unit, span, i);
-    let lambda = lod::lod(a.object, coord, &deriv, a.lod_bias as f32);
+    let (coord, deriv) = coords_and_derivatives(a.unit, a.lod_eval, span, i);
+    let lambda = lod::lod(a.object, coord, &deriv, a.lod_bias as f32, a.lod_eval);
     sample::sample(a.object, coord, lambda)
 }
 
@@ -358,6 +405,9 @@ mod tests {
         grads: Vec<f64>,
         /// Fragments an early test has discarded (their colour is free).
         dead: Vec<bool>,
+        /// The span's window position (its parity places the quads).
+        origin: (i32, i32),
+        lod_eval: LodEvaluation,
     }
 
     fn case() -> impl Strategy<Value = Case> {
@@ -375,8 +425,9 @@ mod tests {
             proptest::collection::vec(0.01f64..4.0, SPAN_MAX),
             proptest::collection::vec(-0.05f64..0.05, 2 * 16),
             proptest::collection::vec(proptest::bool::weighted(0.2), SPAN_MAX),
+            ((0i32..4, 0i32..4), any::<bool>()),
         )
-            .prop_map(|(units, len, colors, flat, inv_w, grads, dead)| Case {
+            .prop_map(|(units, len, colors, flat, inv_w, grads, dead, (origin, quad))| Case {
                 units,
                 len,
                 colors,
@@ -384,6 +435,8 @@ mod tests {
                 inv_w,
                 grads,
                 dead,
+                origin,
+                lod_eval: if quad { LodEvaluation::PerQuad } else { LodEvaluation::PerFragment },
             })
     }
 
@@ -421,7 +474,7 @@ mod tests {
 
     fn span(c: &Case) -> Box<Span> {
         let mut sp = Box::new(Span::new());
-        sp.begin(3, 5, c.len);
+        sp.begin(c.origin.0, c.origin.1, c.len);
         for i in 0..c.len {
             for k in 0..4 {
                 sp.attrs[slot::COLOR + k][i] = c.colors[i][k];
@@ -443,8 +496,8 @@ mod tests {
         #[test]
         fn fast_texturing_gives_the_generic_paths_bits(c in case()) {
             let st = texture_state(&c);
-            let generic = TextureSetup::with_fast_paths(&st, false);
-            let fast = TextureSetup::with_fast_paths(&st, true);
+            let generic = TextureSetup::with_fast_paths(&st, c.lod_eval, false);
+            let fast = TextureSetup::with_fast_paths(&st, c.lod_eval, true);
             prop_assert!(!generic.all_fast);
             let any_unit = c.units.iter().any(|u| u.is_some());
             prop_assert_eq!(fast.all_fast, any_unit, "every generated texture is one the fast sampler takes");
@@ -512,7 +565,7 @@ mod tests {
         };
         fb.depth.as_mut().unwrap().data.fill(0x80_0000);
         let mut state = crate::state::State::new(W as i32, 1);
-        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![] };
+        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![], origin: (0, 0), lod_eval: LodEvaluation::PerQuad };
         state.texture = texture_state(&tc);
         let pf = &mut state.per_fragment;
         pf.depth_test = true;
@@ -526,7 +579,7 @@ mod tests {
             pf.set_blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA).unwrap();
         }
         let fs = FragmentState::new(&state, &fb);
-        let textures = TextureSetup::new(&state.texture);
+        let textures = TextureSetup::new(&state.texture, LodEvaluation::PerQuad);
         let mut samples = 0;
         for (z, colors, st) in &c.spans {
             let mut pipe = FragmentPipeline::new(&mut fb, &fs, &textures);

@@ -19,11 +19,22 @@
 //! * Cube maps (§3.8.6): the derivatives are those of the direction
 //!   `(rx, ry, rz)`; [`lod`] carries them through the face projection of
 //!   table 3.19 to derivatives of the face's `s, t`.
+//! * Two evaluations ([`LodEvaluation`]), chosen by
+//!   `GL_PERSPECTIVE_CORRECTION_HINT` (the hint on the quality of texture
+//!   coordinate interpolation): `GL_NICEST` takes the exact derivatives at
+//!   each fragment and λ = log₂ ρ, the spec's real-number form; otherwise
+//!   λ is evaluated once per 2 × 2 quad of pixels, from forward differences
+//!   ([`derivatives_quad`]) and a log₂ that is linear between powers of two
+//!   ([`log2_rho`]), as Mesa's rasterizers and GPUs do. The quad form is the
+//!   default: it is what images made with Mesa show, and §3.8.8 allows it
+//!   (see [`LodEvaluation::PerQuad`] for how far it may move λ).
 //!
 //! Never panics and allocates nothing; every input, NaN and ∞ included,
 //! gives a λ that is not NaN.
 
 use super::object::{SamplerParams, TextureObject, MAX_LEVELS};
+use crate::ffi::enums::GL_NICEST;
+use crate::ffi::types::GLenum;
 use super::sample::cube_axes;
 use super::Target;
 
@@ -32,6 +43,41 @@ use super::Target;
 /// reaches from any level to any other, so a larger bound would change
 /// nothing but λ values that are clamped to a level anyway.
 pub const MAX_TEXTURE_LOD_BIAS: f32 = MAX_LEVELS as f32;
+
+/// How λ is evaluated at a fragment (§3.8.8 lets an implementation
+/// approximate ρ; this chooses between the exact form and the usual one).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LodEvaluation {
+    /// The exact derivatives at the fragment's centre
+    /// ([`derivatives_projective`]) and λ = log₂ ρ.
+    PerFragment,
+    /// One λ for each 2 × 2 quad of window pixels whose lower left pixel
+    /// has even x and y: the derivatives are the forward differences of the
+    /// divided coordinates between that pixel's centre and its right and
+    /// upper neighbours ([`derivatives_quad`]), and log₂ ρ is linear between
+    /// powers of two ([`log2_rho`]). Against [`Self::PerFragment`], λ moves
+    /// by at most [`QUAD_LOG2_MAX_ERROR`] through the logarithm, plus the
+    /// change of the exact λ across the quad (a difference is the mean
+    /// derivative between two pixel centres).
+    #[default]
+    PerQuad,
+}
+
+impl LodEvaluation {
+    /// The evaluation `GL_PERSPECTIVE_CORRECTION_HINT`'s mode asks for.
+    pub fn from_hint(mode: GLenum) -> Self {
+        if mode == GL_NICEST {
+            LodEvaluation::PerFragment
+        } else {
+            LodEvaluation::PerQuad
+        }
+    }
+}
+
+/// How far below log₂ ρ the quad evaluation's logarithm may be:
+/// `max over m ∈ [1, 2) of (log₂ m − (m − 1)) / 2`, at `m = 1/ln 2`
+/// (the logarithm is taken of ρ², hence the half).
+pub const QUAD_LOG2_MAX_ERROR: f64 = 0.043_035_667;
 
 /// The partial derivatives of the divided texture coordinates at one
 /// fragment, with respect to window x and y (one pixel steps).
@@ -66,15 +112,59 @@ pub struct Plane {
 pub fn derivatives_projective(num: [Plane; 3], den: Plane) -> ([f64; 3], CoordDerivatives) {
     let inv = 1.0 / den.value;
     let inv2 = inv * inv;
-    let mut coord = [0.0; 3];
     let mut d = CoordDerivatives::default();
     for a in 0..3 {
         let n = num[a];
-        coord[a] = n.value * inv;
         d.dx[a] = (n.dx * den.value - n.value * den.dx) * inv2;
         d.dy[a] = (n.dy * den.value - n.value * den.dy) * inv2;
     }
-    (coord, d)
+    (divided(num, den), d)
+}
+
+/// The divided coordinates alone, as [`derivatives_projective`] gives them.
+#[inline]
+pub fn divided(num: [Plane; 3], den: Plane) -> [f64; 3] {
+    let inv = 1.0 / den.value;
+    num.map(|n| n.value * inv)
+}
+
+/// The derivatives of the divided coordinates as [`LodEvaluation::PerQuad`]
+/// takes them: the same planes as [`derivatives_projective`] (evaluated at
+/// the fragment), moved back by `offset` pixels (`[x mod 2, y mod 2]` of
+/// the fragment) to the quad's lower left pixel `o`; then
+/// `∂c/∂x ≈ c(o + (1, 0)) − c(o)` and `∂c/∂y ≈ c(o + (0, 1)) − c(o)` for each
+/// divided coordinate `c = n/d`.
+///
+/// The neighbours may lie outside the primitive, where the planes are
+/// extrapolated; a denominator that reaches zero there gives non-finite
+/// derivatives, which [`lod`] accepts.
+pub fn derivatives_quad(num: [Plane; 3], den: Plane, offset: [f64; 2]) -> CoordDerivatives {
+    let at = |p: Plane, fx: f64, fy: f64| p.value + (fx - offset[0]) * p.dx + (fy - offset[1]) * p.dy;
+    let coords = |fx: f64, fy: f64| {
+        let inv = 1.0 / at(den, fx, fy);
+        num.map(|n| at(n, fx, fy) * inv)
+    };
+    let (o, right, up) = (coords(0.0, 0.0), coords(1.0, 0.0), coords(0.0, 1.0));
+    CoordDerivatives { dx: [0, 1, 2].map(|a| right[a] - o[a]), dy: [0, 1, 2].map(|a| up[a] - o[a]) }
+}
+
+/// λ_base = log₂ ρ as `eval` computes it. [`LodEvaluation::PerQuad`] writes
+/// `ρ² = 2^e · m` with `m ∈ [1, 2)` and takes `(e + m − 1) / 2`: exact at
+/// every power of two (so the nearest-level choice, whose boundaries lie on
+/// them, is the exact one), and at most [`QUAD_LOG2_MAX_ERROR`] below
+/// between. ρ = 0 gives −∞, ρ = ∞ gives ∞; NaN stays NaN.
+pub fn log2_rho(rho: f64, eval: LodEvaluation) -> f64 {
+    if eval == LodEvaluation::PerFragment || !rho.is_finite() || rho <= 0.0 {
+        return rho.log2();
+    }
+    let sq = rho * rho;
+    if !sq.is_normal() {
+        return rho.log2();
+    }
+    let bits = sq.to_bits();
+    let e = ((bits >> 52) & 0x7FF) as i64 - 1023;
+    let m = f64::from_bits((bits & ((1u64 << 52) - 1)) | 1.0f64.to_bits());
+    0.5 * (e as f64 + (m - 1.0))
 }
 
 /// The scale factor ρ of §3.8.8 (eq. 3.17) in its exact form:
@@ -105,9 +195,10 @@ pub fn scale_factor(d: &CoordDerivatives, size: [f64; 3]) -> f64 {
 /// `MIN_LOD > MAX_LOD`, which the spec leaves undefined, gives `MAX_LOD`).
 ///
 /// ρ = 0 gives λ_base = −∞ (the most magnified); a NaN ρ (derivatives
-/// that are NaN, or ∞ − ∞) is taken as ρ = 1, λ_base = 0.
-pub fn lambda(rho: f64, params: &SamplerParams, unit_bias: f32) -> f64 {
-    let base = if rho.is_nan() { 0.0 } else { rho.log2() };
+/// that are NaN, or ∞ − ∞) is taken as ρ = 1, λ_base = 0. The logarithm
+/// is [`log2_rho`]'s for `eval`.
+pub fn lambda(rho: f64, eval: LodEvaluation, params: &SamplerParams, unit_bias: f32) -> f64 {
+    let base = if rho.is_nan() { 0.0 } else { log2_rho(rho, eval) };
     let max_bias = MAX_TEXTURE_LOD_BIAS as f64;
     let bias = params.lod_bias as f64 + unit_bias as f64;
     // A NaN bias (glTexEnvf with NaN) counts as no bias.
@@ -128,9 +219,10 @@ pub fn lambda(rho: f64, params: &SamplerParams, unit_bias: f32) -> f64 {
 ///
 /// `coord` is `(s, t, r)` divided by q (for a cube map the direction, from
 /// which the face is chosen as in §3.8.6), `d` their derivatives
-/// ([`CoordDerivatives`]), `unit_bias` the unit's `GL_TEXTURE_LOD_BIAS`.
+/// ([`CoordDerivatives`], exact or from [`derivatives_quad`]), `unit_bias`
+/// the unit's `GL_TEXTURE_LOD_BIAS`, `eval` the logarithm's form.
 /// A texture without a `level_base` image gives 0.
-pub fn lod(tex: &TextureObject, coord: [f64; 3], d: &CoordDerivatives, unit_bias: f32) -> f64 {
+pub fn lod(tex: &TextureObject, coord: [f64; 3], d: &CoordDerivatives, unit_bias: f32, eval: LodEvaluation) -> f64 {
     let base = tex.params.base_level;
     if base < 0 || base as usize >= MAX_LEVELS {
         return 0.0;
@@ -139,7 +231,7 @@ pub fn lod(tex: &TextureObject, coord: [f64; 3], d: &CoordDerivatives, unit_bias
         let (face, face_d) = cube_face_derivatives(coord, d);
         let Some(img) = tex.image(face, base as usize) else { return 0.0 };
         let rho = scale_factor(&face_d, [img.width as f64, img.height as f64, 0.0]);
-        return lambda(rho, &tex.params, unit_bias);
+        return lambda(rho, eval, &tex.params, unit_bias);
     }
     let Some(img) = tex.image(0, base as usize) else { return 0.0 };
     let size = [
@@ -147,7 +239,7 @@ pub fn lod(tex: &TextureObject, coord: [f64; 3], d: &CoordDerivatives, unit_bias
         if img.dims >= 2 { img.height as f64 } else { 0.0 },
         if img.dims >= 3 { img.depth as f64 } else { 0.0 },
     ];
-    lambda(scale_factor(d, size), &tex.params, unit_bias)
+    lambda(scale_factor(d, size), eval, &tex.params, unit_bias)
 }
 
 /// The cube face that `r` selects and the derivatives of that face's
@@ -172,4 +264,123 @@ pub fn cube_face_derivatives(r: [f64; 3], d: &CoordDerivatives) -> (usize, Coord
         [0.5 * (dsc * ama - sc * dma) * inv, 0.5 * (dtc * ama - tc * dma) * inv, 0.0]
     };
     (face, CoordDerivatives { dx: project(&d.dx), dy: project(&d.dy) })
+}
+
+#[cfg(test)]
+mod tests {
+    //! The quad evaluation against the exact one: its logarithm's error
+    //! bound, and its differences against the exact derivatives.
+
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn quad_log2_is_exact_at_powers_of_two_and_at_most_its_bound_below_between() {
+        for k in -40..40 {
+            let rho = 2f64.powi(k);
+            assert_eq!(log2_rho(rho, LodEvaluation::PerQuad), k as f64);
+            // The nearest-level boundaries, λ = k + ½, are powers of two of ρ².
+            // (ρ² itself is one rounding away from the power of two.)
+            let half = 2f64.powf(k as f64 + 0.5);
+            assert!((log2_rho(half, LodEvaluation::PerQuad) - (k as f64 + 0.5)).abs() < 1e-15);
+        }
+        let mut worst = 0.0f64;
+        for i in 0..=100_000 {
+            let rho = 1.0 + i as f64 / 100_000.0;
+            let err = rho.log2() - log2_rho(rho, LodEvaluation::PerQuad);
+            assert!(err >= -1e-15, "never above log₂ ρ: {rho} by {err}");
+            worst = worst.max(err);
+        }
+        assert!(worst <= QUAD_LOG2_MAX_ERROR && worst > QUAD_LOG2_MAX_ERROR - 1e-9, "worst {worst}");
+        assert_eq!(log2_rho(0.0, LodEvaluation::PerQuad), f64::NEG_INFINITY);
+        assert_eq!(log2_rho(f64::INFINITY, LodEvaluation::PerQuad), f64::INFINITY);
+        assert!(log2_rho(f64::NAN, LodEvaluation::PerQuad).is_nan());
+        assert_eq!(log2_rho(1e-300, LodEvaluation::PerQuad), 1e-300f64.log2(), "ρ² below the normal range");
+    }
+
+    /// Planes of `(s/w, t/w, r/w)` and `q/w` at window position `p`, from
+    /// their values at the origin and their gradients.
+    fn planes(c: &[f64; 12], p: [f64; 2]) -> ([Plane; 3], Plane) {
+        let plane = |k: usize| Plane { value: c[3 * k] + p[0] * c[3 * k + 1] + p[1] * c[3 * k + 2], dx: c[3 * k + 1], dy: c[3 * k + 2] };
+        ([plane(0), plane(1), plane(2)], plane(3))
+    }
+
+    fn length(g: &[f64; 3], size: [f64; 3]) -> f64 {
+        (0..3).map(|a| (g[a] * size[a]).powi(2)).sum::<f64>().sqrt()
+    }
+
+    proptest! {
+        /// Every fragment of a quad gets the quad's derivatives, and on a
+        /// projective plane each difference is the mean of the exact
+        /// derivative between the two pixel centres it spans: its length
+        /// lies between the exact lengths there (the derivative of `n/d`
+        /// along a line keeps its direction), so ρ lies between the exact
+        /// ρ's bounds over the quad, and λ within those bounds' logarithms,
+        /// less [`QUAD_LOG2_MAX_ERROR`].
+        #[test]
+        fn quad_lambda_lies_within_the_exact_lambdas_across_the_quad(
+            num in proptest::collection::vec(-50.0f64..50.0, 9),
+            den in (0.5f64..4.0, -0.05f64..0.05, -0.05f64..0.05),
+            origin in (0u32..500, 0u32..500),
+        ) {
+            let c: [f64; 12] = [num[0], num[1], num[2], num[3], num[4], num[5], num[6], num[7], num[8], den.0, den.1, den.2];
+            let o = [(2 * origin.0) as f64, (2 * origin.1) as f64];
+            // q/w must stay positive over the quad and its neighbours.
+            let q_at = |p: [f64; 2]| c[9] + p[0] * c[10] + p[1] * c[11];
+            prop_assume!([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]].iter().all(|d| q_at([o[0] + d[0], o[1] + d[1]]) > 0.1));
+            let size = [64.0, 32.0, 0.0];
+            let mut quad_d = Vec::new();
+            for f in [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]] {
+                let (n, d) = planes(&c, [o[0] + f[0], o[1] + f[1]]);
+                quad_d.push(derivatives_quad(n, d, f));
+            }
+            let rho = scale_factor(&quad_d[0], size);
+            for d in &quad_d[1..] {
+                let r = scale_factor(d, size);
+                prop_assert!((r - rho).abs() <= 1e-9 * rho.max(1e-6), "one ρ per quad: {} and {}", rho, r);
+            }
+            let exact = |p: [f64; 2]| {
+                let (n, d) = planes(&c, p);
+                derivatives_projective(n, d).1
+            };
+            let (e0, ex, ey) = (exact(o), exact([o[0] + 1.0, o[1]]), exact([o[0], o[1] + 1.0]));
+            let (lx, ly) = ((length(&e0.dx, size), length(&ex.dx, size)), (length(&e0.dy, size), length(&ey.dy, size)));
+            let lo = lx.0.min(lx.1).max(ly.0.min(ly.1));
+            let hi = lx.0.max(lx.1).max(ly.0.max(ly.1));
+            let slack = 1e-9 * hi.max(1e-6);
+            prop_assert!(rho >= lo - slack && rho <= hi + slack, "ρ {} outside [{}, {}]", rho, lo, hi);
+            let p = SamplerParams::default();
+            let l = lambda(rho, LodEvaluation::PerQuad, &p, 0.0);
+            if lo > 1e-6 {
+                prop_assert!(l >= lo.log2() - QUAD_LOG2_MAX_ERROR - 1e-9 && l <= hi.log2() + 1e-9, "λ {} for exact [{}, {}]", l, lo.log2(), hi.log2());
+            }
+        }
+
+        /// With no perspective (q/w constant) the coordinates are affine and
+        /// the differences are the exact derivatives.
+        #[test]
+        fn quad_differences_are_the_exact_derivatives_without_perspective(
+            num in proptest::collection::vec(-50.0f64..50.0, 9),
+            q in 0.5f64..4.0,
+            f in (0u32..2, 0u32..2),
+        ) {
+            let c: [f64; 12] = [num[0], num[1], num[2], num[3], num[4], num[5], num[6], num[7], num[8], q, 0.0, 0.0];
+            let p = [10.0 + f.0 as f64, 20.0 + f.1 as f64];
+            let (n, d) = planes(&c, p);
+            let quad = derivatives_quad(n, d, [f.0 as f64, f.1 as f64]);
+            let exact = derivatives_projective(n, d).1;
+            for a in 0..3 {
+                prop_assert!((quad.dx[a] - exact.dx[a]).abs() <= 1e-12 * (1.0 + exact.dx[a].abs()) * 50.0);
+                prop_assert!((quad.dy[a] - exact.dy[a]).abs() <= 1e-12 * (1.0 + exact.dy[a].abs()) * 50.0);
+            }
+        }
+    }
+
+    #[test]
+    fn the_nicest_perspective_hint_asks_for_the_exact_form() {
+        use crate::ffi::enums::{GL_DONT_CARE, GL_FASTEST};
+        assert_eq!(LodEvaluation::from_hint(GL_NICEST), LodEvaluation::PerFragment);
+        assert_eq!(LodEvaluation::from_hint(GL_FASTEST), LodEvaluation::PerQuad);
+        assert_eq!(LodEvaluation::from_hint(GL_DONT_CARE), LodEvaluation::PerQuad);
+    }
 }

@@ -564,7 +564,7 @@ mod tests {
     //! other way.
 
     use super::*;
-    use crate::texture::lod::{self, CoordDerivatives, Plane};
+    use crate::texture::lod::{self, CoordDerivatives, LodEvaluation, Plane};
 
     const BOUND: f64 = 1.0 / (1u64 << 24) as f64;
 
@@ -1398,22 +1398,22 @@ mod tests {
     #[test]
     fn lambda_adds_the_clamped_biases_then_clamps_to_min_and_max_lod() {
         let mut p = SamplerParams::default();
-        assert_eq!(lod::lambda(4.0, &p, 0.0), 2.0);
+        assert_eq!(lod::lambda(4.0, LodEvaluation::PerFragment, &p, 0.0), 2.0);
         p.lod_bias = 1.0;
-        assert_eq!(lod::lambda(4.0, &p, 0.5), 3.5, "object and unit biases add");
+        assert_eq!(lod::lambda(4.0, LodEvaluation::PerFragment, &p, 0.5), 3.5, "object and unit biases add");
         p.lod_bias = 100.0;
-        assert_eq!(lod::lambda(1.0, &p, 100.0), lod::MAX_TEXTURE_LOD_BIAS as f64, "bias sum clamped");
+        assert_eq!(lod::lambda(1.0, LodEvaluation::PerFragment, &p, 100.0), lod::MAX_TEXTURE_LOD_BIAS as f64, "bias sum clamped");
         p.lod_bias = -100.0;
-        assert_eq!(lod::lambda(1.0, &p, 0.0), -lod::MAX_TEXTURE_LOD_BIAS as f64);
+        assert_eq!(lod::lambda(1.0, LodEvaluation::PerFragment, &p, 0.0), -lod::MAX_TEXTURE_LOD_BIAS as f64);
         p.lod_bias = 0.0;
         p.min_lod = 0.5;
         p.max_lod = 2.5;
-        assert_eq!(lod::lambda(1.0, &p, 0.0), 0.5);
-        assert_eq!(lod::lambda(1024.0, &p, 0.0), 2.5);
-        assert_eq!(lod::lambda(0.0, &p, 0.0), 0.5, "ρ = 0 is −∞ before the clamp");
-        assert_eq!(lod::lambda(f64::NAN, &p, 0.0), 0.5, "NaN ρ is ρ = 1, then clamped");
-        assert_eq!(lod::lambda(f64::INFINITY, &SamplerParams::default(), 0.0), 1000.0);
-        assert!(!lod::lambda(f64::NAN, &SamplerParams::default(), f32::NAN).is_nan());
+        assert_eq!(lod::lambda(1.0, LodEvaluation::PerFragment, &p, 0.0), 0.5);
+        assert_eq!(lod::lambda(1024.0, LodEvaluation::PerFragment, &p, 0.0), 2.5);
+        assert_eq!(lod::lambda(0.0, LodEvaluation::PerFragment, &p, 0.0), 0.5, "ρ = 0 is −∞ before the clamp");
+        assert_eq!(lod::lambda(f64::NAN, LodEvaluation::PerFragment, &p, 0.0), 0.5, "NaN ρ is ρ = 1, then clamped");
+        assert_eq!(lod::lambda(f64::INFINITY, LodEvaluation::PerFragment, &SamplerParams::default(), 0.0), 1000.0);
+        assert!(!lod::lambda(f64::NAN, LodEvaluation::PerFragment, &SamplerParams::default(), f32::NAN).is_nan());
     }
 
     #[test]
@@ -1456,7 +1456,7 @@ mod tests {
             let s_w = Plane { value: x / 256.0, dx: 1.0 / 256.0, dy: 0.0 };
             let t_w = Plane { value: c, dx: 0.0, dy: 0.0 };
             let (coord, d) = lod::derivatives_projective([s_w, t_w, Plane::default()], inv_w);
-            let l = lod::lod(&tex, coord, &d, 0.0);
+            let l = lod::lod(&tex, coord, &d, 0.0, LodEvaluation::PerFragment);
             // The closed form: D = b − a·y; ρ = max(1/D, √((a·x/D²)² + (1/D²)²)).
             let dd = b - a * y;
             let rho = (1.0 / dd).max(((a * x / (dd * dd)).powi(2) + (1.0 / (dd * dd)).powi(2)).sqrt());
@@ -1480,7 +1480,7 @@ mod tests {
             ],
             Plane { value: b - a * y, dx: 0.0, dy: -a },
         );
-        assert!((lod::lod(&tex, coord, &d, 0.0) - 2.0).abs() < 1e-12);
+        assert!((lod::lod(&tex, coord, &d, 0.0, LodEvaluation::PerFragment) - 2.0).abs() < 1e-12);
         assert!(last > 5.0, "the far rows are well minified: λ = {last}");
     }
 
@@ -1515,7 +1515,7 @@ mod tests {
         assert_eq!(sample(&tex, [0.5; 3], 1.5), MISSING, "levels 1 and 2 missing");
         tex.params.base_level = 99;
         assert_eq!(sample(&tex, [0.5; 3], 0.0), MISSING, "level_base beyond the levels");
-        assert_eq!(lod::lod(&tex, [0.5; 3], &CoordDerivatives::default(), 0.0), 0.0);
+        assert_eq!(lod::lod(&tex, [0.5; 3], &CoordDerivatives::default(), 0.0, LodEvaluation::PerQuad), 0.0);
         tex.params.base_level = -3;
         assert_eq!(sample(&tex, [0.5; 3], 0.0), MISSING);
         tex.params.base_level = 0;
@@ -1542,7 +1542,7 @@ mod tests {
                 let v = sample(&tex, coord, rng.pick(&special));
                 assert!(v.iter().all(|c| c.is_finite()), "{v:?}");
                 let d = CoordDerivatives { dx: [0; 3].map(|_| rng.pick(&special)), dy: [0; 3].map(|_| rng.pick(&special)) };
-                assert!(!lod::lod(&tex, coord, &d, 0.0).is_nan());
+                assert!(!lod::lod(&tex, coord, &d, 0.0, LodEvaluation::PerFragment).is_nan());
             }
         }
     }

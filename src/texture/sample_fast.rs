@@ -29,7 +29,7 @@
 //! `tests` below compare it with the generic sampler over random textures,
 //! parameters, coordinates and λ, by the bits of every result.
 
-use super::lod::{self, CoordDerivatives};
+use super::lod::{self, CoordDerivatives, LodEvaluation};
 use super::object::{SamplerParams, TextureObject, MAX_LEVELS};
 use super::sample::{self, Levels, Wrap};
 use super::{BaseFormat, Target};
@@ -136,8 +136,8 @@ impl<'a> Sampler2D<'a> {
     /// λ at a fragment: [`lod::lod`] for this texture, without looking the
     /// `level_base` image up again.
     #[inline]
-    pub fn lambda(&self, d: &CoordDerivatives, unit_bias: f32) -> f64 {
-        lod::lambda(lod::scale_factor(d, self.size), self.params, unit_bias)
+    pub fn lambda(&self, d: &CoordDerivatives, unit_bias: f32, eval: LodEvaluation) -> f64 {
+        lod::lambda(lod::scale_factor(d, self.size), eval, self.params, unit_bias)
     }
 
     /// Samples a span: `out[i]` is `sample(tex, [st[i].0, st[i].1, r], lambda[i])`
@@ -319,12 +319,13 @@ mod tests {
 
         /// λ is [`lod::lod`]'s for the same derivatives.
         #[test]
-        fn fast_lambda_is_the_generic_lod(c in case(), d in proptest::collection::vec(-0.5f64..0.5, 6), bias in -3.0f32..3.0) {
+        fn fast_lambda_is_the_generic_lod(c in case(), d in proptest::collection::vec(-0.5f64..0.5, 6), bias in -3.0f32..3.0, quad in any::<bool>()) {
             let tex = object(&c);
             let Some(smp) = Sampler2D::new(&tex) else { return Ok(()) };
             let d = CoordDerivatives { dx: [d[0], d[1], d[2]], dy: [d[3], d[4], d[5]] };
             let coord = [c.points[0].0[0], c.points[0].0[1], 0.0];
-            prop_assert_eq!(smp.lambda(&d, bias).to_bits(), lod::lod(&tex, coord, &d, bias).to_bits());
+            let eval = if quad { LodEvaluation::PerQuad } else { LodEvaluation::PerFragment };
+            prop_assert_eq!(smp.lambda(&d, bias, eval).to_bits(), lod::lod(&tex, coord, &d, bias, eval).to_bits());
         }
     }
 

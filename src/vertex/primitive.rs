@@ -14,6 +14,7 @@ use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::feedback::{FeedbackVertex, Reported};
 use crate::fragment::texturing::TextureSetup;
+use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentPipeline, FragmentState};
 use crate::framebuffer::clear::PixelRect;
 use crate::raster::{self, WindowVertex};
@@ -101,7 +102,7 @@ impl Context {
             return;
         }
         let setup = DrawSetup::new(&self.state, &self.derived, depth_step);
-        let textures = TextureSetup::new(&self.state.texture);
+        let textures = TextureSetup::new(&self.state.texture, LodEvaluation::from_hint(self.state.hints.perspective_correction));
         let textured;
         let fs: &FragmentState = if textures.is_active() {
             let mut f = (*fs).clone();
