@@ -9,6 +9,7 @@
 
 pub mod ffi;
 pub mod numeric;
+pub mod cpu;
 
 pub mod clip;
 pub mod context;

@@ -806,8 +806,11 @@ fn textured_blending_mixes_the_green_quad_half_and_half_with_the_picture() {
 
 // ---------------------------------------------------------------- threads
 
+/// The same bytes for every thread count, and with the AVX2 copies of the
+/// span loops switched off (`SOFTGL_SIMD=0`, see `softgl::cpu`): golden
+/// images must not depend on the machine.
 #[test]
-fn every_program_renders_the_same_bytes_for_any_thread_count() {
+fn every_program_renders_the_same_bytes_for_any_thread_count_and_without_simd() {
     let mut programs = cprog::lecture_programs().unwrap();
     programs.push(source("mesa/osdemo_shapes.c"));
     programs.push(source("mesa/mipmap_plane.c"));
@@ -820,6 +823,39 @@ fn every_program_renders_the_same_bytes_for_any_thread_count() {
             let many = render("threads", src, &Link::Softgl(lib_dir()), &env);
             let d = images::compare(&one.image, &many.image, 0);
             assert_eq!(d.differing, 0, "{}: {} pixels differ between 1 and {n} threads", stem(src), d.differing);
+        }
+        let scalar = render("threads", src, &Link::Softgl(lib_dir()), &[("SOFTGL_THREADS", "1"), ("SOFTGL_SIMD", "0")]);
+        let d = images::compare(&one.image, &scalar.image, 0);
+        assert_eq!(d.differing, 0, "{}: {} pixels differ without the SIMD copies", stem(src), d.differing);
+    }
+}
+
+/// The benchmark's scenes, which drive the specialised paths hardest, at
+/// 256 × 256 (one frame): the generic path (`SOFTGL_GENERIC=1`), two
+/// threads on every batch, and the baseline copies of the span loops
+/// (`SOFTGL_SIMD=0`) all give the bytes of the default single-threaded run.
+#[test]
+fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_and_without_simd() {
+    let dir = work_dir("bench_identity");
+    let link = Link::Softgl(lib_dir());
+    for src in cprog::bench_programs().unwrap() {
+        let exe = cprog::compile(&src, &link, &dir).unwrap_or_else(|e| panic!("{e}"));
+        let frame = |tag: &str, env: &[(&str, &str)]| {
+            let out = dir.join(format!("{}-{tag}.pam", stem(&src)));
+            let _ = std::fs::remove_file(&out);
+            let out_arg = out.to_string_lossy().into_owned();
+            cprog::run(&exe, &[out_arg.as_str(), "256", "256", "1", "0"], env).unwrap_or_else(|e| panic!("{}: {e}", stem(&src)));
+            images::read_netpbm(&out).unwrap_or_else(|e| panic!("{}: {e}", stem(&src)))
+        };
+        let base = frame("base", &[("SOFTGL_THREADS", "1")]);
+        let variants: [(&str, &[(&str, &str)]); 3] = [
+            ("generic", &[("SOFTGL_THREADS", "1"), ("SOFTGL_GENERIC", "1")]),
+            ("threads", &[("SOFTGL_THREADS", "2"), ("SOFTGL_THREAD_MIN_PIXELS", "0")]),
+            ("scalar", &[("SOFTGL_THREADS", "1"), ("SOFTGL_SIMD", "0")]),
+        ];
+        for (tag, env) in variants {
+            let d = images::compare(&base, &frame(tag, env), 0);
+            assert_eq!(d.differing, 0, "{}: {} pixels differ with {tag}", stem(&src), d.differing);
         }
     }
 }

@@ -76,76 +76,78 @@ fn to_u8(c: f32) -> u32 {
     unsafe { (c + 0.5).to_int_unchecked::<i32>() as u32 }
 }
 
-/// Returns how many fragments passed the alpha and depth tests (all
-/// without them).
-pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> u32 {
-    let Some(cb) = fb.color.as_mut() else { return 0 };
-    let len = span.len;
-    let x0 = span.x as usize;
-    let y = span.y;
+crate::cpu::multiversioned! {
+    /// Returns how many fragments passed the alpha and depth tests (all
+    /// without them).
+    pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> u32 {
+        let Some(cb) = fb.color.as_mut() else { return 0 };
+        let len = span.len;
+        let x0 = span.x as usize;
+        let y = span.y;
 
-    // Colour conversion, channel by channel (element-wise loops), or once
-    // for a constant colour.
-    let mut src = [[0u32; SPAN_MAX]; 4];
-    for (c, out) in src.iter_mut().enumerate() {
-        let input = &span.attrs[slot::COLOR + c][..len];
-        if span.is_constant4(slot::COLOR) {
-            out[..len].fill(to_u8(input[0]));
-        } else {
-            for (o, &v) in out.iter_mut().zip(input) {
-                *o = to_u8(v);
-            }
-        }
-    }
-
-    // Alpha test, then depth: which fragments survive.
-    let mut live = [true; SPAN_MAX];
-    if let Some((func, reference)) = fs.alpha_test {
-        for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
-            *l = super::compare(func, a as f64 / 255.0, reference);
-        }
-    }
-    if DEPTH {
-        if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
-            let conv = db.to_fixed_fn();
-            let drow = &mut db.row_mut(y)[x0..x0 + len];
-            depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]);
-        }
-    }
-
-    // Blend channel by channel over the whole span (element-wise loops),
-    // then store one 32-bit word per live pixel, channels at their layout's
-    // byte positions.
-    let shift = cb.layout.rgba.map(|k| 8 * k as u32);
-    let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
-    let out = match (&fs.blend, BLEND) {
-        (Some(b), true) => {
-            let mut dst = [[0u32; SPAN_MAX]; 4];
-            for (i, px) in row.chunks_exact(4).enumerate() {
-                let word = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-                for c in 0..4 {
-                    dst[c][i] = (word >> shift[c]) & 0xFF;
+        // Colour conversion, channel by channel (element-wise loops), or once
+        // for a constant colour.
+        let mut src = [[0u32; SPAN_MAX]; 4];
+        for (c, out) in src.iter_mut().enumerate() {
+            let input = &span.attrs[slot::COLOR + c][..len];
+            if span.is_constant4(slot::COLOR) {
+                out[..len].fill(to_u8(input[0]));
+            } else {
+                for (o, &v) in out.iter_mut().zip(input) {
+                    *o = to_u8(v);
                 }
             }
-            blend_span(b, &src, &dst, len)
         }
-        _ => src,
-    };
-    let word = |i: usize| (out[0][i] << shift[0]) | (out[1][i] << shift[1]) | (out[2][i] << shift[2]) | (out[3][i] << shift[3]);
-    // Without a test every fragment lives: the store loop then has no
-    // branch (and vectorises).
-    if !DEPTH && fs.alpha_test.is_none() {
+
+        // Alpha test, then depth: which fragments survive.
+        let mut live = [true; SPAN_MAX];
+        if let Some((func, reference)) = fs.alpha_test {
+            for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
+                *l = super::compare(func, a as f64 / 255.0, reference);
+            }
+        }
+        if DEPTH {
+            if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
+                let conv = db.to_fixed_fn();
+                let drow = &mut db.row_mut(y)[x0..x0 + len];
+                depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]);
+            }
+        }
+
+        // Blend channel by channel over the whole span (element-wise loops),
+        // then store one 32-bit word per live pixel, channels at their layout's
+        // byte positions.
+        let shift = cb.layout.rgba.map(|k| 8 * k as u32);
+        let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
+        let out = match (&fs.blend, BLEND) {
+            (Some(b), true) => {
+                let mut dst = [[0u32; SPAN_MAX]; 4];
+                for (i, px) in row.chunks_exact(4).enumerate() {
+                    let word = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+                    for c in 0..4 {
+                        dst[c][i] = (word >> shift[c]) & 0xFF;
+                    }
+                }
+                blend_span(b, &src, &dst, len)
+            }
+            _ => src,
+        };
+        let word = |i: usize| (out[0][i] << shift[0]) | (out[1][i] << shift[1]) | (out[2][i] << shift[2]) | (out[3][i] << shift[3]);
+        // Without a test every fragment lives: the store loop then has no
+        // branch (and vectorises).
+        if !DEPTH && fs.alpha_test.is_none() {
+            for (i, px) in row.chunks_exact_mut(4).enumerate() {
+                px.copy_from_slice(&word(i).to_le_bytes());
+            }
+            return len as u32;
+        }
         for (i, px) in row.chunks_exact_mut(4).enumerate() {
-            px.copy_from_slice(&word(i).to_le_bytes());
+            if live[i] {
+                px.copy_from_slice(&word(i).to_le_bytes());
+            }
         }
-        return len as u32;
+        live[..len].iter().filter(|&&l| l).count() as u32
     }
-    for (i, px) in row.chunks_exact_mut(4).enumerate() {
-        if live[i] {
-            px.copy_from_slice(&word(i).to_le_bytes());
-        }
-    }
-    live[..len].iter().filter(|&&l| l).count() as u32
 }
 
 /// Factor `f` for channel `c` over a span (table 4.2), chosen once.
@@ -177,43 +179,45 @@ fn factor_span(f: GLenum, c: usize, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MA
     }
 }
 
-/// The blend of a span, channel by channel: the integer form of the
-/// module's contract, `(s·fs ± d·fd + 127) / 255` clamped.
-fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MAX]; 4], len: usize) -> [[u32; SPAN_MAX]; 4] {
-    let mut out = [[0u32; SPAN_MAX]; 4];
-    let (mut sf, mut df) = ([0u32; SPAN_MAX], [0u32; SPAN_MAX]);
-    for c in 0..4 {
-        let (fs, fd, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.equation_rgb) } else { (b.src_alpha, b.dst_alpha, b.equation_alpha) };
-        let (sc, dc, oc) = (&s[c][..len], &d[c][..len], &mut out[c][..len]);
-        match eq {
-            GL_MIN => {
-                for i in 0..len {
-                    oc[i] = sc[i].min(dc[i]);
+crate::cpu::multiversioned! {
+    /// The blend of a span, channel by channel: the integer form of the
+    /// module's contract, `(s·fs ± d·fd + 127) / 255` clamped.
+    fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MAX]; 4], len: usize) -> [[u32; SPAN_MAX]; 4] {
+        let mut out = [[0u32; SPAN_MAX]; 4];
+        let (mut sf, mut df) = ([0u32; SPAN_MAX], [0u32; SPAN_MAX]);
+        for c in 0..4 {
+            let (fs, fd, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.equation_rgb) } else { (b.src_alpha, b.dst_alpha, b.equation_alpha) };
+            let (sc, dc, oc) = (&s[c][..len], &d[c][..len], &mut out[c][..len]);
+            match eq {
+                GL_MIN => {
+                    for i in 0..len {
+                        oc[i] = sc[i].min(dc[i]);
+                    }
                 }
-            }
-            GL_MAX => {
-                for i in 0..len {
-                    oc[i] = sc[i].max(dc[i]);
+                GL_MAX => {
+                    for i in 0..len {
+                        oc[i] = sc[i].max(dc[i]);
+                    }
                 }
-            }
-            _ => {
-                factor_span(fs, c, s, d, &mut sf, len);
-                factor_span(fd, c, s, d, &mut df, len);
-                let sign: i32 = match eq {
-                    GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT => -1,
-                    _ => 1,
-                };
-                let reverse = eq == GL_FUNC_REVERSE_SUBTRACT;
-                for i in 0..len {
-                    let ps = (sc[i] * sf[i]) as i32;
-                    let pd = (dc[i] * df[i]) as i32;
-                    let num = if reverse { pd - ps } else { ps + sign * pd };
-                    oc[i] = round255(num) as u32;
+                _ => {
+                    factor_span(fs, c, s, d, &mut sf, len);
+                    factor_span(fd, c, s, d, &mut df, len);
+                    let sign: i32 = match eq {
+                        GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT => -1,
+                        _ => 1,
+                    };
+                    let reverse = eq == GL_FUNC_REVERSE_SUBTRACT;
+                    for i in 0..len {
+                        let ps = (sc[i] * sf[i]) as i32;
+                        let pd = (dc[i] * df[i]) as i32;
+                        let num = if reverse { pd - ps } else { ps + sign * pd };
+                        oc[i] = round255(num) as u32;
+                    }
                 }
             }
         }
+        out
     }
-    out
 }
 
 #[cfg(test)]

@@ -141,7 +141,7 @@ pub fn rasterize(v: [&WindowVertex; 3], rect: PixelRect, mask: &AttrMask, stippl
                 w1 += s1;
                 w2 += s2;
             }
-            setup.write(span, len, &l1, &l2);
+            fill_span(&setup, span, len, &l1, &l2);
             sink.flush_scratch();
             x += len as i64;
         }
@@ -193,25 +193,26 @@ impl Interpolation {
         }
         it
     }
+}
 
+crate::cpu::multiversioned! {
     /// Fills the first `len` fragments of the span from their barycentric
     /// weights (1 − l1 − l2, l1, l2). Each value is a function of its own
     /// pixel's weights only, so every loop here is element-wise.
-    #[inline]
-    fn write(&self, span: &mut Span, len: usize, l1: &[f64; SPAN_MAX], l2: &[f64; SPAN_MAX]) {
+    fn fill_span(it: &Interpolation, span: &mut Span, len: usize, l1: &[f64; SPAN_MAX], l2: &[f64; SPAN_MAX]) {
         for i in 0..len {
-            span.z[i] = self.z0 + l1[i] * self.dz[0] + l2[i] * self.dz[1];
+            span.z[i] = it.z0 + l1[i] * it.dz[0] + l2[i] * it.dz[1];
         }
-        span.grad = self.grad;
-        span.inv_w_grad = self.inv_w_grad;
+        span.grad = it.grad;
+        span.inv_w_grad = it.inv_w_grad;
         // Perspective-correct weights (§3.5.1, equation 3.4).
         let mut m1 = [0.0f64; SPAN_MAX];
         let mut m2 = [0.0f64; SPAN_MAX];
-        let (m1, m2) = if self.perspective {
+        let (m1, m2) = if it.perspective {
             for i in 0..len {
-                let t0 = (1.0 - l1[i] - l2[i]) * self.q[0];
-                let t1 = l1[i] * self.q[1];
-                let t2 = l2[i] * self.q[2];
+                let t0 = (1.0 - l1[i] - l2[i]) * it.q[0];
+                let t1 = l1[i] * it.q[1];
+                let t2 = l2[i] * it.q[2];
                 let sum = t0 + t1 + t2;
                 let inv = 1.0 / sum;
                 span.inv_w[i] = sum;
@@ -220,16 +221,16 @@ impl Interpolation {
             }
             (&m1, &m2)
         } else {
-            span.inv_w[..len].fill(self.q[0]);
+            span.inv_w[..len].fill(it.q[0]);
             (l1, l2)
         };
-        for k in 0..self.count {
-            let [a0, d1, d2] = self.base[k];
-            let out = &mut span.attrs[self.slots[k]][..len];
+        for k in 0..it.count {
+            let [a0, d1, d2] = it.base[k];
+            let out = &mut span.attrs[it.slots[k]][..len];
             if d1 == 0.0 && d2 == 0.0 {
                 // What the formula gives for a constant (weights are ≥ 0).
                 out.fill((a0 + 0.0) as f32);
-                span.constant |= 1 << self.slots[k];
+                span.constant |= 1 << it.slots[k];
             } else {
                 for (i, o) in out.iter_mut().enumerate() {
                     *o = (a0 + m1[i] * d1 + m2[i] * d2) as f32;

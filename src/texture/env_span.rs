@@ -35,47 +35,49 @@ pub struct SpanInputs<'a> {
     pub len: usize,
 }
 
-/// [`env::texture_source`] of each texel, into lanes: the base format is
-/// matched once per span, and only the components it keeps are converted
-/// (the others are constants of table 3.21).
-pub fn texture_source_span(texels: &[[f32; 4]], base: BaseFormat, s: f64, out: &mut Lanes) {
-    let n = texels.len().min(SPAN_MAX);
-    let texels = &texels[..n];
-    let [r, g, b, a] = out;
-    let (r, g, b, a) = (&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]);
-    let level = |c: f32| env::to_levels(c, s);
-    match base {
-        BaseFormat::Rgba | BaseFormat::Rgb => {
-            for (i, t) in texels.iter().enumerate() {
-                r[i] = level(t[0]);
-                g[i] = level(t[1]);
-                b[i] = level(t[2]);
+crate::cpu::multiversioned! {
+    /// [`env::texture_source`] of each texel, into lanes: the base format is
+    /// matched once per span, and only the components it keeps are converted
+    /// (the others are constants of table 3.21).
+    pub fn texture_source_span(texels: &[[f32; 4]], base: BaseFormat, s: f64, out: &mut Lanes) {
+        let n = texels.len().min(SPAN_MAX);
+        let texels = &texels[..n];
+        let [r, g, b, a] = out;
+        let (r, g, b, a) = (&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]);
+        let level = |c: f32| env::to_levels(c, s);
+        match base {
+            BaseFormat::Rgba | BaseFormat::Rgb => {
+                for (i, t) in texels.iter().enumerate() {
+                    r[i] = level(t[0]);
+                    g[i] = level(t[1]);
+                    b[i] = level(t[2]);
+                }
+                if base == BaseFormat::Rgba {
+                    for (a, t) in a.iter_mut().zip(texels) {
+                        *a = level(t[3]);
+                    }
+                } else {
+                    a.fill(s);
+                }
             }
-            if base == BaseFormat::Rgba {
+            BaseFormat::Alpha => {
+                r.fill(0.0);
+                g.fill(0.0);
+                b.fill(0.0);
                 for (a, t) in a.iter_mut().zip(texels) {
                     *a = level(t[3]);
                 }
-            } else {
-                a.fill(s);
             }
-        }
-        BaseFormat::Alpha => {
-            r.fill(0.0);
-            g.fill(0.0);
-            b.fill(0.0);
-            for (a, t) in a.iter_mut().zip(texels) {
-                *a = level(t[3]);
-            }
-        }
-        BaseFormat::Luminance | BaseFormat::DepthComponent | BaseFormat::LuminanceAlpha | BaseFormat::Intensity => {
-            for (i, t) in texels.iter().enumerate() {
-                let l = level(t[0]);
-                (r[i], g[i], b[i]) = (l, l, l);
-                a[i] = match base {
-                    BaseFormat::LuminanceAlpha => level(t[3]),
-                    BaseFormat::Intensity => l,
-                    _ => s,
-                };
+            BaseFormat::Luminance | BaseFormat::DepthComponent | BaseFormat::LuminanceAlpha | BaseFormat::Intensity => {
+                for (i, t) in texels.iter().enumerate() {
+                    let l = level(t[0]);
+                    (r[i], g[i], b[i]) = (l, l, l);
+                    a[i] = match base {
+                        BaseFormat::LuminanceAlpha => level(t[3]),
+                        BaseFormat::Intensity => l,
+                        _ => s,
+                    };
+                }
             }
         }
     }
@@ -138,86 +140,90 @@ fn arity(f: Func) -> usize {
     }
 }
 
-/// `f(a0, a1, a2)` of table 3.24 over a lane, as `env`'s `apply` computes
-/// it; `a` holds the lanes [`arguments`] gave (as many as the function reads).
-fn apply_lane(f: Func, a: [&[f64]; 3], s: f64, len: usize, out: &mut [f64]) {
-    let o = &mut out[..len.min(SPAN_MAX)];
-    let [a0, a1, a2] = a;
-    match f {
-        Func::Replace | Func::Dot3 | Func::Dot3Ext => {
-            for (o, &x) in o.iter_mut().zip(a0) {
-                *o = x;
+crate::cpu::multiversioned! {
+    /// `f(a0, a1, a2)` of table 3.24 over a lane, as `env`'s `apply` computes
+    /// it; `a` holds the lanes [`arguments`] gave (as many as the function reads).
+    fn apply_lane(f: Func, a: [&[f64]; 3], s: f64, len: usize, out: &mut [f64]) {
+        let o = &mut out[..len.min(SPAN_MAX)];
+        let [a0, a1, a2] = a;
+        match f {
+            Func::Replace | Func::Dot3 | Func::Dot3Ext => {
+                for (o, &x) in o.iter_mut().zip(a0) {
+                    *o = x;
+                }
             }
-        }
-        Func::Modulate => {
-            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                *o = x * y / s;
+            Func::Modulate => {
+                for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                    *o = x * y / s;
+                }
             }
-        }
-        Func::Add => {
-            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                *o = x + y;
+            Func::Add => {
+                for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                    *o = x + y;
+                }
             }
-        }
-        Func::AddSigned => {
-            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                *o = x + y - s / 2.0;
+            Func::AddSigned => {
+                for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                    *o = x + y - s / 2.0;
+                }
             }
-        }
-        Func::Interpolate => {
-            for (((o, &x), &y), &z) in o.iter_mut().zip(a0).zip(a1).zip(a2) {
-                *o = (x * z + y * (s - z)) / s;
+            Func::Interpolate => {
+                for (((o, &x), &y), &z) in o.iter_mut().zip(a0).zip(a1).zip(a2) {
+                    *o = (x * z + y * (s - z)) / s;
+                }
             }
-        }
-        Func::Subtract => {
-            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                *o = x - y;
+            Func::Subtract => {
+                for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                    *o = x - y;
+                }
             }
         }
     }
 }
 
-/// [`env::evaluate`] for every fragment of the span: the unit's result
-/// lanes in `out`, clamped to `[0, s]`. `args` is working memory for
-/// computed operands (its contents do not matter).
-pub fn evaluate_span(k: &Combiner, inp: &SpanInputs, out: &mut Lanes, args: &mut [Lane; 3]) {
-    let len = inp.len.min(SPAN_MAX);
-    let s = inp.s;
-    if matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
-        // 4·Σ(a0 − ½)(a1 − ½) in units of s: Σ(2a0 − s)(2a1 − s) / s.
-        let mut sum = [0.0f64; SPAN_MAX];
-        for c in 0..3 {
-            let [a0, a1, _] = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, args);
-            for ((sum, &x), &y) in sum[..len].iter_mut().zip(a0).zip(a1) {
-                *sum += (2.0 * x - s) * (2.0 * y - s);
+crate::cpu::multiversioned! {
+    /// [`env::evaluate`] for every fragment of the span: the unit's result
+    /// lanes in `out`, clamped to `[0, s]`. `args` is working memory for
+    /// computed operands (its contents do not matter).
+    pub fn evaluate_span(k: &Combiner, inp: &SpanInputs, out: &mut Lanes, args: &mut [Lane; 3]) {
+        let len = inp.len.min(SPAN_MAX);
+        let s = inp.s;
+        if matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
+            // 4·Σ(a0 − ½)(a1 − ½) in units of s: Σ(2a0 − s)(2a1 − s) / s.
+            let mut sum = [0.0f64; SPAN_MAX];
+            for c in 0..3 {
+                let [a0, a1, _] = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, args);
+                for ((sum, &x), &y) in sum[..len].iter_mut().zip(a0).zip(a1) {
+                    *sum += (2.0 * x - s) * (2.0 * y - s);
+                }
+            }
+            for i in 0..len {
+                let d = sum[i] / s;
+                out[0][i] = d;
+                out[1][i] = d;
+                out[2][i] = d;
+                if k.dot3_alpha {
+                    out[3][i] = d;
+                }
+            }
+        } else {
+            for c in 0..3 {
+                let a = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, args);
+                apply_lane(k.rgb, a, s, len, &mut out[c]);
             }
         }
-        for i in 0..len {
-            let d = sum[i] / s;
-            out[0][i] = d;
-            out[1][i] = d;
-            out[2][i] = d;
-            if k.dot3_alpha {
-                out[3][i] = d;
+        if !k.dot3_alpha {
+            let a = arguments(k.alpha, &k.src_alpha, &k.op_alpha, 3, k, inp, args);
+            apply_lane(k.alpha, a, s, len, &mut out[3]);
+        }
+        // EXT dot3 results are never scaled; everything else by RGB_SCALE and
+        // ALPHA_SCALE (§3.8.13), as `env::evaluate` does.
+        let (sr, sa) = if k.rgb == Func::Dot3Ext { (1.0, 1.0) } else { (k.scale_rgb, k.scale_alpha) };
+        for (c, lane) in out.iter_mut().enumerate() {
+            let scale = if c < 3 { sr } else { sa };
+            for o in &mut lane[..len] {
+                *o = (*o * scale).max(0.0).min(s);
             }
-        }
-    } else {
-        for c in 0..3 {
-            let a = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, args);
-            apply_lane(k.rgb, a, s, len, &mut out[c]);
-        }
-    }
-    if !k.dot3_alpha {
-        let a = arguments(k.alpha, &k.src_alpha, &k.op_alpha, 3, k, inp, args);
-        apply_lane(k.alpha, a, s, len, &mut out[3]);
-    }
-    // EXT dot3 results are never scaled; everything else by RGB_SCALE and
-    // ALPHA_SCALE (§3.8.13), as `env::evaluate` does.
-    let (sr, sa) = if k.rgb == Func::Dot3Ext { (1.0, 1.0) } else { (k.scale_rgb, k.scale_alpha) };
-    for (c, lane) in out.iter_mut().enumerate() {
-        let scale = if c < 3 { sr } else { sa };
-        for o in &mut lane[..len] {
-            *o = (*o * scale).max(0.0).min(s);
         }
     }
 }

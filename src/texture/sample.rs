@@ -330,7 +330,7 @@ fn repeat_index(i: i32, n: i32) -> i32 {
 /// s' lies in [0, 1] (a difference of a value and a floor below it by less
 /// than one, rounded, or 0 for NaN), so u is already in `[0, N]`.
 #[inline(always)]
-fn scaled(w: Wrap, s: f64, n: i32) -> f64 {
+pub(super) fn scaled(w: Wrap, s: f64, n: i32) -> f64 {
     match w {
         Wrap::Repeat | Wrap::MirroredRepeat => wrap_coord(w, s) * n as f64,
         _ => (wrap_coord(w, s) * n as f64).clamp(-2.0, n as f64 + 2.0),

@@ -34,6 +34,7 @@ use super::object::{SamplerParams, TextureObject, MAX_LEVELS};
 use super::sample::{self, Levels, Wrap};
 use super::{BaseFormat, Target};
 use crate::ffi::*;
+use crate::fragment::SPAN_MAX;
 
 /// One level's texels, row by row (no border).
 #[derive(Clone, Copy, Debug, Default)]
@@ -173,9 +174,77 @@ impl<'a> Sampler2D<'a> {
     }
 }
 
-fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f32; 4]]) {
-    for (((o, &c), &l), &on) in out.iter_mut().zip(st).zip(lambda).zip(live) {
-        *o = if on { smp.sample_one::<WS, WT>(c, l) } else { [0.0, 0.0, 0.0, 1.0] };
+crate::cpu::multiversioned! {
+    /// The span: in one pass over its lanes ([`bilinear_span`]) where every
+    /// fragment reads `level_base` with LINEAR (both filters LINEAR, or every
+    /// λ on the magnification side with a LINEAR magnification filter), else
+    /// fragment by fragment.
+    fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f32; 4]]) {
+        let magnified = || lambda.iter().all(|&l| !(l > smp.c));
+        let one_bilinear = smp.mag_linear && (smp.params.min_filter == GL_LINEAR || magnified());
+        if one_bilinear {
+            bilinear_span::<WS, WT>(&smp.levels[smp.base], st, live, out);
+            return;
+        }
+        for (((o, &c), &l), &on) in out.iter_mut().zip(st).zip(lambda).zip(live) {
+            *o = if on { smp.sample_one::<WS, WT>(c, l) } else { [0.0, 0.0, 0.0, 1.0] };
+        }
+    }
+}
+
+/// [`sample::linear_taps`] for the wrap modes this sampler takes, written
+/// without its fallback division so that a span's lanes vectorise. The
+/// fallback is never taken: REPEAT's scaled coordinate lies in `[0, N]`,
+/// so `i₀ ∈ [−1, N − 1]` and `i₁ ∈ [0, N]`, where one add or subtract is
+/// `mod N`; the other modes clamp. (The property tests below compare every
+/// result with the generic sampler's.)
+#[inline(always)]
+fn linear_taps_lane<const W: u8>(s: f64, n: i32) -> ([i32; 2], f64) {
+    let x = sample::scaled(wrap_of(W), s, n) - 0.5;
+    let f = crate::numeric::floor(x);
+    let i0 = f as i32;
+    let i1 = i0.wrapping_add(1);
+    let taps = if W == REPEAT {
+        [if i0 < 0 { i0.wrapping_add(n) } else { i0 }, if i1 >= n { i1.wrapping_sub(n) } else { i1 }]
+    } else {
+        [i0.clamp(0, n - 1), i1.clamp(0, n - 1)]
+    };
+    (taps, x - f)
+}
+
+/// [`filter`] with LINEAR on one level for a span of fragments, lane by
+/// lane: first every fragment's texel indices and weights (vectorised),
+/// then the weighted sums. The weights and the order of the sums are
+/// `filter`'s; a tap of weight 0, which `filter` skips, adds `0 · t = +0`
+/// to a sum of non-negative products here (stored texels are finite and
+/// non-negative), which leaves it as it is. Lanes with `live` false get
+/// opaque black.
+#[inline(always)]
+fn bilinear_span<const WS: u8, const WT: u8>(lv: &Level<'_>, st: &[[f64; 2]], live: &[bool], out: &mut [[f32; 4]]) {
+    let n = st.len().min(live.len()).min(out.len()).min(SPAN_MAX);
+    let mut i = [[0i32; SPAN_MAX]; 2];
+    let mut j = [[0i32; SPAN_MAX]; 2];
+    let (mut a, mut b) = ([0.0f64; SPAN_MAX], [0.0f64; SPAN_MAX]);
+    for k in 0..n {
+        let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
+        let (ti, fa) = linear_taps_lane::<WS>(nan0(st[k][0]), lv.width);
+        let (tj, fb) = linear_taps_lane::<WT>(nan0(st[k][1]), lv.height);
+        (i[0][k], i[1][k], j[0][k], j[1][k], a[k], b[k]) = (ti[0], ti[1], tj[0], tj[1], fa, fb);
+    }
+    let width = lv.width as usize;
+    for k in 0..n {
+        let (r0, r1) = (j[0][k] as usize * width, j[1][k] as usize * width);
+        let index = [r0 + i[0][k] as usize, r0 + i[1][k] as usize, r1 + i[0][k] as usize, r1 + i[1][k] as usize];
+        let (wj0, wj1) = ((1.0 - b[k]) * 1.0, b[k] * 1.0);
+        let weight = [(1.0 - a[k]) * wj0, a[k] * wj0, (1.0 - a[k]) * wj1, a[k] * wj1];
+        let mut acc = [0.0f64; 4];
+        for tap in 0..4 {
+            let t = lv.texels.get(index[tap]).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
+            for ch in 0..4 {
+                acc[ch] += weight[tap] * t[ch] as f64;
+            }
+        }
+        out[k] = if live[k] { crate::numeric::narrow4(acc) } else { [0.0, 0.0, 0.0, 1.0] };
     }
 }
 
