@@ -171,33 +171,10 @@ impl<'a> TextureSetup<'a> {
             let Some(smp) = &a.fast else { continue };
             let base = slot::TEX + 4 * a.unit;
             if a.lod_free {
-                let (sa, ta, qa) = (&span.attrs[base][..len], &span.attrs[base + 1][..len], &span.attrs[base + 3][..len]);
-                for i in 0..len {
-                    let q = qa[i] as f64;
-                    let (sv, tv) = (sa[i] as f64, ta[i] as f64);
-                    w.st[i] = if q != 0.0 { [sv / q, tv / q] } else { [sv, tv] };
-                }
+                divided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &span.attrs[base + 3][..len], &mut w.st[..len]);
                 w.lambda[..len].fill(0.0);
             } else {
-                let q = &span.attrs[base + 3];
-                let mut i = 0;
-                while i < len {
-                    let (coord, deriv) = coords_and_derivatives(a.unit, a.lod_eval, span, i);
-                    w.st[i] = [coord[0], coord[1]];
-                    w.lambda[i] = smp.lambda(&deriv, a.lod_bias as f32, a.lod_eval);
-                    // The quad's right fragment has the same derivatives
-                    // (unless a q of 0 gives either none).
-                    let pair = a.lod_eval == LodEvaluation::PerQuad && i + 1 < len && quad_source(span, i + 1) == i;
-                    if pair && q[i] != 0.0 && q[i + 1] != 0.0 {
-                        let (num, den) = planes(base, span, i + 1);
-                        let c = lod::divided(num, den);
-                        w.st[i + 1] = [c[0], c[1]];
-                        w.lambda[i + 1] = w.lambda[i];
-                        i += 2;
-                    } else {
-                        i += 1;
-                    }
-                }
+                coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, smp, span, &mut w.st[..len], &mut w.lambda[..len]);
             }
             smp.sample_span(&w.st[..len], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
             env_span::texture_source_span(&w.texels[..len], a.base, s, &mut w.textures[a.unit]);
@@ -248,25 +225,48 @@ impl<'a> TextureSetup<'a> {
     }
 }
 
+crate::cpu::multiversioned! {
+    /// `(s/q, t/q)` lane by lane (undivided where q = 0), as
+    /// [`sample_unit`] takes them where the level of detail cannot matter.
+    fn divided_coords(s: &[f32], t: &[f32], q: &[f32], st: &mut [[f64; 2]]) {
+        for (((o, &s), &t), &q) in st.iter_mut().zip(s).zip(t).zip(q) {
+            let (q, sv, tv) = (q as f64, s as f64, t as f64);
+            *o = if q != 0.0 { [sv / q, tv / q] } else { [sv, tv] };
+        }
+    }
+}
+
+crate::cpu::multiversioned! {
+    /// Each fragment's divided `(s, t)` and λ for the specialised sampler:
+    /// [`coords_and_derivatives`] and [`Sampler2D::lambda`] lane by lane, as
+    /// [`TextureSetup::shade`] computes them one fragment at a time.
+    fn coords_and_lambdas(unit: usize, eval: LodEvaluation, bias: f32, smp: &Sampler2D<'_>, span: &Span, st: &mut [[f64; 2]], lambda: &mut [f64]) {
+        // One loop per evaluation, each with `eval` a constant in it.
+        match eval {
+            LodEvaluation::PerQuad => lanes::<true>(unit, bias, smp, span, st, lambda),
+            LodEvaluation::PerFragment => lanes::<false>(unit, bias, smp, span, st, lambda),
+        }
+    }
+}
+
+/// [`coords_and_lambdas`]'s loop for one evaluation (`QUAD`: per quad).
+#[inline(always)]
+fn lanes<const QUAD: bool>(unit: usize, bias: f32, smp: &Sampler2D<'_>, span: &Span, st: &mut [[f64; 2]], lambda: &mut [f64]) {
+    let eval = if QUAD { LodEvaluation::PerQuad } else { LodEvaluation::PerFragment };
+    for (i, (st, l)) in st.iter_mut().zip(lambda.iter_mut()).enumerate() {
+        let (coord, deriv) = coords_and_derivatives(unit, eval, span, i);
+        *st = [coord[0], coord[1]];
+        *l = smp.lambda(&deriv, bias, eval);
+    }
+}
+
 /// The planes of unit slots `base..base + 4` (`s/w, t/w, r/w, q/w`) at
 /// fragment `i`: values there and gradients.
+#[inline(always)]
 fn planes(base: usize, span: &Span, i: usize) -> ([Plane; 3], Plane) {
     let inv_w = span.inv_w[i];
     let plane = |s: usize| Plane { value: span.attrs[s][i] as f64 * inv_w, dx: span.grad[s][0], dy: span.grad[s][1] };
     ([plane(base), plane(base + 1), plane(base + 2)], plane(base + 3))
-}
-
-/// The fragment whose planes give fragment `i` its quad's derivatives: the
-/// quad's left (even x) fragment when the span holds it, else `i` itself.
-/// The two fragments of a quad in one span so share λ bit for bit, and
-/// the span path computes it once for both.
-fn quad_source(span: &Span, i: usize) -> usize {
-    let x = span.x.wrapping_add(i as i32);
-    if x & 1 == 1 && i > 0 {
-        i - 1
-    } else {
-        i
-    }
 }
 
 /// The unit's texture coordinates at fragment `i`, divided by q, and their
@@ -274,25 +274,29 @@ fn quad_source(span: &Span, i: usize) -> usize {
 /// the planes of attribute/w that the rasterizer hands on: through the
 /// exact quotient rule of [`lod::derivatives_projective`], or as the
 /// differences across the fragment's 2 × 2 quad of [`lod::derivatives_quad`]
-/// (taken from [`quad_source`]'s planes).
+/// (from the fragment's own planes, so that lanes are independent: the
+/// fragments of a quad agree on λ to rounding). Everything is computed and
+/// then selected, without branches, so that span loops vectorise.
+#[inline(always)]
 fn coords_and_derivatives(unit: usize, eval: LodEvaluation, span: &Span, i: usize) -> ([f64; 3], CoordDerivatives) {
     let base = slot::TEX + 4 * unit;
-    // q = 0 is legal input (a degenerate projection); its coordinates are
-    // taken undivided rather than infinite.
-    if span.attrs[base + 3][i] == 0.0 {
-        let raw = [0, 1, 2].map(|c| span.attrs[base + c][i] as f64);
-        return (raw, CoordDerivatives::default());
-    }
     let (num, den) = planes(base, span, i);
-    match eval {
+    let (coord, d) = match eval {
         LodEvaluation::PerFragment => lod::derivatives_projective(num, den),
         LodEvaluation::PerQuad => {
-            let j = quad_source(span, i);
-            let (qnum, qden) = planes(base, span, j);
-            let x = span.x.wrapping_add(j as i32);
-            (lod::divided(num, den), lod::derivatives_quad(qnum, qden, [(x & 1) as f64, (span.y & 1) as f64]))
+            let x = span.x.wrapping_add(i as i32);
+            (lod::divided(num, den), lod::derivatives_quad(num, den, [(x & 1) as f64, (span.y & 1) as f64]))
         }
-    }
+    };
+    // q = 0 is legal input (a degenerate projection); its coordinates are
+    // taken undivided rather than infinite, with no derivatives.
+    let degenerate = span.attrs[base + 3][i] == 0.0;
+    let pick = |a: f64, b: f64| if degenerate { a } else { b };
+    let raw = [0, 1, 2].map(|c| span.attrs[base + c][i] as f64);
+    (
+        [pick(raw[0], coord[0]), pick(raw[1], coord[1]), pick(raw[2], coord[2])],
+        CoordDerivatives { dx: d.dx.map(|v| pick(0.0, v)), dy: d.dy.map(|v| pick(0.0, v)) },
+    )
 }
 
 fn sample_unit(a: &ActiveUnit, span: &Span, i: usize) -> [f32; 4] {

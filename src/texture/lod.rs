@@ -109,6 +109,7 @@ pub struct Plane {
 ///
 /// A zero or non-finite denominator gives non-finite results, which
 /// [`lod`] and [`super::sample::sample`] accept.
+#[inline(always)]
 pub fn derivatives_projective(num: [Plane; 3], den: Plane) -> ([f64; 3], CoordDerivatives) {
     let inv = 1.0 / den.value;
     let inv2 = inv * inv;
@@ -122,7 +123,7 @@ pub fn derivatives_projective(num: [Plane; 3], den: Plane) -> ([f64; 3], CoordDe
 }
 
 /// The divided coordinates alone, as [`derivatives_projective`] gives them.
-#[inline]
+#[inline(always)]
 pub fn divided(num: [Plane; 3], den: Plane) -> [f64; 3] {
     let inv = 1.0 / den.value;
     num.map(|n| n.value * inv)
@@ -138,6 +139,7 @@ pub fn divided(num: [Plane; 3], den: Plane) -> [f64; 3] {
 /// The neighbours may lie outside the primitive, where the planes are
 /// extrapolated; a denominator that reaches zero there gives non-finite
 /// derivatives, which [`lod`] accepts.
+#[inline(always)]
 pub fn derivatives_quad(num: [Plane; 3], den: Plane, offset: [f64; 2]) -> CoordDerivatives {
     let at = |p: Plane, fx: f64, fy: f64| p.value + (fx - offset[0]) * p.dx + (fy - offset[1]) * p.dy;
     let coords = |fx: f64, fy: f64| {
@@ -152,19 +154,27 @@ pub fn derivatives_quad(num: [Plane; 3], den: Plane, offset: [f64; 2]) -> CoordD
 /// `ρ² = 2^e · m` with `m ∈ [1, 2)` and takes `(e + m − 1) / 2`: exact at
 /// every power of two (so the nearest-level choice, whose boundaries lie on
 /// them, is the exact one), and at most [`QUAD_LOG2_MAX_ERROR`] below
-/// between. ρ = 0 gives −∞, ρ = ∞ gives ∞; NaN stays NaN.
+/// between. ρ = 0 gives −∞, ρ = ∞ gives ∞, NaN stays NaN; a ρ² below the
+/// normal range (ρ < 2⁻⁵¹¹, far into magnification) reads its exponent
+/// field as −1023. The per-quad form has no branch, so span loops
+/// vectorise.
+#[inline(always)]
 pub fn log2_rho(rho: f64, eval: LodEvaluation) -> f64 {
-    if eval == LodEvaluation::PerFragment || !rho.is_finite() || rho <= 0.0 {
+    if eval == LodEvaluation::PerFragment {
         return rho.log2();
     }
     let sq = rho * rho;
-    if !sq.is_normal() {
-        return rho.log2();
-    }
     let bits = sq.to_bits();
     let e = ((bits >> 52) & 0x7FF) as i64 - 1023;
     let m = f64::from_bits((bits & ((1u64 << 52) - 1)) | 1.0f64.to_bits());
-    0.5 * (e as f64 + (m - 1.0))
+    let approx = 0.5 * (e as f64 + (m - 1.0));
+    let approx = if sq > 0.0 { approx } else { f64::NEG_INFINITY };
+    let approx = if sq < f64::INFINITY { approx } else { f64::INFINITY };
+    if rho.is_nan() {
+        rho
+    } else {
+        approx
+    }
 }
 
 /// The scale factor ρ of §3.8.8 (eq. 3.17) in its exact form:
@@ -175,6 +185,7 @@ pub fn log2_rho(rho: f64, eval: LodEvaluation) -> f64 {
 ///
 /// A size of 0 removes its axis (the spec's lower-dimensional forms for
 /// 1D and 2D textures).
+#[inline(always)]
 pub fn scale_factor(d: &CoordDerivatives, size: [f64; 3]) -> f64 {
     let len = |g: &[f64; 3]| {
         let (u, v, w) = (g[0] * size[0], g[1] * size[1], g[2] * size[2]);
@@ -197,6 +208,7 @@ pub fn scale_factor(d: &CoordDerivatives, size: [f64; 3]) -> f64 {
 /// ρ = 0 gives λ_base = −∞ (the most magnified); a NaN ρ (derivatives
 /// that are NaN, or ∞ − ∞) is taken as ρ = 1, λ_base = 0. The logarithm
 /// is [`log2_rho`]'s for `eval`.
+#[inline(always)]
 pub fn lambda(rho: f64, eval: LodEvaluation, params: &SamplerParams, unit_bias: f32) -> f64 {
     let base = if rho.is_nan() { 0.0 } else { log2_rho(rho, eval) };
     let max_bias = MAX_TEXTURE_LOD_BIAS as f64;
@@ -295,7 +307,8 @@ mod tests {
         assert_eq!(log2_rho(0.0, LodEvaluation::PerQuad), f64::NEG_INFINITY);
         assert_eq!(log2_rho(f64::INFINITY, LodEvaluation::PerQuad), f64::INFINITY);
         assert!(log2_rho(f64::NAN, LodEvaluation::PerQuad).is_nan());
-        assert_eq!(log2_rho(1e-300, LodEvaluation::PerQuad), 1e-300f64.log2(), "ρ² below the normal range");
+        assert!(log2_rho(1e-160, LodEvaluation::PerQuad) < -500.0, "ρ² below the normal range");
+        assert_eq!(log2_rho(-2.0, LodEvaluation::PerQuad), 1.0, "ρ is a length; its square decides");
     }
 
     /// Planes of `(s/w, t/w, r/w)` and `q/w` at window position `p`, from

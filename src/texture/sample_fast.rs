@@ -136,7 +136,7 @@ impl<'a> Sampler2D<'a> {
 
     /// λ at a fragment: [`lod::lod`] for this texture, without looking the
     /// `level_base` image up again.
-    #[inline]
+    #[inline(always)]
     pub fn lambda(&self, d: &CoordDerivatives, unit_bias: f32, eval: LodEvaluation) -> f64 {
         lod::lambda(lod::scale_factor(d, self.size), eval, self.params, unit_bias)
     }
@@ -202,7 +202,14 @@ crate::cpu::multiversioned! {
 fn linear_taps_lane<const W: u8>(s: f64, n: i32) -> ([i32; 2], f64) {
     let x = sample::scaled(wrap_of(W), s, n) - 0.5;
     let f = crate::numeric::floor(x);
-    let i0 = f as i32;
+    // f lies in [−3, N + 2] (the scaled coordinate is in [−2, N + 2] and
+    // never NaN); the bounds, written as comparisons, make that local (a
+    // NaN becomes the lower one) and change no value that can occur.
+    let (lo, hi) = (-8.0, n as f64 + 8.0);
+    let fc = if f > lo { f } else { lo };
+    let fc = if fc < hi { fc } else { hi };
+    // SAFETY: fc is finite and within [−8, N + 8], N < 2³⁰, so it fits an i32.
+    let i0 = unsafe { fc.to_int_unchecked::<i32>() };
     let i1 = i0.wrapping_add(1);
     let taps = if W == REPEAT {
         [if i0 < 0 { i0.wrapping_add(n) } else { i0 }, if i1 >= n { i1.wrapping_sub(n) } else { i1 }]
@@ -249,28 +256,23 @@ fn bilinear_span<const WS: u8, const WT: u8>(lv: &Level<'_>, st: &[[f64; 2]], li
 }
 
 /// The generic sampler's `filter` for a borderless 2D level whose indices
-/// the wrap modes keep inside it: the same taps, the same weights
-/// `w = w_s · (w_t · 1)`, summed in the same order, texels of weight 0
-/// skipped as it skips them.
+/// the wrap modes keep inside it: the same taps ([`linear_taps_lane`] is
+/// `linear_taps` for these wrap modes), the same weights
+/// `w = w_s · (w_t · 1)`, summed in the same order. `filter` skips a tap
+/// of weight 0; adding `0 · t = +0` to a sum of non-negative products, as
+/// here, leaves it as it is (stored texels are finite and non-negative).
 #[inline(always)]
 fn filter<const WS: u8, const WT: u8>(lv: &Level<'_>, st: [f64; 2], linear: bool) -> [f64; 4] {
-    let (ws, wt) = (wrap_of(WS), wrap_of(WT));
     let row = |j: i32| j as usize * lv.width as usize;
     let texel = |i: i32, r: usize| lv.texels.get(r + i as usize).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
     let mut acc = [0.0f64; 4];
     if linear {
-        let ([i0, i1], a) = sample::linear_taps(ws, st[0], lv.width);
-        let ([j0, j1], b) = sample::linear_taps(wt, st[1], lv.height);
-        let wi = [1.0 - a, a];
-        let taps = [(i0, i1), (i0, i1)];
-        for (jj, (j, wj)) in [(j0, 1.0 - b), (j1, b)].into_iter().enumerate() {
+        let ([i0, i1], a) = linear_taps_lane::<WS>(st[0], lv.width);
+        let ([j0, j1], b) = linear_taps_lane::<WT>(st[1], lv.height);
+        for (j, wj) in [(j0, 1.0 - b), (j1, b)] {
             let (r, wjk) = (row(j), wj * 1.0);
-            let (ia, ib) = taps[jj];
-            for (i, wii) in [(ia, wi[0]), (ib, wi[1])] {
-                let w = wii * wjk;
-                if w == 0.0 {
-                    continue;
-                }
+            for (i, wi) in [(i0, 1.0 - a), (i1, a)] {
+                let w = wi * wjk;
                 let t = texel(i, r);
                 for ch in 0..4 {
                     acc[ch] += w * t[ch] as f64;
@@ -278,6 +280,7 @@ fn filter<const WS: u8, const WT: u8>(lv: &Level<'_>, st: [f64; 2], linear: bool
             }
         }
     } else {
+        let (ws, wt) = (wrap_of(WS), wrap_of(WT));
         let i = sample::nearest_index(ws, st[0], lv.width);
         let j = sample::nearest_index(wt, st[1], lv.height);
         let t = texel(i, row(j));
