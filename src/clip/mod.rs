@@ -39,6 +39,21 @@ impl Plane {
         let c = &v.clip;
         (0..4).fold(Dd::ZERO, |acc, i| acc.add(Dd::product(p[i], c[i] as f64)))
     }
+
+    /// Whether the vertex lies strictly inside, decided in plain `f64`
+    /// where that is certain: the computed sum of four products is within
+    /// `γ₄ · Σ|pᵢcᵢ|` (γ₄ = 4u/(1 − 4u), u = 2⁻⁵³) of the exact distance, so
+    /// a sum above `2⁻⁵⁰ · Σ|pᵢcᵢ|` has an exact distance above 0. False
+    /// means "not known" ([`Self::distance`] then decides); NaN gives false.
+    #[inline]
+    fn surely_inside(&self, v: &Vertex) -> bool {
+        let p = &self.0;
+        let c = &v.clip;
+        let terms = [0, 1, 2, 3].map(|i| p[i] * c[i] as f64);
+        let sum = ((terms[0] + terms[1]) + terms[2]) + terms[3];
+        let size = terms.iter().map(|t| t.abs()).sum::<f64>();
+        sum > size * (1.0 / (1u64 << 50) as f64) && size.is_finite()
+    }
 }
 
 /// The planes a primitive is clipped against.
@@ -107,7 +122,7 @@ fn intersect(a: &Vertex, b: &Vertex, da: Dd, db: Dd, edge: bool) -> Vertex {
 
 /// Whether the point lies inside all `planes` (for points, §2.12).
 pub fn point_inside(v: &Vertex, planes: &[Plane]) -> bool {
-    planes.iter().all(|p| p.distance(v).is_non_negative())
+    planes.iter().all(|p| p.surely_inside(v) || p.distance(v).is_non_negative())
 }
 
 /// Clips a convex polygon in place (Sutherland–Hodgman). The `edge` flag of
@@ -118,6 +133,9 @@ pub fn clip_polygon(poly: &mut Vec<Vertex>, planes: &[Plane], scratch: &mut Vec<
     for plane in planes {
         if poly.len() < 3 {
             return false;
+        }
+        if poly.iter().all(|v| plane.surely_inside(v)) {
+            continue;
         }
         let dist: Vec<Dd> = poly.iter().map(|v| plane.distance(v)).collect();
         if dist.iter().all(|d| d.is_non_negative()) {
@@ -156,6 +174,9 @@ pub fn clip_polygon(poly: &mut Vec<Vertex>, planes: &[Plane], scratch: &mut Vec<
 pub fn clip_line(a: &Vertex, b: &Vertex, planes: &[Plane]) -> Option<(Vertex, Vertex)> {
     let (mut a, mut b) = (*a, *b);
     for plane in planes {
+        if plane.surely_inside(&a) && plane.surely_inside(&b) {
+            continue;
+        }
         let (da, db) = (plane.distance(&a), plane.distance(&b));
         match (da.is_non_negative(), db.is_non_negative()) {
             (true, true) => {}

@@ -74,13 +74,23 @@ impl Span {
         }
     }
 
+    /// Starts a span whose attributes have no gradients (points, lines,
+    /// pixel rectangles).
     pub fn begin(&mut self, x: i32, y: i32, len: usize) {
+        self.begin_planar(x, y, len);
+        self.grad = [[0.0; 2]; slot::COUNT];
+        self.inv_w_grad = [0.0; 2];
+    }
+
+    /// Starts a span of a primitive with attribute planes: the caller then
+    /// sets `inv_w_grad` and the gradient of every slot the fragment stage
+    /// consumes (the others are never read, and are left as they were).
+    #[inline]
+    pub fn begin_planar(&mut self, x: i32, y: i32, len: usize) {
         self.x = x;
         self.y = y;
         self.len = len;
         self.constant = 0;
-        self.grad = [[0.0; 2]; slot::COUNT];
-        self.inv_w_grad = [0.0; 2];
     }
 
     /// Whether all four slots from `first` are constant over the span.
@@ -217,6 +227,8 @@ pub struct FragmentPipeline<'a> {
     pub span: Box<Span>,
     /// Working memory of the textured span path (none without texturing).
     pub texture_scratch: Option<Box<texturing::Scratch>>,
+    /// Working memory of the 8-bit path.
+    pub work: Box<rgba8::Work>,
     /// Fragments that passed the alpha, stencil and depth tests.
     pub samples_passed: u64,
 }
@@ -224,7 +236,7 @@ pub struct FragmentPipeline<'a> {
 impl<'a> FragmentPipeline<'a> {
     pub fn new(fb: &'a mut Framebuffer, state: &'a FragmentState, textures: &'a texturing::TextureSetup<'a>) -> Self {
         let texture_scratch = textures.is_active().then(texturing::Scratch::new);
-        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, samples_passed: 0 }
+        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0 }
     }
 }
 
@@ -239,7 +251,7 @@ impl FragmentSink for FragmentPipeline<'_> {
             self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), scratch, &live);
         }
         let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
-        self.samples_passed += process_span(fb, fs, span) as u64;
+        self.samples_passed += process_span(fb, fs, span, &mut self.work) as u64;
     }
 }
 
@@ -265,16 +277,17 @@ fn early_depth(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> [bool; 
     live
 }
 
-/// Runs a span through the fragment operations on the path `fs` selected;
-/// returns how many of its fragments passed the depth test.
-pub fn process_span(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> u32 {
+/// Runs a span through the fragment operations on the path `fs` selected
+/// (`work` is the 8-bit path's working memory); returns how many of its
+/// fragments passed the depth test.
+pub fn process_span(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work) -> u32 {
     use rgba8::Rgba8Path;
     match fs.path {
         SpanPath::Generic => generic::process_span(fb, fs, span),
-        SpanPath::Rgba8(Rgba8Path { depth: false, blend: false }) => rgba8::process_span::<false, false>(fb, fs, span),
-        SpanPath::Rgba8(Rgba8Path { depth: true, blend: false }) => rgba8::process_span::<true, false>(fb, fs, span),
-        SpanPath::Rgba8(Rgba8Path { depth: false, blend: true }) => rgba8::process_span::<false, true>(fb, fs, span),
-        SpanPath::Rgba8(Rgba8Path { depth: true, blend: true }) => rgba8::process_span::<true, true>(fb, fs, span),
+        SpanPath::Rgba8(Rgba8Path { depth: false, blend: false }) => rgba8::process_span::<false, false>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: true, blend: false }) => rgba8::process_span::<true, false>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: false, blend: true }) => rgba8::process_span::<false, true>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: true, blend: true }) => rgba8::process_span::<true, true>(fb, fs, span, work),
     }
 }
 

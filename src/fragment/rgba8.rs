@@ -76,18 +76,40 @@ fn to_u8(c: f32) -> u32 {
     unsafe { (c + 0.5).to_int_unchecked::<i32>() as u32 }
 }
 
+/// Working memory of the 8-bit path, kept by the fragment pipeline so that
+/// no span clears it: a span writes the lanes `..len` of what it reads.
+pub struct Work {
+    src: [[u32; SPAN_MAX]; 4],
+    dst: [[u32; SPAN_MAX]; 4],
+    blended: [[u32; SPAN_MAX]; 4],
+    factors: [[u32; SPAN_MAX]; 2],
+    live: [bool; SPAN_MAX],
+}
+
+impl Work {
+    pub fn new() -> Box<Work> {
+        Box::new(Work {
+            src: [[0; SPAN_MAX]; 4],
+            dst: [[0; SPAN_MAX]; 4],
+            blended: [[0; SPAN_MAX]; 4],
+            factors: [[0; SPAN_MAX]; 2],
+            live: [true; SPAN_MAX],
+        })
+    }
+}
+
 crate::cpu::multiversioned! {
     /// Returns how many fragments passed the alpha and depth tests (all
     /// without them).
-    pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> u32 {
+    pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work) -> u32 {
         let Some(cb) = fb.color.as_mut() else { return 0 };
-        let len = span.len;
+        let len = span.len.min(SPAN_MAX);
         let x0 = span.x as usize;
         let y = span.y;
+        let Work { src, dst, blended, factors, live } = work;
 
         // Colour conversion, channel by channel (element-wise loops), or once
         // for a constant colour.
-        let mut src = [[0u32; SPAN_MAX]; 4];
         for (c, out) in src.iter_mut().enumerate() {
             let input = &span.attrs[slot::COLOR + c][..len];
             if span.is_constant4(slot::COLOR) {
@@ -100,7 +122,7 @@ crate::cpu::multiversioned! {
         }
 
         // Alpha test, then depth: which fragments survive.
-        let mut live = [true; SPAN_MAX];
+        live[..len].fill(true);
         if let Some((func, reference)) = fs.alpha_test {
             for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
                 *l = super::compare(func, a as f64 / 255.0, reference);
@@ -119,16 +141,16 @@ crate::cpu::multiversioned! {
         // byte positions.
         let shift = cb.layout.rgba.map(|k| 8 * k as u32);
         let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
-        let out = match (&fs.blend, BLEND) {
+        let out: &[[u32; SPAN_MAX]; 4] = match (&fs.blend, BLEND) {
             (Some(b), true) => {
-                let mut dst = [[0u32; SPAN_MAX]; 4];
                 for (i, px) in row.chunks_exact(4).enumerate() {
                     let word = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
                     for c in 0..4 {
                         dst[c][i] = (word >> shift[c]) & 0xFF;
                     }
                 }
-                blend_span(b, &src, &dst, len)
+                blend_span(b, src, dst, len, factors, blended);
+                blended
             }
             _ => src,
         };
@@ -182,9 +204,9 @@ fn factor_span(f: GLenum, c: usize, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MA
 crate::cpu::multiversioned! {
     /// The blend of a span, channel by channel: the integer form of the
     /// module's contract, `(s·fs ± d·fd + 127) / 255` clamped.
-    fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MAX]; 4], len: usize) -> [[u32; SPAN_MAX]; 4] {
-        let mut out = [[0u32; SPAN_MAX]; 4];
-        let (mut sf, mut df) = ([0u32; SPAN_MAX], [0u32; SPAN_MAX]);
+    /// `factors` is working memory; the result goes to `out`.
+    fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MAX]; 4], len: usize, factors: &mut [[u32; SPAN_MAX]; 2], out: &mut [[u32; SPAN_MAX]; 4]) {
+        let [sf, df] = factors;
         for c in 0..4 {
             let (fs, fd, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.equation_rgb) } else { (b.src_alpha, b.dst_alpha, b.equation_alpha) };
             let (sc, dc, oc) = (&s[c][..len], &d[c][..len], &mut out[c][..len]);
@@ -200,8 +222,8 @@ crate::cpu::multiversioned! {
                     }
                 }
                 _ => {
-                    factor_span(fs, c, s, d, &mut sf, len);
-                    factor_span(fd, c, s, d, &mut df, len);
+                    factor_span(fs, c, s, d, sf, len);
+                    factor_span(fd, c, s, d, df, len);
                     let sign: i32 = match eq {
                         GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT => -1,
                         _ => 1,
@@ -216,7 +238,6 @@ crate::cpu::multiversioned! {
                 }
             }
         }
-        out
     }
 }
 
@@ -324,7 +345,7 @@ mod tests {
             span.constant = 0xF << crate::vertex::slot::COLOR;
         }
         let path = fs.path;
-        let passed = crate::fragment::process_span(&mut fb, &fs, &span);
+        let passed = crate::fragment::process_span(&mut fb, &fs, &span, &mut Work::new());
         let depth = fb.depth.take().unwrap().data.to_vec();
         drop(fb);
         (mem, depth, path, passed)

@@ -603,7 +603,7 @@ mod tests {
             } else {
                 let mut scratch = Scratch::new();
                 textures.apply_to_span(&mut pipe.span, 255.0, &mut scratch, &[true; SPAN_MAX]);
-                pipe.samples_passed += crate::fragment::process_span(pipe.fb, pipe.state, &pipe.span) as u64;
+                pipe.samples_passed += crate::fragment::process_span(pipe.fb, pipe.state, &pipe.span, &mut pipe.work) as u64;
             }
             samples += pipe.samples_passed;
         }

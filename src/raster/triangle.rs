@@ -101,6 +101,10 @@ pub fn rasterize(v: [&WindowVertex; 3], rect: PixelRect, mask: &AttrMask, stippl
     let e = [Edge::new(p[1], p[2]), Edge::new(p[2], p[0]), Edge::new(p[0], p[1])];
     let inv_area = 1.0 / area as f64;
     let setup = Interpolation::new(v, mask, &e, inv_area);
+    // Barycentric weights of a span's fragments (working memory, written
+    // before it is read).
+    let mut l1 = [0.0f64; SPAN_MAX];
+    let mut l2 = [0.0f64; SPAN_MAX];
 
     for py in py0..=py1 {
         // Solve each edge for the pixels where E − bias ≥ 0.
@@ -128,9 +132,7 @@ pub fn rasterize(v: [&WindowVertex; 3], rect: PixelRect, mask: &AttrMask, stippl
                 len = (1..len).find(|&k| !on(x + k as i64)).unwrap_or(len);
             }
             let span = sink.scratch();
-            span.begin(x as i32, py as i32, len);
-            let mut l1 = [0.0f64; SPAN_MAX];
-            let mut l2 = [0.0f64; SPAN_MAX];
+            span.begin_planar(x as i32, py as i32, len);
             // Exact integer edge values, converted per pixel: the weights of a
             // pixel do not depend on where its span starts.
             let (mut w1, mut w2) = (e[1].at(x, py), e[2].at(x, py));
@@ -141,7 +143,7 @@ pub fn rasterize(v: [&WindowVertex; 3], rect: PixelRect, mask: &AttrMask, stippl
                 w1 += s1;
                 w2 += s2;
             }
-            fill_span(&setup, span, len, &l1, &l2);
+            fill_span(&setup, span, len, &mut l1, &mut l2);
             sink.flush_scratch();
             x += len as i64;
         }
@@ -197,18 +199,20 @@ impl Interpolation {
 
 crate::cpu::multiversioned! {
     /// Fills the first `len` fragments of the span from their barycentric
-    /// weights (1 − l1 − l2, l1, l2). Each value is a function of its own
+    /// weights (1 − l1 − l2, l1, l2), which it replaces by the
+    /// perspective-correct ones. Each value is a function of its own
     /// pixel's weights only, so every loop here is element-wise.
-    fn fill_span(it: &Interpolation, span: &mut Span, len: usize, l1: &[f64; SPAN_MAX], l2: &[f64; SPAN_MAX]) {
+    fn fill_span(it: &Interpolation, span: &mut Span, len: usize, l1: &mut [f64; SPAN_MAX], l2: &mut [f64; SPAN_MAX]) {
         for i in 0..len {
             span.z[i] = it.z0 + l1[i] * it.dz[0] + l2[i] * it.dz[1];
         }
-        span.grad = it.grad;
+        for k in 0..it.count {
+            let s = it.slots[k];
+            span.grad[s] = it.grad[s];
+        }
         span.inv_w_grad = it.inv_w_grad;
         // Perspective-correct weights (§3.5.1, equation 3.4).
-        let mut m1 = [0.0f64; SPAN_MAX];
-        let mut m2 = [0.0f64; SPAN_MAX];
-        let (m1, m2) = if it.perspective {
+        if it.perspective {
             for i in 0..len {
                 let t0 = (1.0 - l1[i] - l2[i]) * it.q[0];
                 let t1 = l1[i] * it.q[1];
@@ -216,14 +220,13 @@ crate::cpu::multiversioned! {
                 let sum = t0 + t1 + t2;
                 let inv = 1.0 / sum;
                 span.inv_w[i] = sum;
-                m1[i] = t1 * inv;
-                m2[i] = t2 * inv;
+                l1[i] = t1 * inv;
+                l2[i] = t2 * inv;
             }
-            (&m1, &m2)
         } else {
             span.inv_w[..len].fill(it.q[0]);
-            (l1, l2)
-        };
+        }
+        let (m1, m2) = (&*l1, &*l2);
         for k in 0..it.count {
             let [a0, d1, d2] = it.base[k];
             let out = &mut span.attrs[it.slots[k]][..len];

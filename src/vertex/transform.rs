@@ -24,7 +24,9 @@ use crate::state::{Dirty, GlResult};
 #[inline]
 pub fn final_color(c: [f32; 4], scale: Option<f32>) -> [f32; 4] {
     match scale {
-        Some(s) => c.map(|v| (clamp01(v) * s + 0.5).floor()),
+        // The sum is positive and finite (below 2²⁴ for any colour
+        // buffer), where truncation is the floor: no library call.
+        Some(s) => c.map(|v| ((clamp01(v) * s + 0.5) as u32) as f32),
         None => c.map(clamp01),
     }
 }
