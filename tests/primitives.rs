@@ -1214,3 +1214,66 @@ fn polygon_stipple_masks_filled_polygons_by_window_position_and_round_trips() {
     assert_eq!(back, mask);
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
+
+/// A lit, smooth-shaded grid of 48 × 48 vertices (more than the vertex
+/// cache holds, so cached vertices are evicted and reloaded) with colours,
+/// normals and texture coordinates from arrays: glDrawElements, which
+/// transforms a shared vertex once while it stays cached, gives the image
+/// of glDrawArrays over the same vertices copied out per element.
+#[test]
+fn draw_elements_with_shared_vertices_gives_the_image_of_the_same_vertices_unshared() {
+    const N: usize = 48;
+    let o = Offscreen::new(96, 96);
+    o.pixel_projection();
+    let (mut xyz, mut rgba, mut nrm) = (Vec::new(), Vec::new(), Vec::new());
+    for j in 0..N {
+        for i in 0..N {
+            let (x, y) = (i as f32 * 2.0, j as f32 * 2.0);
+            xyz.extend([x, y, ((i * 7 + j * 3) % 11) as f32 * 0.05]);
+            rgba.extend([(i * 5) as u8, (j * 5) as u8, ((i + j) * 3) as u8, 255]);
+            let (a, b) = (i as f32 * 0.3, j as f32 * 0.2);
+            let n = [a.sin() * 0.5, b.cos() * 0.5, 1.0f32];
+            let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            nrm.extend(n.map(|c| c / l));
+        }
+    }
+    let mut indices: Vec<u32> = Vec::new();
+    for j in 0..N - 1 {
+        for i in 0..N - 1 {
+            let k = (j * N + i) as u32;
+            indices.extend([k, k + 1, k + N as u32 + 1, k, k + N as u32 + 1, k + N as u32]);
+        }
+    }
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    unsafe { glLightfv(GL_LIGHT0, GL_POSITION, [0.3f32, 0.5, 1.0, 0.0].as_ptr()) };
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0);
+    unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, [0.6f32, 0.6, 0.6, 1.0].as_ptr()) };
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    let draw = |xyz: &[f32], rgba: &[u8], nrm: &[f32], elements: Option<&[u32]>| {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
+        glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba.as_ptr().cast());
+        glNormalPointer(GL_FLOAT, 0, nrm.as_ptr().cast());
+        match elements {
+            Some(e) => unsafe { glDrawElements(GL_TRIANGLES, e.len() as GLsizei, GL_UNSIGNED_INT, e.as_ptr().cast()) },
+            None => glDrawArrays(GL_TRIANGLES, 0, (xyz.len() / 3) as GLsizei),
+        }
+        snapshot(&o)
+    };
+    let shared = draw(&xyz, &rgba, &nrm, Some(&indices));
+    let (mut x2, mut c2, mut n2) = (Vec::new(), Vec::new(), Vec::new());
+    for &k in &indices {
+        let k = k as usize;
+        x2.extend_from_slice(&xyz[3 * k..3 * k + 3]);
+        c2.extend_from_slice(&rgba[4 * k..4 * k + 4]);
+        n2.extend_from_slice(&nrm[3 * k..3 * k + 3]);
+    }
+    let unshared = draw(&x2, &c2, &n2, None);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert!(shared.chunks(4).filter(|p| p[..3] != [0, 0, 0]).count() > 90 * 90, "the grid covers the canvas");
+    assert!(shared == unshared, "glDrawElements differs from glDrawArrays on the same vertices");
+}

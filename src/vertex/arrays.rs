@@ -186,9 +186,25 @@ impl Context {
         let saved = self.state.current.clone();
         let mut vertices: Vec<Vertex> = Vec::new();
         vertices.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
+        // Within one draw an element's vertex depends on its index alone
+        // (the attributes without arrays stay as they are), so a vertex
+        // shared by several primitives is transformed and lit once while
+        // it stays in this small direct-mapped cache.
+        let size = count.next_power_of_two().clamp(1, VERTEX_CACHE);
+        let mut cache: Vec<Option<(usize, Vertex)>> = vec![None; size];
         for i in indices {
+            if let Some(Some((index, v))) = cache.get(i % size) {
+                if *index == i {
+                    vertices.push(*v);
+                    continue;
+                }
+            }
             if let Some(p) = self.load_element(mem, i) {
-                vertices.push(transform_vertex(&self.derived, p, &self.state.current, &self.state.lighting));
+                let v = transform_vertex(&self.derived, p, &self.state.current, &self.state.lighting);
+                if let Some(slot) = cache.get_mut(i % size) {
+                    *slot = Some((i, v));
+                }
+                vertices.push(v);
             } else {
                 // An index past the checked memory: drop the whole draw rather
                 // than read outside the client's arrays.
@@ -201,6 +217,9 @@ impl Context {
         Ok(())
     }
 }
+
+/// The most entries of [`Context::draw_indexed`]'s vertex cache.
+const VERTEX_CACHE: usize = 1024;
 
 /// One format of `glInterleavedArrays` (GL 1.5 table 2.5): component
 /// counts (0: array off) and byte offsets of texture coordinates, colour,
