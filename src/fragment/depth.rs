@@ -15,34 +15,34 @@ pub fn test_and_update(test: &DepthTest, z: u32, stored: &mut u32) -> bool {
     pass
 }
 
-/// The depth test over a span: `live[i]` becomes whether fragment `i`
-/// passes; passing values are written if writes are on. A fragment that
-/// arrives with `live[i]` false (discarded by an earlier test) stays so
-/// and leaves its depth untouched. One loop per comparison function, so
-/// the comparison is not re-dispatched per pixel.
-pub fn test_span(test: &DepthTest, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool]) {
-    #[inline(always)]
-    fn run(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
-        for ((&zi, s), l) in z.iter().zip(stored.iter_mut()).zip(live.iter_mut()) {
-            if !*l {
-                continue;
-            }
-            let v = conv.convert(zi);
-            *l = pass(v, *s);
-            if *l && write {
-                *s = v;
-            }
+crate::cpu::multiversioned! {
+    /// The depth test over a span: `live[i]` becomes whether fragment `i`
+    /// passes; passing values are written if writes are on. A fragment that
+    /// arrives with `live[i]` false (discarded by an earlier test) stays so
+    /// and leaves its depth untouched. One loop per comparison function, so
+    /// the comparison is not re-dispatched per pixel, and no branch per
+    /// fragment (the stored value is selected), so the loops vectorise.
+    pub fn test_span(test: &DepthTest, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool]) {
+        let w = test.write;
+        match test.func {
+            GL_NEVER => run(w, conv, z, stored, live, |_, _| false),
+            GL_LESS => run(w, conv, z, stored, live, |a, b| a < b),
+            GL_EQUAL => run(w, conv, z, stored, live, |a, b| a == b),
+            GL_LEQUAL => run(w, conv, z, stored, live, |a, b| a <= b),
+            GL_GREATER => run(w, conv, z, stored, live, |a, b| a > b),
+            GL_NOTEQUAL => run(w, conv, z, stored, live, |a, b| a != b),
+            GL_GEQUAL => run(w, conv, z, stored, live, |a, b| a >= b),
+            _ => run(w, conv, z, stored, live, |_, _| true),
         }
     }
-    let w = test.write;
-    match test.func {
-        GL_NEVER => run(w, conv, z, stored, live, |_, _| false),
-        GL_LESS => run(w, conv, z, stored, live, |a, b| a < b),
-        GL_EQUAL => run(w, conv, z, stored, live, |a, b| a == b),
-        GL_LEQUAL => run(w, conv, z, stored, live, |a, b| a <= b),
-        GL_GREATER => run(w, conv, z, stored, live, |a, b| a > b),
-        GL_NOTEQUAL => run(w, conv, z, stored, live, |a, b| a != b),
-        GL_GEQUAL => run(w, conv, z, stored, live, |a, b| a >= b),
-        _ => run(w, conv, z, stored, live, |_, _| true),
+}
+
+#[inline(always)]
+fn run(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
+    for ((&zi, s), l) in z.iter().zip(stored.iter_mut()).zip(live.iter_mut()) {
+        let v = conv.convert(zi);
+        let p = *l && pass(v, *s);
+        *s = if p && write { v } else { *s };
+        *l = p;
     }
 }

@@ -135,14 +135,8 @@ pub fn rasterize(v: [&WindowVertex; 3], rect: PixelRect, mask: &AttrMask, stippl
             span.begin_planar(x as i32, py as i32, len);
             // Exact integer edge values, converted per pixel: the weights of a
             // pixel do not depend on where its span starts.
-            let (mut w1, mut w2) = (e[1].at(x, py), e[2].at(x, py));
-            let (s1, s2) = (e[1].step_x(), e[2].step_x());
-            for i in 0..len {
-                l1[i] = w1 as f64 * inv_area;
-                l2[i] = w2 as f64 * inv_area;
-                w1 += s1;
-                w2 += s2;
-            }
+            barycentric(e[1].at(x, py), e[1].step_x(), inv_area, &mut l1[..len]);
+            barycentric(e[2].at(x, py), e[2].step_x(), inv_area, &mut l2[..len]);
             fill_span(&setup, span, len, &mut l1, &mut l2);
             sink.flush_scratch();
             x += len as i64;
@@ -194,6 +188,43 @@ impl Interpolation {
             it.count += 1;
         }
         it
+    }
+}
+
+/// `0, 1, 2, …` as `f64`, for stepping edge values along a span.
+const LANE: [f64; SPAN_MAX] = {
+    let mut l = [0.0; SPAN_MAX];
+    let mut i = 0;
+    while i < SPAN_MAX {
+        l[i] = i as f64;
+        i += 1;
+    }
+    l
+};
+
+crate::cpu::multiversioned! {
+    /// `out[i] = (w + i·step) · inv_area`: the weight an edge function gives
+    /// each fragment of a span, the integer edge value converted once. When
+    /// every edge value of the span is below 2⁵² in magnitude, `w + i·step`
+    /// is computed in `f64`, where it is then exact (every term and sum is
+    /// an integer below 2⁵³), so the result is the same and the loop
+    /// vectorises; otherwise in `i64`.
+    fn barycentric(w: i64, step: i64, inv_area: f64, out: &mut [f64]) {
+        let n = out.len() as i64;
+        let small = |v: i64| v.unsigned_abs() < 1 << 52;
+        let exact = small(w) && small(step) && n.checked_mul(step).and_then(|d| w.checked_add(d)).is_some_and(small);
+        if exact {
+            let (wf, sf) = (w as f64, step as f64);
+            for (o, &k) in out.iter_mut().zip(&LANE) {
+                *o = (wf + k * sf) * inv_area;
+            }
+        } else {
+            let mut v = w;
+            for o in out.iter_mut() {
+                *o = v as f64 * inv_area;
+                v = v.wrapping_add(step);
+            }
+        }
     }
 }
 
