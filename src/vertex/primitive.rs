@@ -393,6 +393,10 @@ const JOB_BATCH: usize = 4096;
 /// times what the rest of a fragment does).
 const TEXTURED_PIXEL_WEIGHT: f64 = 3.0;
 
+/// Pixels of work per primitive below which a batch is drawn on one
+/// thread (unless `SOFTGL_THREAD_MIN_PIXELS=0` asks for threads always).
+const SMALL_JOB_PIXELS: f64 = 256.0;
+
 /// Pixels of work (bounding boxes, a textured pixel counting
 /// `1 + 3 × units`) below which one thread draws a batch:
 /// `SOFTGL_THREAD_MIN_PIXELS`, by default 65,536 (starting threads costs
@@ -513,7 +517,11 @@ fn render(jobs: &[Job], fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentS
     // A textured fragment costs several untextured ones.
     let weight = 1.0 + TEXTURED_PIXEL_WEIGHT * textures.units.len() as f64;
     let work: f64 = if n > 1 { weight * jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() } else { 0.0 };
-    if n <= 1 || work < thread_threshold() || y1 - y0 < 2 * n as i32 {
+    // Batches of small primitives stay on one thread: their cost is mostly
+    // per primitive (set-up, which every band repeats), and measured on
+    // two cores they drew slower on two threads than on one.
+    let small_jobs = work < SMALL_JOB_PIXELS * jobs.len() as f64 && thread_threshold() > 0.0;
+    if n <= 1 || work < thread_threshold() || small_jobs || y1 - y0 < 2 * n as i32 {
         return rasterize_jobs(jobs, fb, fs, textures, tri_rect, rect, all, stipple);
     }
     // Bands of the rows the batch may touch, one per thread and of about
