@@ -538,21 +538,25 @@ fn render(jobs: &[Job], fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentS
     }
     let mut samples = 0u64;
     let done = fb.with_bands(&bands, |parts| {
+        let band_of = |k: usize| {
+            let (b0, b1) = bands[k];
+            PixelRect { x0: i32::MIN, y0: b0, x1: i32::MAX, y1: b1 }
+        };
         std::thread::scope(|scope| {
-            let handles: Vec<_> = parts
-                .iter_mut()
-                .enumerate()
-                .skip(first_work_band)
-                .take(n)
+            let mut work = parts.iter_mut().enumerate().skip(first_work_band).take(n);
+            // The calling thread draws the first band itself; the others
+            // get a thread each.
+            let own = work.next();
+            let handles: Vec<_> = work
                 .map(|(k, part)| {
-                    let (b0, b1) = bands[k];
-                    let band = PixelRect { x0: i32::MIN, y0: b0, x1: i32::MAX, y1: b1 };
+                    let band = band_of(k);
                     scope.spawn(move || rasterize_jobs(jobs, part, fs, textures, tri_rect, rect, band, stipple))
                 })
                 .collect();
+            let mine = own.map_or(0, |(k, part)| rasterize_jobs(jobs, part, fs, textures, tri_rect, rect, band_of(k), stipple));
             // A worker that panicked drew nothing more; the panic boundary
             // above the draw reports it.
-            samples = handles.into_iter().map(|h| h.join().unwrap_or(0)).sum();
+            samples = mine + handles.into_iter().map(|h| h.join().unwrap_or(0)).sum::<u64>();
         });
     });
     if !done {
