@@ -3,10 +3,11 @@
 //! the unit's texture environment.
 //!
 //! Takes: a span's interpolated texture coordinates (s, t, r, q per unit),
-//! 1/w and the attribute/w gradients for exact derivatives, and the primary
-//! colour in units of the colour buffer's levels. Hands on: the textured
-//! colour in the same units. Reads: the texture state, through the
-//! per-draw [`TextureSetup`].
+//! 1/w and the attribute/w gradients for the derivatives (exact, or the
+//! differences across each 2 × 2 pixel quad, as [`LodEvaluation`] says),
+//! and the primary colour in units of the colour buffer's levels. Hands on:
+//! the textured colour in the same units. Reads: the texture state and
+//! `GL_PERSPECTIVE_CORRECTION_HINT`, through the per-draw [`TextureSetup`].
 //!
 //! Two paths give the same bits: [`TextureSetup::shade`] runs one fragment
 //! through the generic sampler ([`sample::sample`], [`lod::lod`]) and
