@@ -199,10 +199,12 @@ impl FragmentState {
         if fog.is_some() {
             attr_mask.add((slot::FOG, slot::FOG + 1));
         }
+        let depth = (pf.depth_test && fb.depth.is_some()).then_some(DepthTest { func: pf.depth_func, write: pf.depth_mask });
+        attr_mask.depth = depth.is_some();
         FragmentState {
             alpha_test: pf.alpha_test.then(|| (pf.alpha_func, quantize(pf.alpha_ref as f64))),
             stencil: (pf.stencil_test && fb.stencil.is_some()).then_some(pf.stencil),
-            depth: (pf.depth_test && fb.depth.is_some()).then_some(DepthTest { func: pf.depth_func, write: pf.depth_mask }),
+            depth,
             blend: (pf.blend && !(pf.color_logic_op && color_max.is_some())).then_some(pf.blend_state),
             logic_op: (pf.color_logic_op && color_max.is_some() && pf.logic_op != GL_COPY).then_some(pf.logic_op),
             color_mask: pf.color_mask,

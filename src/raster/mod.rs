@@ -38,11 +38,15 @@ pub struct AttrMask {
     /// Half-open ranges of slots, at most a few.
     pub ranges: [(usize, usize); 8],
     pub count: usize,
+    /// Whether the fragment stage reads window z (the depth test does;
+    /// nothing else): triangles skip interpolating it otherwise.
+    pub depth: bool,
 }
 
 impl AttrMask {
+    /// The slots of `ranges`, with window z.
     pub fn new(ranges: &[(usize, usize)]) -> Self {
-        let mut m = AttrMask { ranges: [(0, 0); 8], count: 0 };
+        let mut m = AttrMask { ranges: [(0, 0); 8], count: 0, depth: true };
         for &r in ranges {
             m.add(r);
         }

@@ -135,8 +135,10 @@ pub fn rasterize(v: [&WindowVertex; 3], rect: PixelRect, mask: &AttrMask, stippl
             span.begin_planar(x as i32, py as i32, len);
             // Exact integer edge values, converted per pixel: the weights of a
             // pixel do not depend on where its span starts.
-            barycentric(e[1].at(x, py), e[1].step_x(), inv_area, &mut l1[..len]);
-            barycentric(e[2].at(x, py), e[2].step_x(), inv_area, &mut l2[..len]);
+            if setup.weighted {
+                barycentric(e[1].at(x, py), e[1].step_x(), inv_area, &mut l1[..len]);
+                barycentric(e[2].at(x, py), e[2].step_x(), inv_area, &mut l2[..len]);
+            }
             fill_span(&setup, span, len, &mut l1, &mut l2);
             sink.flush_scratch();
             x += len as i64;
@@ -154,6 +156,11 @@ struct Interpolation {
     slots: [usize; slot::COUNT],
     base: [[f64; 3]; slot::COUNT],
     count: usize,
+    /// The fragment stage reads window z.
+    depth: bool,
+    /// Some value varies over the triangle with the barycentric weights
+    /// (z when read, 1/w, or a consumed slot): spans need the weights.
+    weighted: bool,
     /// Gradients in window x, y of attribute/w per slot, and of 1/w.
     grad: [[f64; 2]; slot::COUNT],
     inv_w_grad: [f64; 2],
@@ -177,6 +184,8 @@ impl Interpolation {
             slots: [0; slot::COUNT],
             base: [[0.0; 3]; slot::COUNT],
             count: 0,
+            depth: mask.depth,
+            weighted: false,
             grad: [[0.0; 2]; slot::COUNT],
             inv_w_grad: plane_grad(q),
         };
@@ -187,6 +196,8 @@ impl Interpolation {
             it.grad[s] = plane_grad([0, 1, 2].map(|k| v[k].attrs[s] as f64 * q[k]));
             it.count += 1;
         }
+        let varies = it.base[..it.count].iter().any(|&[_, d1, d2]| !(d1 == 0.0 && d2 == 0.0));
+        it.weighted = it.depth || it.perspective || varies;
         it
     }
 }
@@ -234,8 +245,12 @@ crate::cpu::multiversioned! {
     /// perspective-correct ones. Each value is a function of its own
     /// pixel's weights only, so every loop here is element-wise.
     fn fill_span(it: &Interpolation, span: &mut Span, len: usize, l1: &mut [f64; SPAN_MAX], l2: &mut [f64; SPAN_MAX]) {
-        for i in 0..len {
-            span.z[i] = it.z0 + l1[i] * it.dz[0] + l2[i] * it.dz[1];
+        // Without the weights (nothing varies and z is not read) the
+        // loops below only fill constants.
+        if it.depth {
+            for i in 0..len {
+                span.z[i] = it.z0 + l1[i] * it.dz[0] + l2[i] * it.dz[1];
+            }
         }
         for k in 0..it.count {
             let s = it.slots[k];
