@@ -107,6 +107,18 @@ crate::cpu::multiversioned! {
         let x0 = span.x as usize;
         let y = span.y;
         let Work { src, dst, blended, factors, live } = work;
+        let shift = cb.layout.rgba.map(|k| 8 * k as u32);
+
+        // One colour, no test and no blend: every pixel of the span gets
+        // the same word, stored as a fill.
+        if !DEPTH && !BLEND && fs.alpha_test.is_none() && span.is_constant4(slot::COLOR) {
+            let word = (0..4).fold(0u32, |w, c| w | (to_u8(span.attrs[slot::COLOR + c][0]) << shift[c]));
+            let bytes = word.to_le_bytes();
+            for px in cb.row_mut(y)[4 * x0..4 * (x0 + len)].chunks_exact_mut(4) {
+                px.copy_from_slice(&bytes);
+            }
+            return len as u32;
+        }
 
         // Colour conversion, channel by channel (element-wise loops), or once
         // for a constant colour.
@@ -139,7 +151,6 @@ crate::cpu::multiversioned! {
         // Blend channel by channel over the whole span (element-wise loops),
         // then store one 32-bit word per live pixel, channels at their layout's
         // byte positions.
-        let shift = cb.layout.rgba.map(|k| 8 * k as u32);
         let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
         let out: &[[u32; SPAN_MAX]; 4] = match (&fs.blend, BLEND) {
             (Some(b), true) => {
