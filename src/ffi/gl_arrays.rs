@@ -95,6 +95,12 @@ enum Elements {
 }
 
 impl Elements {
+    /// Whether an element may come more than once (only an index list can
+    /// repeat one), so that caching transformed vertices can pay.
+    fn may_repeat(&self) -> bool {
+        matches!(self, Elements::List(_))
+    }
+
     fn len(&self) -> usize {
         match self {
             Elements::Range(r) => r.len(),
@@ -154,7 +160,7 @@ fn draw(mode: GLenum, elements: impl Fn(&Context) -> GlResult<Option<Elements>>)
         |c| {
             let Some(e) = checked(c)? else { return Ok(()) };
             match memory(c, &e) {
-                Some(mem) => c.draw_indexed(mode, &mem, e.len(), e.iter()),
+                Some(mem) => c.draw_indexed(mode, &mem, e.len(), e.iter(), e.may_repeat()),
                 None => Ok(()),
             }
         },
@@ -162,7 +168,8 @@ fn draw(mode: GLenum, elements: impl Fn(&Context) -> GlResult<Option<Elements>>)
             let e = checked(c)?.unwrap_or(Elements::List(Vec::new()));
             let copy = memory(c, &e).and_then(|m| m.gather(e.len(), || e.iter()));
             let n = e.len();
-            Ok(move |c: &mut Context| copy.as_ref().map_or(Ok(()), |m| c.draw_indexed(mode, m, n, 0..n)))
+            // The copy holds each element where it is used: none repeats.
+            Ok(move |c: &mut Context| copy.as_ref().map_or(Ok(()), |m| c.draw_indexed(mode, m, n, 0..n, false)))
         },
     )
 }

@@ -175,7 +175,7 @@ impl Context {
     /// primitive group of `mode`. Current attributes fed by arrays are left
     /// as the spec says: undefined, here the last element's values are
     /// restored to what they were before the call.
-    pub fn draw_indexed(&mut self, mode: GLenum, mem: &ArrayMemory, count: usize, indices: impl Iterator<Item = usize>) -> GlResult {
+    pub fn draw_indexed(&mut self, mode: GLenum, mem: &ArrayMemory, count: usize, indices: impl Iterator<Item = usize>, may_repeat: bool) -> GlResult {
         if !is_primitive_mode(mode) {
             return Err(GL_INVALID_ENUM);
         }
@@ -189,9 +189,10 @@ impl Context {
         // Within one draw an element's vertex depends on its index alone
         // (the attributes without arrays stay as they are), so a vertex
         // shared by several primitives is transformed and lit once while
-        // it stays in this small direct-mapped cache.
-        let size = count.next_power_of_two().clamp(1, VERTEX_CACHE);
-        let mut cache: Vec<Option<(usize, Vertex)>> = vec![None; size];
+        // it stays in this small direct-mapped cache (when indices can
+        // repeat: a range of elements has each once).
+        let size = if may_repeat { count.next_power_of_two().clamp(1, VERTEX_CACHE) } else { 1 };
+        let mut cache: Vec<Option<(usize, Vertex)>> = vec![None; if may_repeat { size } else { 0 }];
         for i in indices {
             if let Some(Some((index, v))) = cache.get(i % size) {
                 if *index == i {
