@@ -8,13 +8,16 @@
 
 use super::assemble::is_primitive_mode;
 use super::immediate::Normalize;
+use super::derived::Derived;
+use super::primitive::{VertexSource, CHUNK_MULTIPLE};
 use super::transform::transform_vertex;
 use super::Vertex;
 use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
 use crate::state::arrays::{ArrayKind, ClientArray};
-use crate::state::GlResult;
+use crate::state::current::CurrentState;
+use crate::state::{GlResult, State};
 
 /// Where an enabled array's elements are: client memory (a checked slice
 /// from the array's pointer) or a buffer object's data from an offset.
@@ -112,60 +115,10 @@ impl Context {
         self.state.arrays.set_pointer(kind, size, ty, stride, pointer, buffer)
     }
 
-    /// Sets the current attributes from element `index` of every enabled
-    /// array (what `glArrayElement` does before its `glVertex`, §2.8).
-    /// Returns the vertex position if the vertex array is enabled.
-    fn load_element(&mut self, mem: &ArrayMemory, index: usize) -> Option<[f32; 4]> {
-        let mut position = None;
-        for (kind, a, bytes) in &mem.slices {
-            let bytes = bytes.bytes();
-            let cur = &mut self.state.current;
-            match kind {
-                ArrayKind::Vertex => position = fetch(a, bytes, index, false, [0.0, 0.0, 0.0, 1.0]),
-                ArrayKind::Color => {
-                    if let Some(c) = fetch(a, bytes, index, true, [0.0, 0.0, 0.0, 1.0]) {
-                        cur.color = c;
-                    }
-                }
-                ArrayKind::SecondaryColor => {
-                    if let Some(c) = fetch(a, bytes, index, true, [0.0, 0.0, 0.0, 1.0]) {
-                        cur.secondary_color = [c[0], c[1], c[2], 1.0];
-                    }
-                }
-                ArrayKind::Normal => {
-                    if let Some(n) = fetch(a, bytes, index, true, [0.0; 4]) {
-                        cur.normal = [n[0], n[1], n[2]];
-                    }
-                }
-                ArrayKind::FogCoord => {
-                    if let Some(f) = fetch(a, bytes, index, false, [0.0; 4]) {
-                        cur.fog_coord = f[0];
-                    }
-                }
-                ArrayKind::Index => {
-                    if let Some(i) = fetch(a, bytes, index, false, [0.0; 4]) {
-                        cur.index = i[0];
-                    }
-                }
-                ArrayKind::EdgeFlag => {
-                    if let Some(f) = fetch(a, bytes, index, false, [0.0; 4]) {
-                        cur.edge_flag = f[0] != 0.0;
-                    }
-                }
-                ArrayKind::TexCoord(u) => {
-                    if let Some(t) = fetch(a, bytes, index, false, [0.0, 0.0, 0.0, 1.0]) {
-                        cur.tex_coords[*u] = t;
-                    }
-                }
-            }
-        }
-        position
-    }
-
     /// `glArrayElement(i)`: inside `glBegin`/`glEnd` adds a vertex; outside,
     /// only the current attributes change.
     pub fn array_element(&mut self, mem: &ArrayMemory, index: usize) -> GlResult {
-        if let Some(p) = self.load_element(mem, index) {
+        if let Some(p) = load_element(&mut self.state.current, mem, index) {
             self.vertex(p)?;
         }
         Ok(())
@@ -173,8 +126,8 @@ impl Context {
 
     /// `glDrawArrays`/`glDrawElements`: the vertices of `indices` as one
     /// primitive group of `mode`. Current attributes fed by arrays are left
-    /// as the spec says: undefined, here the last element's values are
-    /// restored to what they were before the call.
+    /// as the spec says: undefined, here as they were before the call (the
+    /// elements are loaded into a copy).
     pub fn draw_indexed(&mut self, mode: GLenum, mem: &ArrayMemory, count: usize, indices: impl Iterator<Item = usize>, may_repeat: bool) -> GlResult {
         if !is_primitive_mode(mode) {
             return Err(GL_INVALID_ENUM);
@@ -183,9 +136,6 @@ impl Context {
             return Ok(());
         }
         self.validate();
-        let saved = self.state.current.clone();
-        let mut vertices: Vec<Vertex> = Vec::new();
-        vertices.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
         // Within one draw an element's vertex depends on its index alone
         // (the attributes without arrays stay as they are), so a vertex
         // shared by several primitives is transformed and lit once while
@@ -193,30 +143,116 @@ impl Context {
         // repeat: a range of elements has each once).
         let size = if may_repeat { count.next_power_of_two().clamp(1, VERTEX_CACHE) } else { 1 };
         let mut cache: Vec<Option<(usize, Vertex)>> = vec![None; if may_repeat { size } else { 0 }];
-        for i in indices {
+        let mut cur = self.state.current.clone();
+        let mut element = move |derived: &Derived, state: &State, i: usize| -> Option<Vertex> {
             if let Some(Some((index, v))) = cache.get(i % size) {
                 if *index == i {
-                    vertices.push(*v);
-                    continue;
+                    return Some(*v);
                 }
             }
-            if let Some(p) = self.load_element(mem, i) {
-                let v = transform_vertex(&self.derived, p, &self.state.current, &self.state.lighting);
-                if let Some(slot) = cache.get_mut(i % size) {
-                    *slot = Some((i, v));
-                }
-                vertices.push(v);
-            } else {
-                // An index past the checked memory: drop the whole draw rather
-                // than read outside the client's arrays.
-                self.state.current = saved;
-                return Ok(());
+            let p = load_element(&mut cur, mem, i)?;
+            let v = transform_vertex(derived, p, &cur, &state.lighting);
+            if let Some(slot) = cache.get_mut(i % size) {
+                *slot = Some((i, v));
+            }
+            Some(v)
+        };
+        let mut indices = indices;
+        if matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) && count > DRAW_CHUNK {
+            // Independent primitives, chunk by chunk: the rasterizer draws
+            // one chunk's primitives while the next is transformed. (The
+            // memory is checked for the largest index, so every element
+            // loads; one that did not would end the draw there.)
+            let mut more = true;
+            self.draw_from(
+                mode,
+                VertexSource::Chunks(|derived: &Derived, state: &State, out: &mut Vec<Vertex>| {
+                    for i in indices.by_ref().take(DRAW_CHUNK) {
+                        match element(derived, state, i) {
+                            Some(v) => out.push(v),
+                            None => {
+                                more = false;
+                                break;
+                            }
+                        }
+                    }
+                    let produced = more && !out.is_empty();
+                    // A cut-short chunk is dropped whole (it may end inside
+                    // a primitive).
+                    if !more {
+                        out.clear();
+                    }
+                    produced
+                }),
+            );
+            return Ok(());
+        }
+        let mut vertices: Vec<Vertex> = Vec::new();
+        vertices.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
+        for i in indices {
+            match element(&self.derived, &self.state, i) {
+                Some(v) => vertices.push(v),
+                // An index past the checked memory: drop the whole draw
+                // rather than read outside the client's arrays.
+                None => return Ok(()),
             }
         }
-        self.state.current = saved;
         self.draw(mode, &vertices);
         Ok(())
     }
+}
+
+/// Vertices per chunk of a large array draw of independent primitives
+/// (a multiple of [`CHUNK_MULTIPLE`]).
+const DRAW_CHUNK: usize = 341 * CHUNK_MULTIPLE;
+
+/// Sets the current attributes `cur` from element `index` of every enabled
+/// array (what `glArrayElement` does before its `glVertex`, §2.8).
+/// Returns the vertex position if the vertex array is enabled.
+fn load_element(cur: &mut CurrentState, mem: &ArrayMemory, index: usize) -> Option<[f32; 4]> {
+    let mut position = None;
+    for (kind, a, bytes) in &mem.slices {
+        let bytes = bytes.bytes();
+        match kind {
+            ArrayKind::Vertex => position = fetch(a, bytes, index, false, [0.0, 0.0, 0.0, 1.0]),
+            ArrayKind::Color => {
+                if let Some(c) = fetch(a, bytes, index, true, [0.0, 0.0, 0.0, 1.0]) {
+                    cur.color = c;
+                }
+            }
+            ArrayKind::SecondaryColor => {
+                if let Some(c) = fetch(a, bytes, index, true, [0.0, 0.0, 0.0, 1.0]) {
+                    cur.secondary_color = [c[0], c[1], c[2], 1.0];
+                }
+            }
+            ArrayKind::Normal => {
+                if let Some(n) = fetch(a, bytes, index, true, [0.0; 4]) {
+                    cur.normal = [n[0], n[1], n[2]];
+                }
+            }
+            ArrayKind::FogCoord => {
+                if let Some(f) = fetch(a, bytes, index, false, [0.0; 4]) {
+                    cur.fog_coord = f[0];
+                }
+            }
+            ArrayKind::Index => {
+                if let Some(i) = fetch(a, bytes, index, false, [0.0; 4]) {
+                    cur.index = i[0];
+                }
+            }
+            ArrayKind::EdgeFlag => {
+                if let Some(f) = fetch(a, bytes, index, false, [0.0; 4]) {
+                    cur.edge_flag = f[0] != 0.0;
+                }
+            }
+            ArrayKind::TexCoord(u) => {
+                if let Some(t) = fetch(a, bytes, index, false, [0.0, 0.0, 0.0, 1.0]) {
+                    cur.tex_coords[*u] = t;
+                }
+            }
+        }
+    }
+    position
 }
 
 /// The most entries of [`Context::draw_indexed`]'s vertex cache.

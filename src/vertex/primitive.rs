@@ -87,12 +87,50 @@ fn flatten(vs: &mut [Vertex], provoking: &Vertex) {
     }
 }
 
+/// Where a draw's vertices come from: all at once, or chunk by chunk.
+pub enum VertexSource<'v, F: FnMut(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>) -> bool> {
+    /// Every vertex of the draw.
+    All(&'v [Vertex]),
+    /// A producer that fills the (emptied) vector with the next chunk and
+    /// returns false when there is none. Only for modes whose primitives
+    /// are independent (points, lines, triangles, quads), with chunks of a
+    /// multiple of [`CHUNK_MULTIPLE`] vertices but the last: the primitives
+    /// are then the same as from all the vertices at once.
+    Chunks(F),
+}
+
+/// Chunks of independent primitives hold a multiple of this many vertices
+/// (1, 2, 3 and 4 divide it).
+pub const CHUNK_MULTIPLE: usize = 12;
+
 impl Context {
     /// Draws `vertices` as primitives of `mode`.
     pub fn draw(&mut self, mode: u32, vertices: &[Vertex]) {
+        self.draw_from(mode, VertexSource::All::<fn(&_, &_, &mut Vec<Vertex>) -> bool>(vertices));
+    }
+
+    /// Draws the vertices of `source` as primitives of `mode`. From chunks,
+    /// the primitives of each chunk go to the rasterizer ([`Batches`]) while
+    /// the next chunk is produced.
+    pub fn draw_from<F>(&mut self, mode: u32, source: VertexSource<'_, F>)
+    where
+        F: FnMut(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>) -> bool,
+    {
         self.validate();
         let depth_step = self.framebuffer.depth.as_ref().map_or(1.0 / 16_777_215.0, |d| 1.0 / d.max_value() as f64);
+        let mut source = source;
         if self.state.select.mode != GL_RENDER {
+            let mut all = Vec::new();
+            let vertices: &[Vertex] = match &mut source {
+                VertexSource::All(v) => v,
+                VertexSource::Chunks(next) => {
+                    let mut chunk = Vec::new();
+                    while next(&self.derived, &self.state, &mut chunk) {
+                        all.append(&mut chunk);
+                    }
+                    &all
+                }
+            };
             let items = report_primitives(&DrawSetup::new(&self.state, &self.derived, depth_step), self.derived.color_scale, self.state.select.mode == GL_FEEDBACK, mode, vertices);
             self.report(&items);
             return;
@@ -101,8 +139,9 @@ impl Context {
         if !fs.has_color_buffer && fs.depth.is_none() && fs.stencil.is_none() {
             return;
         }
-        let setup = DrawSetup::new(&self.state, &self.derived, depth_step);
-        let textures = TextureSetup::new(&self.state.texture, LodEvaluation::from_hint(self.state.hints.perspective_correction));
+        let (state, derived) = (&self.state, &self.derived);
+        let setup = DrawSetup::new(state, derived, depth_step);
+        let textures = TextureSetup::new(&state.texture, LodEvaluation::from_hint(state.hints.perspective_correction));
         let textured;
         let fs: &FragmentState = if textures.is_active() {
             let mut f = (*fs).clone();
@@ -116,54 +155,64 @@ impl Context {
         };
         let mut jobs: Vec<Job> = Vec::new();
         let fb = &mut self.framebuffer;
-        let r = &self.state.rasterization;
+        let r = &state.rasterization;
         let stipple = r.polygon_stipple.then_some(&r.polygon_stipple_pattern);
-        let mut samples = 0u64;
-        let mut sink = |jobs: &mut Vec<Job>, force: bool| {
-            if force || jobs.len() >= JOB_BATCH {
-                samples += render(jobs, fb, fs, &textures, setup.tri_rect, setup.rect, stipple);
-                jobs.clear();
-            }
-        };
-        // The stipple counter runs on along a strip or loop and restarts for
-        // each independent segment (§3.4.2).
-        let mut stipple_count = 0u32;
-        let restart_each_segment = mode == GL_LINES;
-        let mut poly = Vec::with_capacity(16);
-        let mut scratch = Vec::with_capacity(16);
-        decompose(mode, vertices.len(), |p| match p {
-            Primitive::Point(i) => {
-                draw_point(&setup, &vertices[i], &mut jobs);
-                sink(&mut jobs, false);
-            }
-            Primitive::Line([a, b]) => {
-                let (mut va, mut vb) = (vertices[a], vertices[b]);
-                if setup.flat {
-                    let pv = vertices[b];
-                    flatten(std::slice::from_mut(&mut va), &pv);
-                    flatten(std::slice::from_mut(&mut vb), &pv);
+        let target = RenderTarget { fs, textures: &textures, tri_rect: setup.tri_rect, rect: setup.rect, stipple };
+        let samples = std::thread::scope(|scope| {
+            let mut batches = Batches::new(scope, fb, target);
+            // The stipple counter runs on along a strip or loop and restarts
+            // for each independent segment (§3.4.2).
+            let mut stipple_count = 0u32;
+            let restart_each_segment = mode == GL_LINES;
+            let mut poly = Vec::with_capacity(16);
+            let mut scratch = Vec::with_capacity(16);
+            let mut primitives = |vertices: &[Vertex], jobs: &mut Vec<Job>, batches: &mut Batches| {
+                decompose(mode, vertices.len(), |p| {
+                    match p {
+                        Primitive::Point(i) => draw_point(&setup, &vertices[i], jobs),
+                        Primitive::Line([a, b]) => {
+                            let (mut va, mut vb) = (vertices[a], vertices[b]);
+                            if setup.flat {
+                                let pv = vertices[b];
+                                flatten(std::slice::from_mut(&mut va), &pv);
+                                flatten(std::slice::from_mut(&mut vb), &pv);
+                            }
+                            if restart_each_segment {
+                                stipple_count = 0;
+                            }
+                            draw_line(&setup, &va, &vb, jobs, &mut stipple_count);
+                        }
+                        Primitive::Triangle { v, provoking, boundary } => {
+                            poly.clear();
+                            for (k, &i) in v.iter().enumerate() {
+                                let mut vert = vertices[i];
+                                vert.edge = vert.edge && boundary[k];
+                                poly.push(vert);
+                            }
+                            if setup.flat {
+                                flatten(&mut poly, &vertices[provoking]);
+                            }
+                            draw_polygon(&setup, &mut poly, &mut scratch, jobs);
+                        }
+                    }
+                    if jobs.len() >= JOB_BATCH {
+                        batches.submit(jobs, false);
+                    }
+                });
+            };
+            match source {
+                VertexSource::All(vertices) => primitives(vertices, &mut jobs, &mut batches),
+                VertexSource::Chunks(mut next) => {
+                    let mut chunk = Vec::new();
+                    while next(derived, state, &mut chunk) {
+                        primitives(&chunk, &mut jobs, &mut batches);
+                        chunk.clear();
+                    }
                 }
-                if restart_each_segment {
-                    stipple_count = 0;
-                }
-                draw_line(&setup, &va, &vb, &mut jobs, &mut stipple_count);
-                sink(&mut jobs, false);
             }
-            Primitive::Triangle { v, provoking, boundary } => {
-                poly.clear();
-                for (k, &i) in v.iter().enumerate() {
-                    let mut vert = vertices[i];
-                    vert.edge = vert.edge && boundary[k];
-                    poly.push(vert);
-                }
-                if setup.flat {
-                    flatten(&mut poly, &vertices[provoking]);
-                }
-                draw_polygon(&setup, &mut poly, &mut scratch, &mut jobs);
-                sink(&mut jobs, false);
-            }
+            batches.submit(&mut jobs, true);
+            batches.finish()
         });
-        sink(&mut jobs, true);
         self.state.queries.count(samples);
     }
 }
@@ -503,6 +552,93 @@ fn rasterize_jobs(jobs: &[Job], fb: &mut crate::framebuffer::Framebuffer, fs: &F
         }
     }
     sink.samples_passed
+}
+
+/// What a draw's batches are rasterized with.
+#[derive(Clone, Copy)]
+struct RenderTarget<'a> {
+    fs: &'a FragmentState,
+    textures: &'a TextureSetup<'a>,
+    tri_rect: PixelRect,
+    rect: PixelRect,
+    stipple: Option<&'a [u32; 32]>,
+}
+
+/// A draw's batches on their way to the framebuffer. The first batch of a
+/// draw is rasterized as it fills; from the second on, when more than one
+/// thread may run, a rasterizing thread takes the framebuffer and the
+/// batches in order, so that the calling thread produces, transforms and
+/// clips the next ones meanwhile. Each batch is rasterized exactly as
+/// without the thread ([`render`]), in the same order, so the bytes are the
+/// same. Emptied batches come back for reuse.
+struct Batches<'scope, 'env> {
+    scope: &'scope std::thread::Scope<'scope, 'env>,
+    fb: Option<&'env mut crate::framebuffer::Framebuffer>,
+    target: RenderTarget<'env>,
+    worker: Option<Worker<'scope>>,
+    submitted: usize,
+    samples: u64,
+}
+
+struct Worker<'scope> {
+    batches: std::sync::mpsc::SyncSender<Vec<Job>>,
+    emptied: std::sync::mpsc::Receiver<Vec<Job>>,
+    done: std::thread::ScopedJoinHandle<'scope, u64>,
+}
+
+impl<'scope, 'env> Batches<'scope, 'env> {
+    fn new(scope: &'scope std::thread::Scope<'scope, 'env>, fb: &'env mut crate::framebuffer::Framebuffer, target: RenderTarget<'env>) -> Self {
+        Batches { scope, fb: Some(fb), target, worker: None, submitted: 0, samples: 0 }
+    }
+
+    /// Hands on the jobs gathered so far (`last`: the draw's final batch),
+    /// leaving `jobs` empty.
+    fn submit(&mut self, jobs: &mut Vec<Job>, last: bool) {
+        self.submitted += 1;
+        if self.worker.is_none() && !last && self.submitted >= 2 && thread_count() > 1 {
+            self.start_worker();
+        }
+        if let Some(w) = &self.worker {
+            let next = w.emptied.try_recv().unwrap_or_else(|_| Vec::with_capacity(JOB_BATCH));
+            // A worker that panicked takes no more batches, and the draw
+            // ends without them (its join then gives no samples).
+            let _ = w.batches.send(std::mem::replace(jobs, next));
+            return;
+        }
+        if let Some(fb) = self.fb.as_deref_mut() {
+            let t = self.target;
+            self.samples += render(jobs, fb, t.fs, t.textures, t.tri_rect, t.rect, t.stipple);
+        }
+        jobs.clear();
+    }
+
+    fn start_worker(&mut self) {
+        let Some(fb) = self.fb.take() else { return };
+        let (batches, inbox) = std::sync::mpsc::sync_channel::<Vec<Job>>(1);
+        let (give_back, emptied) = std::sync::mpsc::channel::<Vec<Job>>();
+        let t = self.target;
+        let done = self.scope.spawn(move || {
+            let mut samples = 0u64;
+            for mut batch in inbox {
+                samples += render(&batch, fb, t.fs, t.textures, t.tri_rect, t.rect, t.stipple);
+                batch.clear();
+                let _ = give_back.send(batch);
+            }
+            samples
+        });
+        self.worker = Some(Worker { batches, emptied, done });
+    }
+
+    /// Waits for every batch to be drawn; the samples that passed.
+    fn finish(self) -> u64 {
+        match self.worker {
+            Some(w) => {
+                drop(w.batches);
+                self.samples + w.done.join().unwrap_or(0)
+            }
+            None => self.samples,
+        }
+    }
 }
 
 /// Rasterizes a batch of jobs, on several threads when it is large enough:
