@@ -532,3 +532,39 @@ fn selection_and_feedback_calls_without_a_context_are_no_ops() {
     .join()
     .unwrap();
 }
+
+/// A large array draw (more vertices than one chunk of the rendering
+/// path) in feedback mode: every triangle is reported, in order, as from
+/// the same vertices between glBegin and glEnd.
+#[test]
+fn feedback_of_a_large_array_draw_reports_every_triangle_as_immediate_mode_does() {
+    let _o = Offscreen::new(64, 64);
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, 64.0, 0.0, 64.0, -1.0, 1.0);
+    const TRIANGLES: usize = 2_000;
+    let xy: Vec<f32> = (0..TRIANGLES)
+        .flat_map(|k| {
+            let (x, y) = ((k % 60) as f32, (k / 60) as f32 % 60.0);
+            [x, y, x + 3.0, y, x, y + 3.0]
+        })
+        .collect();
+    let n = TRIANGLES * 8 + 16;
+    let (count_arrays, arrays) = feedback(GL_2D, n, || {
+        glVertexPointer(2, GL_FLOAT, 0, xy.as_ptr().cast());
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glDrawArrays(GL_TRIANGLES, 0, (xy.len() / 2) as GLsizei);
+        glDisableClientState(GL_VERTEX_ARRAY);
+    });
+    let (count_immediate, immediate) = feedback(GL_2D, n, || {
+        glBegin(GL_TRIANGLES);
+        for v in xy.chunks(2) {
+            glVertex2f(v[0], v[1]);
+        }
+        glEnd();
+    });
+    assert_eq!(error(), GL_NO_ERROR);
+    // A polygon token, the count 3, then three (x, y) pairs per triangle.
+    assert_eq!(count_arrays as usize, TRIANGLES * 8);
+    assert_eq!(count_arrays, count_immediate);
+    assert_eq!(arrays, immediate);
+}
