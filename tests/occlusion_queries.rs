@@ -177,3 +177,40 @@ fn misuse_records_the_errors_the_spec_names() {
     unsafe { glGetQueryObjectuiv(q, GL_QUERY_RESULT, std::ptr::null_mut()) };
     assert_eq!(glGetError(), GL_NO_ERROR, "a NULL output is a no-op");
 }
+
+/// A glDrawArrays of 10,000 small triangles (rasterized in batches, on a
+/// second thread where there is one) counts the samples of the same
+/// triangles drawn between glBegin and glEnd, and the pixels they cover.
+#[test]
+fn samples_of_a_large_array_draw_are_those_of_the_same_triangles_in_immediate_mode() {
+    let o = Offscreen::new(128, 128);
+    o.pixel_projection();
+    glEnable(GL_DEPTH_TEST);
+    const TRIANGLES: usize = 10_000;
+    let xy: Vec<f32> = (0..TRIANGLES)
+        .flat_map(|k| {
+            let (x, y) = ((k % 100) as f32 * 1.25, (k / 100) as f32 * 1.25);
+            [x, y, x + 4.0, y, x, y + 4.0]
+        })
+        .collect();
+    let arrays = samples_of(|| {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glVertexPointer(2, GL_FLOAT, 0, xy.as_ptr().cast());
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glDrawArrays(GL_TRIANGLES, 0, (xy.len() / 2) as GLsizei);
+        glDisableClientState(GL_VERTEX_ARRAY);
+    });
+    let immediate = samples_of(|| {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glBegin(GL_TRIANGLES);
+        for v in xy.chunks(2) {
+            glVertex2f(v[0], v[1]);
+        }
+        glEnd();
+    });
+    // The triangles overlap at equal depth: under GL_LESS only the first
+    // fragment at a pixel passes, so both count the pixels of the union
+    // (most of the 125 × 125 the triangles span).
+    assert!(arrays > 10_000 && arrays <= 129 * 129, "{arrays}");
+    assert_eq!(arrays, immediate);
+}
