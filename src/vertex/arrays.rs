@@ -141,8 +141,8 @@ impl Context {
         // shared by several primitives is transformed and lit once while
         // it stays in this small direct-mapped cache (when indices can
         // repeat: a range of elements has each once).
-        let size = if may_repeat { count.next_power_of_two().clamp(1, VERTEX_CACHE) } else { 1 };
-        let mut cache: Vec<Option<(usize, Vertex)>> = vec![None; if may_repeat { size } else { 0 }];
+        let size = count.next_power_of_two().clamp(1, VERTEX_CACHE);
+        let mut cache: Vec<Option<(usize, Vertex)>> = if may_repeat { vec![None; size] } else { Vec::new() };
         let mut cur = self.state.current.clone();
         let mut element = move |derived: &Derived, state: &State, i: usize| -> Option<Vertex> {
             if let Some(Some((index, v))) = cache.get(i % size) {
