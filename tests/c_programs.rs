@@ -941,8 +941,10 @@ pick 4 120: hits = 0
     assert_eq!(printed(&r.stdout), want);
     // Selection drew nothing: the picture is the render pass alone. The
     // nearer red square (window z 0.25) covers the green one (0.625).
+    // Its red is 0.9f = 0.89999997615…, and 255 times that is 229.4999939…:
+    // level 229 (an f32 product would round it to the tie 229.5 and give 230).
     let img = r.image;
-    assert_eq!(at_gl(&img, 60, 60), [230, 51, 51, 255]);
+    assert_eq!(at_gl(&img, 60, 60), [229, 51, 51, 255]);
     assert_eq!(at_gl(&img, 100, 100), [51, 204, 77, 255]);
     assert_eq!(at_gl(&img, 4, 120), [255, 255, 255, 255]);
 }

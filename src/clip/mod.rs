@@ -109,12 +109,12 @@ fn intersect(a: &Vertex, b: &Vertex, da: Dd, db: Dd, edge: bool) -> Vertex {
     let t = da.div(da.sub(db));
     let mut v = *a;
     for i in 0..4 {
-        let (ca, cb) = (a.clip[i] as f64, b.clip[i] as f64);
-        v.clip[i] = Dd::from(ca).add(t.mul(Dd::from(cb).sub(Dd::from(ca)))).to_f64() as f32;
+        let (ca, cb) = (a.clip[i], b.clip[i]);
+        v.clip[i] = Dd::from(ca).add(t.mul(Dd::from(cb).sub(Dd::from(ca)))).to_f64();
     }
     let tf = t.to_f64();
     for i in 0..slot::COUNT {
-        v.attrs[i] = (a.attrs[i] as f64 + tf * (b.attrs[i] as f64 - a.attrs[i] as f64)) as f32;
+        v.attrs[i] = a.attrs[i] + tf * (b.attrs[i] - a.attrs[i]);
     }
     v.edge = edge;
     v

@@ -37,14 +37,14 @@ pub fn process_span(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> u3
     let levels = fs.color_max.unwrap_or(1.0);
     for i in 0..span.len {
         let x = span.x + i as i32;
-        let mut c = span.color(i).map(|v| v as f64);
+        let mut c = span.color(i);
         if fs.color_sum {
             let s = slot::SECONDARY;
-            let sec = [span.attrs[s][i], span.attrs[s + 1][i], span.attrs[s + 2][i]].map(|v| v as f64);
+            let sec = [span.attrs[s][i], span.attrs[s + 1][i], span.attrs[s + 2][i]];
             c = fog::color_sum(c, sec, levels);
         }
         if let Some(f) = &fs.fog {
-            c = f.apply(c, span.attrs[slot::FOG][i] as f64, levels);
+            c = f.apply(c, span.attrs[slot::FOG][i], levels);
         }
         let src = c.map(|v| to_buffer_precision(v, fs));
         if !alpha_test::passes(fs.alpha_test, src[3]) {

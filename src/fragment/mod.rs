@@ -46,7 +46,7 @@ pub struct Span {
     pub z: [f64; SPAN_MAX],
     /// Interpolated attributes by slot; only the slots the state consumes
     /// are written.
-    pub attrs: [[f32; SPAN_MAX]; slot::COUNT],
+    pub attrs: [[f64; SPAN_MAX]; slot::COUNT],
     /// Bit `s` set: slot `s` has the same value at every fragment of the
     /// span (a specialised path may then convert it once).
     pub constant: u64,
@@ -101,7 +101,7 @@ impl Span {
 
     /// The primary colour of fragment `i`.
     #[inline]
-    pub fn color(&self, i: usize) -> [f32; 4] {
+    pub fn color(&self, i: usize) -> [f64; 4] {
         let c = slot::COLOR;
         [self.attrs[c][i], self.attrs[c + 1][i], self.attrs[c + 2][i], self.attrs[c + 3][i]]
     }

@@ -63,12 +63,11 @@ fn round255(num: i32) -> u8 {
 /// path converts it. The sum lies in [0.5, 255.5] (a NaN is taken as 0 by
 /// `max`), so the truncation through `i32` is the `u32` one without its
 /// saturation checks. (In `f32` the sum would round up to the next integer
-/// just below a half, 0.49999997 + 0.5 giving 1, so it stays `f64`.)
+/// just below a half, 0.49999997 + 0.5 giving 1, so it is `f64`.)
 #[inline]
-fn to_u8(c: f32) -> u32 {
+fn to_u8(c: f64) -> u32 {
     // `max`/`min` written as comparisons: a NaN fails `c > 0` and becomes
     // 0, as with `f64::max`, and the loops over a span vectorise.
-    let c = c as f64;
     let c = if c > 0.0 { c } else { 0.0 };
     let c = if c < 255.0 { c } else { 255.0 };
     // SAFETY: c + 0.5 lies in [0.5, 255.5], within i32; without the
@@ -348,7 +347,7 @@ mod tests {
         for i in 0..W as usize {
             let color = if case.flat { case.colors[0] } else { case.colors[i] };
             for c in 0..4 {
-                span.attrs[crate::vertex::slot::COLOR + c][i] = color[c];
+                span.attrs[crate::vertex::slot::COLOR + c][i] = color[c] as f64;
             }
             span.z[i] = case.z[i];
         }

@@ -56,7 +56,7 @@ pub struct ActiveUnit<'a> {
 pub struct Scratch {
     st: [[f64; 2]; SPAN_MAX],
     lambda: [f64; SPAN_MAX],
-    texels: [[f32; 4]; SPAN_MAX],
+    texels: [[f64; 4]; SPAN_MAX],
     textures: [Lanes; MAX_TEXTURE_UNITS],
     primary: Lanes,
     /// Two buffers for the units' results, used in turn.
@@ -153,10 +153,10 @@ impl<'a> TextureSetup<'a> {
             if !live[i] {
                 continue;
             }
-            let primary = crate::numeric::widen4(span.color(i));
+            let primary = span.color(i);
             let c = self.shade(span, i, primary, levels);
             for (k, v) in c.iter().enumerate() {
-                span.attrs[slot::COLOR + k][i] = *v as f32;
+                span.attrs[slot::COLOR + k][i] = *v;
             }
         }
         span.constant &= !(0xF << slot::COLOR);
@@ -181,9 +181,7 @@ impl<'a> TextureSetup<'a> {
             env_span::texture_source_span(&w.texels[..len], a.base, s, &mut w.textures[a.unit]);
         }
         for c in 0..4 {
-            for (p, &v) in w.primary[c][..len].iter_mut().zip(&span.attrs[slot::COLOR + c][..len]) {
-                *p = v as f64;
-            }
+            w.primary[c][..len].copy_from_slice(&span.attrs[slot::COLOR + c][..len]);
         }
         // Unit results alternate between the two result buffers; the first
         // unit's previous colour is the primary colour itself.
@@ -200,9 +198,7 @@ impl<'a> TextureSetup<'a> {
         }
         let result = last.map_or(&*primary, |k| &results[k]);
         for c in 0..4 {
-            for (o, &v) in span.attrs[slot::COLOR + c][..len].iter_mut().zip(&result[c][..len]) {
-                *o = v as f32;
-            }
+            span.attrs[slot::COLOR + c][..len].copy_from_slice(&result[c][..len]);
         }
         span.constant &= !(0xF << slot::COLOR);
     }
@@ -229,10 +225,9 @@ impl<'a> TextureSetup<'a> {
 crate::cpu::multiversioned! {
     /// `(s/q, t/q)` lane by lane (undivided where q = 0), as
     /// [`sample_unit`] takes them where the level of detail cannot matter.
-    fn divided_coords(s: &[f32], t: &[f32], q: &[f32], st: &mut [[f64; 2]]) {
+    fn divided_coords(s: &[f64], t: &[f64], q: &[f64], st: &mut [[f64; 2]]) {
         for (((o, &s), &t), &q) in st.iter_mut().zip(s).zip(t).zip(q) {
-            let (q, sv, tv) = (q as f64, s as f64, t as f64);
-            *o = if q != 0.0 { [sv / q, tv / q] } else { [sv, tv] };
+            *o = if q != 0.0 { [s / q, t / q] } else { [s, t] };
         }
     }
 }
@@ -266,7 +261,7 @@ fn lanes<const QUAD: bool>(unit: usize, bias: f32, smp: &Sampler2D<'_>, span: &S
 #[inline(always)]
 fn planes(base: usize, span: &Span, i: usize) -> ([Plane; 3], Plane) {
     let inv_w = span.inv_w[i];
-    let plane = |s: usize| Plane { value: span.attrs[s][i] as f64 * inv_w, dx: span.grad[s][0], dy: span.grad[s][1] };
+    let plane = |s: usize| Plane { value: span.attrs[s][i] * inv_w, dx: span.grad[s][0], dy: span.grad[s][1] };
     ([plane(base), plane(base + 1), plane(base + 2)], plane(base + 3))
 }
 
@@ -293,19 +288,19 @@ fn coords_and_derivatives(unit: usize, eval: LodEvaluation, span: &Span, i: usiz
     // taken undivided rather than infinite, with no derivatives.
     let degenerate = span.attrs[base + 3][i] == 0.0;
     let pick = |a: f64, b: f64| if degenerate { a } else { b };
-    let raw = [0, 1, 2].map(|c| span.attrs[base + c][i] as f64);
+    let raw = [0, 1, 2].map(|c| span.attrs[base + c][i]);
     (
         [pick(raw[0], coord[0]), pick(raw[1], coord[1]), pick(raw[2], coord[2])],
         CoordDerivatives { dx: d.dx.map(|v| pick(0.0, v)), dy: d.dy.map(|v| pick(0.0, v)) },
     )
 }
 
-fn sample_unit(a: &ActiveUnit, span: &Span, i: usize) -> [f32; 4] {
+fn sample_unit(a: &ActiveUnit, span: &Span, i: usize) -> [f64; 4] {
     if a.lod_free {
         let base = slot::TEX + 4 * a.unit;
-        let q = span.attrs[base + 3][i] as f64;
+        let q = span.attrs[base + 3][i];
         let coord = [0, 1, 2].map(|c| {
-            let v = span.attrs[base + c][i] as f64;
+            let v = span.attrs[base + c][i];
             if q != 0.0 {
                 v / q
             } else {
@@ -482,10 +477,10 @@ mod tests {
         sp.begin(c.origin.0, c.origin.1, c.len);
         for i in 0..c.len {
             for k in 0..4 {
-                sp.attrs[slot::COLOR + k][i] = c.colors[i][k];
+                sp.attrs[slot::COLOR + k][i] = c.colors[i][k] as f64;
             }
             for k in 0..16 {
-                sp.attrs[slot::TEX + k][i] = c.coords[i][k];
+                sp.attrs[slot::TEX + k][i] = c.coords[i][k] as f64;
             }
             sp.inv_w[i] = c.inv_w[i];
         }
@@ -514,7 +509,7 @@ mod tests {
             }
             generic.apply_to_span(&mut a, 255.0, &mut scratch, &live);
             fast.apply_to_span(&mut b, 255.0, &mut scratch, &live);
-            let bits = |sp: &Span, k: usize| -> Vec<Option<u32>> {
+            let bits = |sp: &Span, k: usize| -> Vec<Option<u64>> {
                 (0..c.len).map(|i| live[i].then(|| sp.attrs[slot::COLOR + k][i].to_bits())).collect()
             };
             for k in 0..4 {
@@ -593,10 +588,10 @@ mod tests {
             for i in 0..W {
                 sp.z[i] = z[i];
                 for k in 0..4 {
-                    sp.attrs[slot::COLOR + k][i] = colors[i][k];
+                    sp.attrs[slot::COLOR + k][i] = colors[i][k] as f64;
                 }
-                sp.attrs[slot::TEX][i] = st[i][0];
-                sp.attrs[slot::TEX + 1][i] = st[i][1];
+                sp.attrs[slot::TEX][i] = st[i][0] as f64;
+                sp.attrs[slot::TEX + 1][i] = st[i][1] as f64;
                 sp.attrs[slot::TEX + 3][i] = 1.0;
             }
             if early {

@@ -69,15 +69,15 @@ impl Context {
                 for k in 0..len {
                     let (c, z) = row.pixels[i + k];
                     for ch in 0..4 {
-                        span.attrs[slot::COLOR + ch][k] = c[ch] * scale;
-                        span.attrs[slot::SECONDARY + ch][k] = raster.secondary[ch] * scale;
+                        span.attrs[slot::COLOR + ch][k] = c[ch] as f64 * scale;
+                        span.attrs[slot::SECONDARY + ch][k] = raster.secondary[ch] as f64 * scale;
                     }
                     span.z[k] = z;
                     span.inv_w[k] = 1.0;
-                    span.attrs[slot::FOG][k] = raster.distance;
+                    span.attrs[slot::FOG][k] = raster.distance as f64;
                     for (u, tc) in raster.tex_coords.iter().enumerate() {
                         for ch in 0..4 {
-                            span.attrs[slot::TEX + 4 * u + ch][k] = tc[ch];
+                            span.attrs[slot::TEX + 4 * u + ch][k] = tc[ch] as f64;
                         }
                     }
                 }

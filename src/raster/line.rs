@@ -88,8 +88,8 @@ pub fn rasterize(a: &WindowVertex, b: &WindowVertex, width: i32, rect: PixelRect
             span.z[0] = z;
             span.inv_w[0] = a.inv_w + t * (b.inv_w - a.inv_w);
             for s in mask.iter() {
-                let a0 = a.attrs[s] as f64;
-                span.attrs[s][0] = (a0 + tq * (b.attrs[s] as f64 - a0)) as f32;
+                let a0 = a.attrs[s];
+                span.attrs[s][0] = a0 + tq * (b.attrs[s] - a0);
             }
             sink.flush_scratch();
         }

@@ -28,7 +28,7 @@ pub struct WindowVertex {
     /// Window z in [0, 1] (depth range applied).
     pub z: f64,
     pub inv_w: f64,
-    pub attrs: [f32; slot::COUNT],
+    pub attrs: [f64; slot::COUNT],
 }
 
 /// Which attribute slots the fragment stage consumes: only these are

@@ -190,10 +190,10 @@ impl Interpolation {
             inv_w_grad: plane_grad(q),
         };
         for s in mask.iter() {
-            let a0 = v[0].attrs[s] as f64;
+            let a0 = v[0].attrs[s];
             it.slots[it.count] = s;
-            it.base[it.count] = [a0, v[1].attrs[s] as f64 - a0, v[2].attrs[s] as f64 - a0];
-            it.grad[s] = plane_grad([0, 1, 2].map(|k| v[k].attrs[s] as f64 * q[k]));
+            it.base[it.count] = [a0, v[1].attrs[s] - a0, v[2].attrs[s] - a0];
+            it.grad[s] = plane_grad([0, 1, 2].map(|k| v[k].attrs[s] * q[k]));
             it.count += 1;
         }
         let varies = it.base[..it.count].iter().any(|&[_, d1, d2]| !(d1 == 0.0 && d2 == 0.0));
@@ -278,11 +278,11 @@ crate::cpu::multiversioned! {
             let out = &mut span.attrs[it.slots[k]][..len];
             if d1 == 0.0 && d2 == 0.0 {
                 // What the formula gives for a constant (weights are ≥ 0).
-                out.fill((a0 + 0.0) as f32);
+                out.fill(a0 + 0.0);
                 span.constant |= 1 << it.slots[k];
             } else {
                 for (i, o) in out.iter_mut().enumerate() {
-                    *o = (a0 + m1[i] * d1 + m2[i] * d2) as f32;
+                    *o = a0 + m1[i] * d1 + m2[i] * d2;
                 }
             }
         }

@@ -178,10 +178,9 @@ impl RasterizationState {
     /// [`GL_POINT_SIZE_MIN`, `GL_POINT_SIZE_MAX`], then to the aliased
     /// range (the clamp applies without attenuation too). Without sample
     /// buffers the fade threshold does not apply.
-    pub fn derived_point_size(&self, d: f32) -> i32 {
+    pub fn derived_point_size(&self, d: f64) -> i32 {
         let derived = if self.point_attenuation() {
             let [a, b, c] = self.point_distance_attenuation.map(|v| v as f64);
-            let d = d as f64;
             self.point_size as f64 * (1.0 / (a + b * d + c * d * d)).sqrt()
         } else {
             self.point_size as f64

@@ -329,7 +329,7 @@ impl Combiner {
 /// INTENSITY (I, I, I, I); RGB (R, G, B, 1); RGBA as stored. `s` is the
 /// number of levels of full intensity (1 for float buffers); an 8-bit texel
 /// enters as exactly its k (see `to_levels`).
-pub fn texture_source(texel: [f32; 4], base: BaseFormat, s: f64) -> [f64; 4] {
+pub fn texture_source(texel: [f64; 4], base: BaseFormat, s: f64) -> [f64; 4] {
     let v = [to_levels(texel[0], s), to_levels(texel[1], s), to_levels(texel[2], s), to_levels(texel[3], s)];
     match base {
         BaseFormat::Alpha => [0.0, 0.0, 0.0, v[3]],
@@ -354,8 +354,8 @@ pub fn texture_source(texel: [f32; 4], base: BaseFormat, s: f64) -> [f64; 4] {
 /// least ½) the result is x either way; the test below checks it against
 /// the `⌊x + ½⌋` form.
 #[inline(always)]
-pub(crate) fn to_levels(c: f32, s: f64) -> f64 {
-    let x = c as f64 * s;
+pub(crate) fn to_levels(c: f64, s: f64) -> f64 {
+    let x = c * s;
     let big = 4_503_599_627_370_496.0f64.copysign(x);
     let k = (x + big) - big;
     if s > 1.0 && (x - k).abs() < 1e-3 {
@@ -379,7 +379,7 @@ pub struct CombineInputs<'a> {
 #[inline]
 pub(crate) fn constant_levels(k: &Combiner, s: f64) -> [f64; 4] {
     let c = &k.constant;
-    [to_levels(c[0], s), to_levels(c[1], s), to_levels(c[2], s), to_levels(c[3], s)]
+    c.map(|v| to_levels(v as f64, s))
 }
 
 #[inline]
@@ -521,10 +521,10 @@ mod tests {
         }
         for s in [1.0, 3.0, 15.0, 255.0, 1023.0, 65535.0, 16_777_215.0, 2f64.powi(40), 2f64.powi(60)] {
             for &c in &v {
-                let (a, b) = (to_levels(c, s), by_floor(c, s));
+                let (a, b) = (to_levels(c as f64, s), by_floor(c, s));
                 assert!(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()), "{c:e} at {s}: {a:e} vs {b:e}");
             }
         }
-        assert!(to_levels(f32::NAN, 255.0).is_nan());
+        assert!(to_levels(f64::NAN, 255.0).is_nan());
     }
 }

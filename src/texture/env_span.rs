@@ -39,12 +39,12 @@ crate::cpu::multiversioned! {
     /// [`env::texture_source`] of each texel, into lanes: the base format is
     /// matched once per span, and only the components it keeps are converted
     /// (the others are constants of table 3.21).
-    pub fn texture_source_span(texels: &[[f32; 4]], base: BaseFormat, s: f64, out: &mut Lanes) {
+    pub fn texture_source_span(texels: &[[f64; 4]], base: BaseFormat, s: f64, out: &mut Lanes) {
         let n = texels.len().min(SPAN_MAX);
         let texels = &texels[..n];
         let [r, g, b, a] = out;
         let (r, g, b, a) = (&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]);
-        let level = |c: f32| env::to_levels(c, s);
+        let level = |c: f64| env::to_levels(c, s);
         match base {
             BaseFormat::Rgba | BaseFormat::Rgb => {
                 for (i, t) in texels.iter().enumerate() {

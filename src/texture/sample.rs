@@ -38,7 +38,7 @@ use crate::ffi::*;
 
 /// What [`sample`] returns when there is nothing to sample (a missing
 /// level): the value of a disabled unit's texture, opaque black.
-const MISSING: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
+const MISSING: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
 
 /// The base format the env stage must read [`sample`]'s result as: the
 /// `level_base` image's base format, except that a depth texture reads as
@@ -76,7 +76,7 @@ fn depth_mode_format(mode: GLenum) -> BaseFormat {
 ///   wrap modes of §3.8.7.
 ///
 /// Returns the texel in the stored layout of [`sample_base_format`].
-pub fn sample(tex: &TextureObject, coord: [f64; 3], lambda: f64) -> [f32; 4] {
+pub fn sample(tex: &TextureObject, coord: [f64; 3], lambda: f64) -> [f64; 4] {
     let p = &tex.params;
     let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
     let coord = [nan0(coord[0]), nan0(coord[1]), nan0(coord[2])];
@@ -448,16 +448,16 @@ fn filter(img: &Image, p: &SamplerParams, st: [f64; 3], linear: bool, cmp: Optio
     acc
 }
 
-/// The filtered value in the stored layout, rounded to f32 once. A depth
+/// The filtered value in the stored layout, unrounded. A depth
 /// value (or comparison result) v becomes the texel of its depth texture
 /// mode: LUMINANCE `(v, v, v, 1)`, INTENSITY `(v, v, v, v)`, ALPHA
 /// `(0, 0, 0, v)`.
 #[inline]
-fn finish(v: [f64; 4], depth: bool, depth_mode: GLenum) -> [f32; 4] {
+fn finish(v: [f64; 4], depth: bool, depth_mode: GLenum) -> [f64; 4] {
     if !depth {
-        return crate::numeric::narrow4(v);
+        return v;
     }
-    let d = v[0] as f32;
+    let d = v[0];
     match depth_mode_format(depth_mode) {
         BaseFormat::Intensity => [d; 4],
         BaseFormat::Alpha => [0.0, 0.0, 0.0, d],
@@ -962,7 +962,7 @@ mod tests {
             self.samples += 1;
             let mut exact = true;
             for c in 0..4 {
-                let d = (got[c] as f64 - want[c]).abs();
+                let d = (got[c] - want[c]).abs();
                 assert!(
                     d <= BOUND,
                     "component {c}: sample {got:?} reference {want:?} at {coord:?} λ={lambda}\nparams {:?}\nbase image {:?}",
@@ -970,17 +970,9 @@ mod tests {
                     tex.image(0, tex.params.base_level as usize).map(|i| (i.dims, i.width, i.height, i.depth, i.border)),
                 );
                 self.max_diff = self.max_diff.max(d);
-                if got[c] != want[c] as f32 {
-                    // Only a tie may round either way: the reference sits (to
-                    // f64 noise) halfway between two adjacent f32 values, which
-                    // weights of ½ and ¼ on f32 texels produce exactly.
-                    let mid = (got[c] as f64 + (want[c] as f32) as f64) / 2.0;
-                    assert!(
-                        (want[c] - mid).abs() <= 1e-15 && (got[c] as f64 - want[c]).abs() < 2.0 * BOUND,
-                        "component {c}: {} is not the reference {} rounded to f32, and that is no tie",
-                        got[c],
-                        want[c]
-                    );
+                // The two order their f64 operations differently, so they
+                // may differ in the last bits; count where they do.
+                if got[c] != want[c] {
                     exact = false;
                 }
             }
@@ -1134,12 +1126,14 @@ mod tests {
         tex
     }
 
+    /// The red of a sample, as the `f32` the stored texels are (NEAREST
+    /// returns a stored texel exactly).
     fn r_at(tex: &TextureObject, s: f64) -> f32 {
-        sample(tex, [s, 0.0, 0.0], 0.0)[0]
+        sample(tex, [s, 0.0, 0.0], 0.0)[0] as f32
     }
 
-    fn close(a: f32, b: f64) -> bool {
-        (a as f64 - b).abs() <= 1e-6
+    fn close(a: impl Into<f64>, b: f64) -> bool {
+        (a.into() - b).abs() <= 1e-6
     }
 
     #[test]

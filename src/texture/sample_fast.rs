@@ -59,7 +59,7 @@ const fn wrap_of(k: u8) -> Wrap {
 }
 
 /// A span of fragments sampled: `st[i]`, `lambda[i]` → `out[i]` where `live[i]`.
-type SpanFn = fn(&Sampler2D<'_>, &[[f64; 2]], &[f64], &[bool], &mut [[f32; 4]]);
+type SpanFn = fn(&Sampler2D<'_>, &[[f64; 2]], &[f64], &[bool], &mut [[f64; 4]]);
 
 /// A 2D texture prepared for sampling a draw's fragments.
 #[derive(Clone, Debug)]
@@ -145,13 +145,13 @@ impl<'a> Sampler2D<'a> {
     /// for any r (a 2D texture without comparison does not read it), for
     /// each fragment with `live[i]`; the others get opaque black unsampled.
     #[inline]
-    pub fn sample_span(&self, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f32; 4]]) {
+    pub fn sample_span(&self, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
         (self.span)(self, st, lambda, live, out)
     }
 
     /// [`super::sample::sample`] at one fragment.
     #[inline(always)]
-    fn sample_one<const WS: u8, const WT: u8>(&self, st: [f64; 2], lambda: f64) -> [f32; 4] {
+    fn sample_one<const WS: u8, const WT: u8>(&self, st: [f64; 2], lambda: f64) -> [f64; 4] {
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
         let st = [nan0(st[0]), nan0(st[1])];
         let v = if lambda > self.c {
@@ -170,7 +170,7 @@ impl<'a> Sampler2D<'a> {
         } else {
             filter::<WS, WT>(&self.levels[self.base], st, self.mag_linear)
         };
-        crate::numeric::narrow4(v)
+        v
     }
 }
 
@@ -179,7 +179,7 @@ crate::cpu::multiversioned! {
     /// fragment reads `level_base` with LINEAR (both filters LINEAR, or every
     /// λ on the magnification side with a LINEAR magnification filter), else
     /// fragment by fragment.
-    fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f32; 4]]) {
+    fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
         let magnified = || lambda.iter().all(|&l| !(l > smp.c));
         let one_bilinear = smp.mag_linear && (smp.params.min_filter == GL_LINEAR || magnified());
         if one_bilinear {
@@ -227,7 +227,7 @@ fn linear_taps_lane<const W: u8>(s: f64, n: i32) -> ([i32; 2], f64) {
 /// non-negative), which leaves it as it is. Lanes with `live` false get
 /// opaque black.
 #[inline(always)]
-fn bilinear_span<const WS: u8, const WT: u8>(lv: &Level<'_>, st: &[[f64; 2]], live: &[bool], out: &mut [[f32; 4]]) {
+fn bilinear_span<const WS: u8, const WT: u8>(lv: &Level<'_>, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
     let n = st.len().min(live.len()).min(out.len()).min(SPAN_MAX);
     let mut i = [[0i32; SPAN_MAX]; 2];
     let mut j = [[0i32; SPAN_MAX]; 2];
@@ -251,7 +251,7 @@ fn bilinear_span<const WS: u8, const WT: u8>(lv: &Level<'_>, st: &[[f64; 2]], li
                 acc[ch] += weight[tap] * t[ch] as f64;
             }
         }
-        out[k] = if live[k] { crate::numeric::narrow4(acc) } else { [0.0, 0.0, 0.0, 1.0] };
+        out[k] = if live[k] { acc } else { [0.0, 0.0, 0.0, 1.0] };
     }
 }
 
@@ -381,11 +381,11 @@ mod tests {
             let Some(smp) = accepted else { return Ok(()) };
             let st: Vec<[f64; 2]> = c.points.iter().map(|p| p.0).collect();
             let lambdas: Vec<f64> = c.points.iter().map(|p| p.1).collect();
-            let mut out = vec![[0.0f32; 4]; st.len()];
+            let mut out = vec![[0.0f64; 4]; st.len()];
             smp.sample_span(&st, &lambdas, &vec![true; st.len()], &mut out);
             for (k, (st, l)) in c.points.iter().enumerate() {
                 let want = sample(&tex, [st[0], st[1], 0.25], *l);
-                prop_assert_eq!(out[k].map(f32::to_bits), want.map(f32::to_bits), "at {:?}, λ {}", st, l);
+                prop_assert_eq!(out[k].map(f64::to_bits), want.map(f64::to_bits), "at {:?}, λ {}", st, l);
             }
         }
 

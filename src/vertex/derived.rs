@@ -8,7 +8,7 @@
 
 use std::sync::Arc;
 
-use glam::Mat4;
+use glam::{DMat3, DMat4, Mat4};
 
 use crate::context::Context;
 use crate::fragment::FragmentState;
@@ -39,8 +39,9 @@ impl ViewportMap {
 
 #[derive(Clone, Debug, Default)]
 pub struct Derived {
-    /// projection · modelview.
-    pub mvp: Mat4,
+    /// projection · modelview, formed in `f64` from the stacks' `f32`
+    /// matrices (the vertex stage computes in `f64` throughout).
+    pub mvp: DMat4,
     pub viewport: ViewportMap,
     /// Framebuffer ∩ scissor box: the pixels any primitive may write.
     pub draw_rect: PixelRect,
@@ -48,12 +49,12 @@ pub struct Derived {
     /// Vertex colours travel as fixed-point values of the colour buffer's
     /// precision, `k` for `k / (2ⁿ − 1)` (§2.14.9 converts them per vertex):
     /// `Some(2ⁿ − 1)`, or `None` (normalised) for float buffers.
-    pub color_scale: Option<f32>,
+    pub color_scale: Option<f64>,
     /// The texture matrix of each unit, `None` where it is the identity.
-    pub texture_matrices: [Option<Mat4>; MAX_TEXTURE_UNITS],
-    pub modelview: Mat4,
-    /// The inverse transpose of the modelview (normals, §2.11.3).
-    pub normal_matrix: Mat4,
+    pub texture_matrices: [Option<DMat4>; MAX_TEXTURE_UNITS],
+    pub modelview: DMat4,
+    /// The inverse transpose of the modelview's upper 3 × 3 (normals, §2.11.3).
+    pub normal_matrix: DMat3,
     /// Texture coordinate generation of each unit where any is enabled.
     pub texgen: [Option<TexGen>; MAX_TEXTURE_UNITS],
     pub normalize: bool,
@@ -65,21 +66,24 @@ pub struct Derived {
     /// [`slot::EYE_DISTANCE`](super::slot::EYE_DISTANCE).
     pub point_attenuation: bool,
     /// The `GL_RESCALE_NORMAL` factor of the current modelview.
-    pub rescale: f32,
+    pub rescale: f64,
 }
 
 /// The normal matrix of §2.11.3, (M⁻¹)ᵀ of the modelview's upper 3 × 3,
 /// formed in `f64` from the cofactors (M⁻¹ = adj(M)/det M): for a singular
 /// or nearly singular matrix the cofactors alone still give the right
 /// directions, where a plain inverse would give infinities.
-pub fn normal_matrix(mv: &Mat4) -> Mat4 {
-    let m = glam::DMat3::from_mat4(mv.as_dmat4());
+pub fn normal_matrix(mv: &DMat4) -> DMat3 {
+    let m = DMat3::from_mat4(*mv);
     let (a, b, c) = (m.x_axis, m.y_axis, m.z_axis);
     // Columns of the cofactor matrix: cross products of the columns.
-    let cof = glam::DMat3::from_cols(b.cross(c), c.cross(a), a.cross(b));
+    let cof = DMat3::from_cols(b.cross(c), c.cross(a), a.cross(b));
     let det = a.dot(b.cross(c));
-    let n = if det != 0.0 && det.is_finite() && (cof * (1.0 / det)).is_finite() { cof * (1.0 / det) } else { cof };
-    Mat4::from_mat3(n.as_mat3())
+    if det != 0.0 && det.is_finite() && (cof * (1.0 / det)).is_finite() {
+        cof * (1.0 / det)
+    } else {
+        cof
+    }
 }
 
 impl Context {
@@ -91,8 +95,8 @@ impl Context {
         }
         let s = &self.state;
         if dirty.contains(Dirty::MATRIX) {
-            self.derived.mvp = *s.transform.projection.top() * *s.transform.modelview.top();
-            self.derived.modelview = *s.transform.modelview.top();
+            self.derived.modelview = s.transform.modelview.top().as_dmat4();
+            self.derived.mvp = s.transform.projection.top().as_dmat4() * self.derived.modelview;
             self.derived.normal_matrix = normal_matrix(&self.derived.modelview);
             // §2.11.3: f = 1/√(m31² + m32² + m33²) over the inverse's third row.
             let c = self.derived.normal_matrix.z_axis;
@@ -100,7 +104,7 @@ impl Context {
             self.derived.rescale = if len > 0.0 && len.is_finite() { 1.0 / len } else { 1.0 };
             for (u, m) in self.derived.texture_matrices.iter_mut().enumerate() {
                 let t = *s.transform.texture[u].top();
-                *m = (t != Mat4::IDENTITY).then_some(t);
+                *m = (t != Mat4::IDENTITY).then_some(t.as_dmat4());
             }
         }
         if dirty.contains(Dirty::VIEWPORT) {
@@ -122,7 +126,7 @@ impl Context {
                 fb
             };
             self.derived.fragment = Some(Arc::new(FragmentState::new(&self.state, &self.framebuffer)));
-            self.derived.color_scale = self.framebuffer.color.as_ref().and_then(|c| c.ty.max_value()).map(|m| m as f32);
+            self.derived.color_scale = self.framebuffer.color.as_ref().and_then(|c| c.ty.max_value());
             for (u, g) in self.derived.texgen.iter_mut().enumerate() {
                 let gen = &s.texture.units[u].gen;
                 *g = gen.any().then(|| gen.clone());

@@ -18,6 +18,8 @@
 //!   eye space, so its perspective-correct interpolation is exact for a
 //!   primitive on one side of the eye plane.
 
+use glam::DVec4;
+
 use super::derived::Derived;
 use crate::state::current::CurrentState;
 
@@ -25,21 +27,18 @@ use crate::state::current::CurrentState;
 /// is on with source `GL_FRAGMENT_DEPTH`, else the current fog coordinate
 /// (which the fragment stage reads only when fog is on).
 #[inline]
-pub fn fog_coord_for_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState) -> f32 {
+pub fn fog_coord_for_vertex(d: &Derived, obj: DVec4, cur: &CurrentState) -> f64 {
     if d.fog_from_depth {
         eye_z(d, obj).abs()
     } else {
-        cur.fog_coord
+        cur.fog_coord as f64
     }
 }
 
-/// `z_e` of object coordinates `obj`: row 3 of the modelview times `obj`,
-/// summed in `f64` and rounded once.
+/// `z_e` of object coordinates `obj`: row 3 of the modelview times `obj`.
 #[inline]
-fn eye_z(d: &Derived, obj: [f32; 4]) -> f32 {
-    let m = &d.modelview;
-    let row = [m.x_axis.z, m.y_axis.z, m.z_axis.z, m.w_axis.z];
-    row.iter().zip(obj).map(|(&r, o)| r as f64 * o as f64).sum::<f64>() as f32
+fn eye_z(d: &Derived, obj: DVec4) -> f64 {
+    d.modelview.row(2).dot(obj)
 }
 
 impl crate::context::Context {
@@ -56,14 +55,18 @@ mod tests {
     use glam::{Mat4, Vec3};
 
     fn derived(modelview: Mat4, from_depth: bool) -> Derived {
-        Derived { modelview, fog_from_depth: from_depth, ..Derived::default() }
+        Derived { modelview: modelview.as_dmat4(), fog_from_depth: from_depth, ..Derived::default() }
+    }
+
+    fn at(d: &Derived, obj: [f64; 4], cur: &CurrentState) -> f64 {
+        fog_coord_for_vertex(d, DVec4::from_array(obj), cur)
     }
 
     #[test]
     fn fog_coordinate_source_passes_the_current_coordinate() {
         let cur = CurrentState { fog_coord: -2.5, ..CurrentState::default() };
         let d = derived(Mat4::from_translation(Vec3::new(0.0, 0.0, -9.0)), false);
-        assert_eq!(fog_coord_for_vertex(&d, [1.0, 2.0, 3.0, 1.0], &cur), -2.5);
+        assert_eq!(at(&d, [1.0, 2.0, 3.0, 1.0], &cur), -2.5);
     }
 
     #[test]
@@ -72,10 +75,10 @@ mod tests {
         let mv = Mat4::from_translation(Vec3::new(4.0, 5.0, -9.0)) * Mat4::from_scale(Vec3::new(1.0, 1.0, 2.0));
         let d = derived(mv, true);
         // z_e = 2·z − 9.
-        assert_eq!(fog_coord_for_vertex(&d, [7.0, 8.0, 1.5, 1.0], &cur), 6.0);
-        assert_eq!(fog_coord_for_vertex(&d, [7.0, 8.0, 6.0, 1.0], &cur), 3.0);
+        assert_eq!(at(&d, [7.0, 8.0, 1.5, 1.0], &cur), 6.0);
+        assert_eq!(at(&d, [7.0, 8.0, 6.0, 1.0], &cur), 3.0);
         // Behind the eye (z_e > 0) the distance is still positive.
-        assert_eq!(fog_coord_for_vertex(&d, [0.0, 0.0, 5.0, 1.0], &cur), 1.0);
+        assert_eq!(at(&d, [0.0, 0.0, 5.0, 1.0], &cur), 1.0);
     }
 
     #[test]
@@ -83,7 +86,7 @@ mod tests {
         // A rotation of 90° about y maps object x onto eye −z.
         let mv = Mat4::from_rotation_y(std::f32::consts::FRAC_PI_2);
         let d = derived(mv, true);
-        let c = fog_coord_for_vertex(&d, [3.0, 0.0, 0.0, 1.0], &CurrentState::default());
+        let c = at(&d, [3.0, 0.0, 0.0, 1.0], &CurrentState::default());
         assert!((c - 3.0).abs() < 1e-6, "{c}");
     }
 }

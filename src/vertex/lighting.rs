@@ -8,7 +8,7 @@
 //! the vertex stage clamps and converts them (§2.14.6, §2.14.9). Evaluated
 //! in `f64`.
 
-use glam::{DVec3, DVec4, Vec3, Vec4};
+use glam::{DVec3, DVec4};
 
 use crate::ffi::enums::*;
 use crate::state::lighting::{LightingState, Material};
@@ -17,10 +17,10 @@ use crate::state::lighting::{LightingState, Material};
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LitColors {
     /// `[front, back]` primary colours.
-    pub primary: [[f32; 4]; 2],
+    pub primary: [[f64; 4]; 2],
     /// `[front, back]` secondary colours (the specular term with separate
     /// specular colour; zero otherwise).
-    pub secondary: [[f32; 4]; 2],
+    pub secondary: [[f64; 4]; 2],
 }
 
 fn v4(c: [f32; 4]) -> DVec4 {
@@ -119,9 +119,7 @@ fn face_color(l: &LightingState, m: &Material, eye: DVec4, n: DVec3) -> (DVec4, 
 }
 
 /// The lighting equation for one vertex.
-pub fn light_vertex(l: &LightingState, eye: Vec4, normal: Vec3, color: [f32; 4]) -> LitColors {
-    let eye = eye.as_dvec4();
-    let n = normal.as_dvec3();
+pub fn light_vertex(l: &LightingState, eye: DVec4, n: DVec3, color: [f32; 4]) -> LitColors {
     let separate = l.color_control == GL_SEPARATE_SPECULAR_COLOR;
     let mut out = LitColors { primary: [[0.0; 4]; 2], secondary: [[0.0; 4]; 2] };
     let faces = if l.two_side { 2 } else { 1 };
@@ -132,8 +130,8 @@ pub fn light_vertex(l: &LightingState, eye: Vec4, normal: Vec3, color: [f32; 4])
             c += spec;
             c.w = m.diffuse[3] as f64;
         }
-        out.primary[f] = c.as_vec4().to_array();
-        out.secondary[f] = if separate { spec.as_vec4().to_array() } else { [0.0; 4] };
+        out.primary[f] = c.to_array();
+        out.secondary[f] = if separate { spec.to_array() } else { [0.0; 4] };
     }
     if faces == 1 {
         out.primary[1] = out.primary[0];

@@ -36,11 +36,12 @@ pub mod slot {
     pub const COUNT: usize = EYE_DISTANCE + 1;
 }
 
-/// A vertex after the per-vertex stage: clip coordinates and attributes.
+/// A vertex after the per-vertex stage: clip coordinates and attributes,
+/// both in `f64` (what the vertex stage computes, unrounded).
 #[derive(Clone, Copy, Debug)]
 pub struct Vertex {
-    pub clip: [f32; 4],
-    pub attrs: [f32; slot::COUNT],
+    pub clip: [f64; 4],
+    pub attrs: [f64; slot::COUNT],
     /// The edge flag (§2.6.2), for polygon modes LINE and POINT.
     pub edge: bool,
 }
@@ -50,7 +51,7 @@ impl Vertex {
         self.clip.iter().all(|c| c.is_finite())
     }
 
-    pub fn color(&self) -> [f32; 4] {
+    pub fn color(&self) -> [f64; 4] {
         let a = &self.attrs;
         [a[slot::COLOR], a[slot::COLOR + 1], a[slot::COLOR + 2], a[slot::COLOR + 3]]
     }

@@ -266,7 +266,7 @@ fn clip_and_face(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ve
     let r = setup.raster;
     if setup.two_side && !front {
         for w in &mut win {
-            let back: [f32; 8] = std::array::from_fn(|i| w.attrs[slot::BACK_COLOR + i]);
+            let back: [f64; 8] = std::array::from_fn(|i| w.attrs[slot::BACK_COLOR + i]);
             w.attrs[slot::COLOR..slot::COLOR + 8].copy_from_slice(&back);
         }
     }
@@ -330,13 +330,13 @@ fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ver
 /// feedback (`polygon_mode`), split by the polygon mode into points and
 /// edges; selection takes polygons whole whatever their mode. Colours are
 /// normalised back from the buffer's levels (`color_scale`).
-fn report_primitives(setup: &DrawSetup, color_scale: Option<f32>, polygon_mode: bool, mode: u32, vertices: &[Vertex]) -> Vec<Reported> {
+fn report_primitives(setup: &DrawSetup, color_scale: Option<f64>, polygon_mode: bool, mode: u32, vertices: &[Vertex]) -> Vec<Reported> {
     let levels = color_scale.unwrap_or(1.0);
     let fv = |w: &WindowVertex| FeedbackVertex {
         window: [w.x, w.y, w.z],
         w: 1.0 / w.inv_w,
-        color: std::array::from_fn(|c| w.attrs[slot::COLOR + c] / levels),
-        tex: std::array::from_fn(|c| w.attrs[slot::TEX + c]),
+        color: std::array::from_fn(|c| (w.attrs[slot::COLOR + c] / levels) as f32),
+        tex: std::array::from_fn(|c| w.attrs[slot::TEX + c] as f32),
     };
     let mut out = Vec::new();
     let mut scratch = Vec::new();

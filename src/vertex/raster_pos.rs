@@ -28,15 +28,15 @@ impl Context {
         // Colours leave the vertex stage in the buffer's levels; the raster
         // position keeps them normalised.
         let unscale = self.derived.color_scale.map_or(1.0, |s| 1.0 / s);
-        let get4 = |base: usize| [0, 1, 2, 3].map(|k| v.attrs[base + k] * unscale);
+        let get4 = |base: usize| [0, 1, 2, 3].map(|k| (v.attrs[base + k] * unscale) as f32);
         *r = RasterPos {
             valid: true,
             window: [w.x, w.y, w.z],
-            clip_w: v.clip[3] as f64,
+            clip_w: v.clip[3],
             color: get4(slot::COLOR),
             secondary: get4(slot::SECONDARY),
-            tex_coords: std::array::from_fn(|u| [0, 1, 2, 3].map(|k| v.attrs[slot::TEX + 4 * u + k])),
-            distance: v.attrs[slot::FOG],
+            tex_coords: std::array::from_fn(|u| [0, 1, 2, 3].map(|k| v.attrs[slot::TEX + 4 * u + k] as f32)),
+            distance: v.attrs[slot::FOG] as f32,
         };
         // A valid raster position is a selection hit (§5.2).
         if self.state.select.mode == crate::ffi::enums::GL_SELECT {

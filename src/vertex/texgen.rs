@@ -6,7 +6,7 @@
 //! Hands on: the generated coordinates, which replace the enabled
 //! components of the current texture coordinates before the texture matrix.
 
-use glam::{Vec3, Vec4};
+use glam::{DVec3, DVec4, Vec4};
 
 use crate::context::Context;
 use crate::ffi::enums::*;
@@ -55,8 +55,8 @@ fn coord_index(coord: GLenum) -> GlResult<usize> {
 
 /// The generated coordinates of one vertex for one unit: `tc` with its
 /// enabled components replaced.
-pub fn generate(g: &TexGen, tc: [f32; 4], obj: Vec4, eye: Vec4, normal: Vec3) -> [f32; 4] {
-    let mut out = tc;
+pub fn generate(g: &TexGen, tc: [f32; 4], obj: DVec4, eye: DVec4, normal: DVec3) -> DVec4 {
+    let mut out = Vec4::from_array(tc).as_dvec4();
     // Reflection vector and sphere-map coordinates (equations 2.5–2.6).
     let u = eye.truncate().normalize_or_zero();
     let r = u - 2.0 * normal * normal.dot(u);
@@ -65,8 +65,8 @@ pub fn generate(g: &TexGen, tc: [f32; 4], obj: Vec4, eye: Vec4, normal: Vec3) ->
             continue;
         }
         out[c] = match g.mode[c] {
-            GL_OBJECT_LINEAR => Vec4::from_array(g.object_plane[c]).dot(obj),
-            GL_EYE_LINEAR => Vec4::from_array(g.eye_plane[c]).dot(eye),
+            GL_OBJECT_LINEAR => Vec4::from_array(g.object_plane[c]).as_dvec4().dot(obj),
+            GL_EYE_LINEAR => Vec4::from_array(g.eye_plane[c]).as_dvec4().dot(eye),
             GL_SPHERE_MAP => {
                 let m = 2.0 * (r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0)).sqrt();
                 let v = if c == 0 { r.x } else { r.y };
@@ -138,8 +138,8 @@ impl Context {
 /// The eye-space normal of §2.11.3: `n M⁻¹` (the inverse transpose of the
 /// modelview's upper 3 × 3), normalised under `GL_NORMALIZE`, scaled under
 /// `GL_RESCALE_NORMAL`.
-pub fn eye_normal(d: &crate::vertex::derived::Derived, n: [f32; 3]) -> Vec3 {
-    let v = d.normal_matrix.transform_vector3(Vec3::from_array(n));
+pub fn eye_normal(d: &crate::vertex::derived::Derived, n: [f32; 3]) -> DVec3 {
+    let v = d.normal_matrix * glam::Vec3::from_array(n).as_dvec3();
     if d.normalize {
         v.normalize_or_zero()
     } else if d.rescale_normal {

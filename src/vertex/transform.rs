@@ -5,7 +5,7 @@
 //!
 //! Reads: [`super::derived::Derived::mvp`], the current attributes.
 
-use glam::{DMat4, DVec3, Mat4, Vec4};
+use glam::{DMat4, DVec3, DVec4, Mat4, Vec4};
 
 use super::derived::Derived;
 use super::{lighting, texgen};
@@ -14,7 +14,7 @@ use super::{slot, Vertex};
 use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::state::current::CurrentState;
-use crate::state::per_fragment::clamp01;
+use crate::framebuffer::color::clamp01;
 use crate::state::transform::{self, TransformState};
 use crate::state::{Dirty, GlResult};
 
@@ -22,31 +22,41 @@ use crate::state::{Dirty, GlResult};
 /// [0, 1], then converted to the fixed point `k` of `k / scale` when the
 /// colour buffer is fixed point (`scale` = 2ⁿ − 1), by rounding to nearest.
 #[inline]
-pub fn final_color(c: [f32; 4], scale: Option<f32>) -> [f32; 4] {
+pub fn final_color(c: [f64; 4], scale: Option<f64>) -> [f64; 4] {
     match scale {
-        // The sum is positive and finite (below 2²⁴ for any colour
+        // The sum is positive and finite (below 2³² for any colour
         // buffer), where truncation is the floor: no library call.
-        Some(s) => c.map(|v| ((clamp01(v) * s + 0.5) as u32) as f32),
+        Some(s) => c.map(|v| ((clamp01(v) * s + 0.5) as u32) as f64),
         None => c.map(clamp01),
     }
 }
 
+/// Widens a stored `f32` four-vector (current attributes are `f32`, as the
+/// state tables allow; the vertex stage takes them as exact).
+#[inline]
+fn wide(v: [f32; 4]) -> DVec4 {
+    Vec4::from_array(v).as_dvec4()
+}
+
 /// Builds a vertex from object coordinates and the current attributes, with
 /// the derived matrices (texture coordinates through each unit's texture
-/// matrix, §2.11.4).
+/// matrix, §2.11.4). Every product is formed in `f64` from the stored
+/// `f32` inputs and kept unrounded in the vertex.
 pub fn transform_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &LightingState) -> Vertex {
-    let (mvp, color_scale) = (&d.mvp, d.color_scale);
-    let clip = *mvp * Vec4::from_array(obj);
-    let mut attrs = [0.0f32; slot::COUNT];
+    let o = wide(obj);
+    let clip = d.mvp * o;
+    let mut attrs = [0.0f64; slot::COUNT];
     let mut eye = None;
+    let mut eye_and_normal = || *eye.get_or_insert_with(|| (d.modelview * o, texgen::eye_normal(d, cur.normal)));
     let (front, back) = if lighting.enabled {
-        let o = Vec4::from_array(obj);
-        let (e, n) = *eye.get_or_insert_with(|| (d.modelview * o, texgen::eye_normal(d, cur.normal)));
+        let (e, n) = eye_and_normal();
         let lit = lighting::light_vertex(lighting, e, n, cur.color);
         ((lit.primary[0], lit.secondary[0]), (lit.primary[1], lit.secondary[1]))
     } else {
-        ((cur.color, cur.secondary_color), (cur.color, cur.secondary_color))
+        let (c, s) = (wide(cur.color).to_array(), wide(cur.secondary_color).to_array());
+        ((c, s), (c, s))
     };
+    let color_scale = d.color_scale;
     for (base, (primary, secondary)) in [(slot::COLOR, front), (slot::BACK_COLOR, back)] {
         attrs[base..base + 4].copy_from_slice(&final_color(primary, color_scale));
         attrs[base + 4..base + 8].copy_from_slice(&final_color(secondary, color_scale));
@@ -54,21 +64,20 @@ pub fn transform_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting
     for (u, tc) in cur.tex_coords.iter().enumerate() {
         let tc = match &d.texgen[u] {
             Some(g) => {
-                let o = Vec4::from_array(obj);
-                let (e, n) = *eye.get_or_insert_with(|| (d.modelview * o, texgen::eye_normal(d, cur.normal)));
+                let (e, n) = eye_and_normal();
                 texgen::generate(g, *tc, o, e, n)
             }
-            None => *tc,
+            None => wide(*tc),
         };
         let tc = match &d.texture_matrices[u] {
-            Some(m) => (*m * Vec4::from_array(tc)).to_array(),
+            Some(m) => *m * tc,
             None => tc,
         };
-        attrs[slot::TEX + 4 * u..slot::TEX + 4 * u + 4].copy_from_slice(&tc);
+        attrs[slot::TEX + 4 * u..slot::TEX + 4 * u + 4].copy_from_slice(&tc.to_array());
     }
-    attrs[slot::FOG] = super::fog::fog_coord_for_vertex(d, obj, cur);
+    attrs[slot::FOG] = super::fog::fog_coord_for_vertex(d, o, cur);
     if d.point_attenuation {
-        let (e, _) = *eye.get_or_insert_with(|| (d.modelview * Vec4::from_array(obj), texgen::eye_normal(d, cur.normal)));
+        let (e, _) = eye_and_normal();
         let w = if e.w != 0.0 && e.w.is_finite() { e.w } else { 1.0 };
         attrs[slot::EYE_DISTANCE] = (e.truncate() / w).length();
     }
