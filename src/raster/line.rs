@@ -9,7 +9,7 @@
 //! Depth is interpolated linearly in window space, attributes through 1/w.
 //! Line stipple (§3.4.2) drops fragments by their place along the line.
 
-use super::{AttrMask, WindowVertex};
+use super::{AttrMask, Corner};
 use crate::fragment::FragmentSink;
 use crate::framebuffer::clear::PixelRect;
 
@@ -24,13 +24,13 @@ pub struct Stipple {
 }
 
 /// Whether the segment is x-major, and its first and last major-axis pixel.
-fn steps(a: &WindowVertex, b: &WindowVertex) -> Option<(bool, f64, f64, i64, i64)> {
-    let (dx, dy) = (b.x - a.x, b.y - a.y);
+fn steps(a: [f64; 2], b: [f64; 2]) -> Option<(bool, f64, f64, i64, i64)> {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     if !(dx.is_finite() && dy.is_finite()) || (dx == 0.0 && dy == 0.0) {
         return None;
     }
     let x_major = dx.abs() >= dy.abs();
-    let (ma, mb, d_major) = if x_major { (a.x, b.x, dx) } else { (a.y, b.y, dy) };
+    let (ma, mb, d_major) = if x_major { (a[0], b[0], dx) } else { (a[1], b[1], dy) };
     // Pixel centres c + 0.5 in [ma, mb) going up, or (mb, ma] going down.
     let (first, last) = if d_major > 0.0 {
         ((ma - 0.5).ceil() as i64, (mb - 0.5).ceil() as i64 - 1)
@@ -41,14 +41,14 @@ fn steps(a: &WindowVertex, b: &WindowVertex) -> Option<(bool, f64, f64, i64, i64
 }
 
 /// How many fragment positions (major-axis steps) the segment has: what a
-/// strip's stipple counter advances by.
-pub fn fragment_count(a: &WindowVertex, b: &WindowVertex) -> u32 {
+/// strip's stipple counter advances by (from the window positions).
+pub fn fragment_count(a: [f64; 2], b: [f64; 2]) -> u32 {
     steps(a, b).map_or(0, |(_, _, _, first, last)| (last - first + 1).clamp(0, u32::MAX as i64) as u32)
 }
 
-pub fn rasterize(a: &WindowVertex, b: &WindowVertex, width: i32, rect: PixelRect, mask: &AttrMask, stipple: Option<Stipple>, sink: &mut impl FragmentSink) {
+pub fn rasterize(a: &Corner, b: &Corner, width: i32, rect: PixelRect, mask: &AttrMask, stipple: Option<Stipple>, sink: &mut impl FragmentSink) {
     let (dx, dy) = (b.x - a.x, b.y - a.y);
-    let Some((x_major, ma, d_major, first0, last0)) = steps(a, b) else { return };
+    let Some((x_major, ma, d_major, first0, last0)) = steps([a.x, a.y], [b.x, b.y]) else { return };
     // Limit to the rectangle along the major axis.
     let (lim0, lim1) = if x_major { (rect.x0 as i64, rect.x1 as i64 - 1) } else { (rect.y0 as i64, rect.y1 as i64 - 1) };
     let (first, last) = (first0.max(lim0), last0.min(lim1));
@@ -87,9 +87,8 @@ pub fn rasterize(a: &WindowVertex, b: &WindowVertex, width: i32, rect: PixelRect
             span.begin(x as i32, y as i32, 1);
             span.z[0] = z;
             span.inv_w[0] = a.inv_w + t * (b.inv_w - a.inv_w);
-            for s in mask.iter() {
-                let a0 = a.attrs[s];
-                span.attrs[s][0] = a0 + tq * (b.attrs[s] - a0);
+            for ((s, &a0), &b0) in mask.iter().zip(a.attrs).zip(b.attrs) {
+                span.attrs[s][0] = a0 + tq * (b0 - a0);
             }
             sink.flush_scratch();
         }

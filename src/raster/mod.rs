@@ -1,7 +1,8 @@
 //! Rasterization (GL 1.5 chapter 3): window-space primitives to fragments.
 //!
-//! Takes: window-space vertices ([`WindowVertex`]) of points, segments and
-//! triangles, and the rectangle of pixels they may touch. Hands on: spans
+//! Takes: window-space vertices of points, segments and triangles as
+//! [`Corner`]s (the attributes the fragment stage consumes, packed), and
+//! the rectangle of pixels they may touch. Hands on: spans
 //! of fragments ([`crate::fragment::Span`]) with interpolated depth and
 //! attributes, to [`crate::fragment`].
 //!
@@ -29,6 +30,20 @@ pub struct WindowVertex {
     pub z: f64,
     pub inv_w: f64,
     pub attrs: [f64; slot::COUNT],
+}
+
+/// A window-space vertex as the rasterizers take it: position, depth,
+/// 1/w_c, and the attributes the fragment stage consumes, packed: the k-th
+/// value is that of the k-th slot [`AttrMask::iter`] lists. Draws pack
+/// their window vertices so (a batch of primitives carries only the values
+/// that will be interpolated).
+#[derive(Clone, Copy, Debug)]
+pub struct Corner<'a> {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub inv_w: f64,
+    pub attrs: &'a [f64],
 }
 
 /// Which attribute slots the fragment stage consumes: only these are

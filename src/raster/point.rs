@@ -3,11 +3,11 @@
 //! holds the vertex, for even s on the pixel corner nearest to it. Every
 //! fragment takes the vertex's depth and attributes.
 
-use super::{AttrMask, WindowVertex};
+use super::{AttrMask, Corner};
 use crate::fragment::{FragmentSink, SPAN_MAX};
 use crate::framebuffer::clear::PixelRect;
 
-pub fn rasterize(v: &WindowVertex, size: i32, rect: PixelRect, mask: &AttrMask, sink: &mut impl FragmentSink) {
+pub fn rasterize(v: &Corner, size: i32, rect: PixelRect, mask: &AttrMask, sink: &mut impl FragmentSink) {
     if !(v.x.is_finite() && v.y.is_finite()) {
         return;
     }
@@ -32,8 +32,8 @@ pub fn rasterize(v: &WindowVertex, size: i32, rect: PixelRect, mask: &AttrMask, 
             span.begin(x as i32, y as i32, len);
             span.z[..len].fill(v.z);
             span.inv_w[..len].fill(v.inv_w);
-            for sl in mask.iter() {
-                span.attrs[sl][..len].fill(v.attrs[sl]);
+            for (sl, &a) in mask.iter().zip(v.attrs) {
+                span.attrs[sl][..len].fill(a);
                 span.constant |= 1 << sl;
             }
             sink.flush_scratch();

@@ -11,7 +11,7 @@
 //! triangle gives bit-identical fragments whatever primitive type or vertex
 //! order it came from (the invariance rules of Appendix A).
 
-use super::{AttrMask, WindowVertex, SUBPIXEL_SCALE};
+use super::{AttrMask, Corner, SUBPIXEL_SCALE};
 use crate::vertex::slot;
 use crate::fragment::{FragmentSink, Span, SPAN_MAX};
 use crate::framebuffer::clear::PixelRect;
@@ -22,7 +22,7 @@ struct Fixed {
     y: i64,
 }
 
-fn snap(v: &WindowVertex) -> Fixed {
+fn snap(v: &Corner) -> Fixed {
     Fixed { x: (v.x * SUBPIXEL_SCALE).round() as i64, y: (v.y * SUBPIXEL_SCALE).round() as i64 }
 }
 
@@ -58,7 +58,7 @@ impl Edge {
 }
 
 /// Signed twice-area of the snapped triangle (positive: counter-clockwise).
-pub fn snapped_area(v: [&WindowVertex; 3]) -> i64 {
+pub fn snapped_area(v: [&Corner; 3]) -> i64 {
     let [a, b, c] = v.map(snap);
     (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y)
 }
@@ -66,7 +66,7 @@ pub fn snapped_area(v: [&WindowVertex; 3]) -> i64 {
 /// Rasterizes one triangle into `sink`, restricted to `rect`; with a
 /// polygon stipple (§3.5.6), only the pixels whose bit (x mod 32 of row
 /// y mod 32) is set.
-pub fn rasterize(v: [&WindowVertex; 3], rect: PixelRect, mask: &AttrMask, stipple: Option<&[u32; 32]>, sink: &mut impl FragmentSink) {
+pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Option<&[u32; 32]>, sink: &mut impl FragmentSink) {
     let mut p = v.map(snap);
     let mut v = v;
     let mut area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
@@ -167,7 +167,7 @@ struct Interpolation {
 }
 
 impl Interpolation {
-    fn new(v: [&WindowVertex; 3], mask: &AttrMask, e: &[Edge; 3], inv_area: f64) -> Self {
+    fn new(v: [&Corner; 3], mask: &AttrMask, e: &[Edge; 3], inv_area: f64) -> Self {
         let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
         // Barycentric weights 1 and 2 change per pixel by these (edge k's
         // value over the area is weight k).
@@ -189,11 +189,12 @@ impl Interpolation {
             grad: [[0.0; 2]; slot::COUNT],
             inv_w_grad: plane_grad(q),
         };
-        for s in mask.iter() {
-            let a0 = v[0].attrs[s];
+        for (k, s) in mask.iter().enumerate() {
+            let a = [0, 1, 2].map(|i| v[i].attrs.get(k).copied().unwrap_or(0.0));
+            let a0 = a[0];
             it.slots[it.count] = s;
-            it.base[it.count] = [a0, v[1].attrs[s] - a0, v[2].attrs[s] - a0];
-            it.grad[s] = plane_grad([0, 1, 2].map(|k| v[k].attrs[s] * q[k]));
+            it.base[it.count] = [a0, a[1] - a0, a[2] - a0];
+            it.grad[s] = plane_grad([0, 1, 2].map(|i| a[i] * q[i]));
             it.count += 1;
         }
         let varies = it.base[..it.count].iter().any(|&[_, d1, d2]| !(d1 == 0.0 && d2 == 0.0));

@@ -17,7 +17,7 @@ use crate::fragment::texturing::TextureSetup;
 use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentPipeline, FragmentState};
 use crate::framebuffer::clear::PixelRect;
-use crate::raster::{self, WindowVertex};
+use crate::raster::{self, AttrMask, Corner, WindowVertex};
 use crate::state::rasterization::RasterizationState;
 use crate::vertex::derived::ViewportMap;
 
@@ -60,12 +60,28 @@ impl<'a> DrawSetup<'a> {
 }
 
 pub(crate) fn to_window(v: &Vertex, vp: &ViewportMap) -> Option<WindowVertex> {
-    let w = v.clip[3] as f64;
+    let p = window_position(v, vp)?;
+    Some(WindowVertex { x: p.x, y: p.y, z: p.z, inv_w: p.inv_w, attrs: v.attrs })
+}
+
+/// A vertex's place in window coordinates (§2.11.1) and its 1/w_c.
+#[derive(Clone, Copy, Debug)]
+struct Position {
+    x: f64,
+    y: f64,
+    z: f64,
+    inv_w: f64,
+}
+
+/// The window position of a vertex in front of the eye with finite
+/// coordinates; `None` otherwise.
+fn window_position(v: &Vertex, vp: &ViewportMap) -> Option<Position> {
+    let w = v.clip[3];
     if !(w > 0.0) {
         return None;
     }
     let inv_w = 1.0 / w;
-    let ndc = [v.clip[0] as f64 * inv_w, v.clip[1] as f64 * inv_w, v.clip[2] as f64 * inv_w];
+    let ndc = [v.clip[0] * inv_w, v.clip[1] * inv_w, v.clip[2] * inv_w];
     let [x, y, z] = vp.to_window(ndc);
     if !(x.is_finite() && y.is_finite() && z.is_finite()) {
         return None;
@@ -75,7 +91,7 @@ pub(crate) fn to_window(v: &Vertex, vp: &ViewportMap) -> Option<WindowVertex> {
     // range, and moves only vertices that are far outside the view anyway.
     let band = 2.0 * clip::GUARD_BAND_PIXELS;
     let (x, y) = (x.clamp(-band, band), y.clamp(-band, band));
-    Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs })
+    Some(Position { x, y, z, inv_w })
 }
 
 /// Gives every vertex the provoking vertex's colours (flat shading, §2.14.7).
@@ -153,7 +169,7 @@ impl Context {
         } else {
             &fs
         };
-        let mut jobs: Vec<Job> = Vec::new();
+        let mut jobs = JobList::new(fs.attr_mask);
         let fb = &mut self.framebuffer;
         let r = &state.rasterization;
         let stipple = r.polygon_stipple.then_some(&r.polygon_stipple_pattern);
@@ -166,7 +182,8 @@ impl Context {
             let restart_each_segment = mode == GL_LINES;
             let mut poly = Vec::with_capacity(16);
             let mut scratch = Vec::with_capacity(16);
-            let mut primitives = |vertices: &[Vertex], jobs: &mut Vec<Job>, batches: &mut Batches| {
+            let mut win = Vec::with_capacity(16);
+            let mut primitives = |vertices: &[Vertex], jobs: &mut JobList, batches: &mut Batches| {
                 decompose(mode, vertices.len(), |p| {
                     match p {
                         Primitive::Point(i) => draw_point(&setup, &vertices[i], jobs),
@@ -192,7 +209,7 @@ impl Context {
                             if setup.flat {
                                 flatten(&mut poly, &vertices[provoking]);
                             }
-                            draw_polygon(&setup, &mut poly, &mut scratch, jobs);
+                            draw_polygon(&setup, &mut poly, &mut scratch, &mut win, jobs);
                         }
                     }
                     if jobs.len() >= JOB_BATCH {
@@ -217,41 +234,44 @@ impl Context {
     }
 }
 
-fn draw_point(setup: &DrawSetup, v: &Vertex, jobs: &mut Vec<Job>) {
+fn draw_point(setup: &DrawSetup, v: &Vertex, jobs: &mut JobList) {
     if !v.is_finite() || !clip::point_inside(v, &setup.planes.exact) {
         return;
     }
-    if let Some(w) = to_window(v, setup.viewport) {
-        jobs.push(Job::Point(w, setup.raster.derived_point_size(v.attrs[slot::EYE_DISTANCE])));
+    if let Some(w) = window_position(v, setup.viewport) {
+        let p = jobs.pack(w, v, false);
+        jobs.jobs.push(Job::Point(p, setup.raster.derived_point_size(v.attrs[slot::EYE_DISTANCE])));
     }
 }
 
-fn draw_line(setup: &DrawSetup, a: &Vertex, b: &Vertex, jobs: &mut Vec<Job>, stipple_count: &mut u32) {
+fn draw_line(setup: &DrawSetup, a: &Vertex, b: &Vertex, jobs: &mut JobList, stipple_count: &mut u32) {
     if !a.is_finite() || !b.is_finite() {
         return;
     }
     let Some((ca, cb)) = clip::clip_line(a, b, &setup.planes.exact) else { return };
-    if let (Some(wa), Some(wb)) = (to_window(&ca, setup.viewport), to_window(&cb, setup.viewport)) {
+    if let (Some(wa), Some(wb)) = (window_position(&ca, setup.viewport), window_position(&cb, setup.viewport)) {
         let stipple = setup.stipple.map(|s| raster::line::Stipple { start: *stipple_count, ..s });
-        *stipple_count = stipple_count.wrapping_add(raster::line::fragment_count(&wa, &wb));
-        jobs.push(Job::Line(wa, wb, setup.raster.aliased_line_width(), stipple));
+        *stipple_count = stipple_count.wrapping_add(raster::line::fragment_count([wa.x, wa.y], [wb.x, wb.y]));
+        let (pa, pb) = (jobs.pack(wa, &ca, false), jobs.pack(wb, &cb, false));
+        jobs.jobs.push(Job::Line(pa, pb, setup.raster.aliased_line_width(), stipple));
     }
 }
 
-/// Clips a polygon against `planes` and maps it to window coordinates,
-/// decides its facing (§3.5.1, eq. 3.6), takes the back colours for a
-/// back face under two-sided lighting, and culls: `None` when nothing is
-/// left to draw, else the window vertices and whether it faces front.
-fn clip_and_face(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, planes: &[clip::Plane]) -> Option<(Vec<WindowVertex>, bool)> {
+/// Clips a polygon against `planes` and maps it to window coordinates
+/// (into `win`, one position per vertex `poly` is left with), decides its
+/// facing (§3.5.1, eq. 3.6) and culls: `None` when nothing is left to
+/// draw, else whether it faces front. A back face under two-sided lighting
+/// takes its colours from the back slots (the caller reads them so).
+fn clip_and_face(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, planes: &[clip::Plane], win: &mut Vec<Position>) -> Option<bool> {
     if !poly.iter().all(Vertex::is_finite) {
         return None;
     }
     if !clip::clip_polygon(poly, planes, scratch) {
         return None;
     }
-    let mut win: Vec<WindowVertex> = Vec::with_capacity(poly.len());
+    win.clear();
     for v in poly.iter() {
-        win.push(to_window(v, setup.viewport)?);
+        win.push(window_position(v, setup.viewport)?);
     }
     let n = win.len();
     let area: f64 = (0..n).map(|i| {
@@ -264,12 +284,6 @@ fn clip_and_face(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ve
     let ccw = area > 0.0;
     let front = ccw == (setup.raster.front_face == GL_CCW);
     let r = setup.raster;
-    if setup.two_side && !front {
-        for w in &mut win {
-            let back: [f64; 8] = std::array::from_fn(|i| w.attrs[slot::BACK_COLOR + i]);
-            w.attrs[slot::COLOR..slot::COLOR + 8].copy_from_slice(&back);
-        }
-    }
     if r.cull_face {
         let culled = match r.cull_face_mode {
             GL_FRONT => front,
@@ -280,11 +294,23 @@ fn clip_and_face(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ve
             return None;
         }
     }
-    Some((win, front))
+    Some(front)
 }
 
-fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, jobs: &mut Vec<Job>) {
-    let Some((mut win, front)) = clip_and_face(setup, poly, scratch, &setup.planes.polygon) else { return };
+/// The slot a fragment-stage slot is read from: under two-sided lighting a
+/// back face's colours come from the back slots (§2.14.1).
+#[inline]
+fn source_slot(s: usize, back: bool) -> usize {
+    if back && (slot::COLOR..slot::COLOR + 8).contains(&s) {
+        s - slot::COLOR + slot::BACK_COLOR
+    } else {
+        s
+    }
+}
+
+fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, win: &mut Vec<Position>, jobs: &mut JobList) {
+    let Some(front) = clip_and_face(setup, poly, scratch, &setup.planes.polygon, win) else { return };
+    let back = setup.two_side && !front;
     let n = win.len();
     let r = setup.raster;
     let mode = r.polygon_mode[if front { 0 } else { 1 }];
@@ -294,8 +320,8 @@ fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ver
         _ => 2,
     };
     if r.polygon_offset_enabled[which] {
-        let o = polygon_offset(&win, r.polygon_offset, setup.depth_step);
-        for w in &mut win {
+        let o = polygon_offset(win, r.polygon_offset, setup.depth_step);
+        for w in win.iter_mut() {
             w.z += o;
         }
     }
@@ -305,20 +331,28 @@ fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ver
             // flags assembly sets, each vertex of a quad or polygon is drawn once.
             for (i, w) in win.iter().enumerate() {
                 if poly[i].edge {
-                    jobs.push(Job::Point(*w, r.derived_point_size(poly[i].attrs[slot::EYE_DISTANCE])));
+                    let p = jobs.pack(*w, &poly[i], back);
+                    jobs.jobs.push(Job::Point(p, r.derived_point_size(poly[i].attrs[slot::EYE_DISTANCE])));
                 }
             }
         }
         GL_LINE => {
             for i in 0..n {
                 if poly[i].edge {
-                    jobs.push(Job::Line(win[i], win[(i + 1) % n], r.aliased_line_width(), setup.stipple));
+                    let j = (i + 1) % n;
+                    let (a, b) = (jobs.pack(win[i], &poly[i], back), jobs.pack(win[j], &poly[j], back));
+                    jobs.jobs.push(Job::Line(a, b, r.aliased_line_width(), setup.stipple));
                 }
             }
         }
         _ => {
-            for i in 1..n - 1 {
-                jobs.push(Job::Triangle([win[0], win[i], win[i + 1]]));
+            // Each vertex is packed once; the fan's triangles share them.
+            let first = jobs.pack(win[0], &poly[0], back);
+            let mut previous = jobs.pack(win[1], &poly[1], back);
+            for (w, v) in win[2..].iter().zip(&poly[2..]) {
+                let next = jobs.pack(*w, v, back);
+                jobs.jobs.push(Job::Triangle([first, previous, next]));
+                previous = next;
             }
         }
     }
@@ -341,8 +375,15 @@ fn report_primitives(setup: &DrawSetup, color_scale: Option<f64>, polygon_mode: 
     let mut out = Vec::new();
     let mut scratch = Vec::new();
     let mut first_segment = true;
+    let mut positions = Vec::new();
     let mut polygon = |poly: &mut Vec<Vertex>, out: &mut Vec<Reported>| {
-        let Some((win, front)) = clip_and_face(setup, poly, &mut scratch, &setup.planes.exact) else { return };
+        let Some(front) = clip_and_face(setup, poly, &mut scratch, &setup.planes.exact, &mut positions) else { return };
+        let back = setup.two_side && !front;
+        let win: Vec<WindowVertex> = positions
+            .iter()
+            .zip(poly.iter())
+            .map(|(p, v)| WindowVertex { x: p.x, y: p.y, z: p.z, inv_w: p.inv_w, attrs: std::array::from_fn(|s| v.attrs[source_slot(s, back)]) })
+            .collect();
         let n = win.len();
         match setup.raster.polygon_mode[if front { 0 } else { 1 }] {
             GL_POINT if polygon_mode => {
@@ -409,7 +450,7 @@ pub(crate) fn user_clip_planes(t: &crate::state::transform::TransformState) -> V
 /// The depth offset of a polygon (§3.5.5): `m·factor + r·units`, with m the
 /// largest window-z slope, `max(|∂z/∂x|, |∂z/∂y|)`, of its plane (from its
 /// first three vertices) and r one step of the depth buffer.
-fn polygon_offset(win: &[WindowVertex], [factor, units]: [f32; 2], r: f64) -> f64 {
+fn polygon_offset(win: &[Position], [factor, units]: [f32; 2], r: f64) -> f64 {
     let (a, b, c) = (&win[0], &win[1], &win[2]);
     let area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     let m = if area != 0.0 {
@@ -427,11 +468,63 @@ fn polygon_offset(win: &[WindowVertex], [factor, units]: [f32; 2], r: f64) -> f6
     }
 }
 
+/// A window vertex in a [`JobList`]: position, depth, 1/w_c, and where its
+/// packed attributes start in the list's `attrs`.
+#[derive(Clone, Copy, Debug)]
+struct Packed {
+    x: f64,
+    y: f64,
+    z: f64,
+    inv_w: f64,
+    at: u32,
+}
+
 /// Primitives in window coordinates, ready to rasterize.
 enum Job {
-    Point(WindowVertex, i32),
-    Line(WindowVertex, WindowVertex, i32, Option<raster::line::Stipple>),
-    Triangle([WindowVertex; 3]),
+    Point(Packed, i32),
+    Line(Packed, Packed, i32, Option<raster::line::Stipple>),
+    Triangle([Packed; 3]),
+}
+
+/// A batch of jobs with the attributes of their vertices, packed: only the
+/// slots the fragment stage consumes (`mask`), so a batch of untextured
+/// triangles carries four values per vertex instead of every slot.
+struct JobList {
+    jobs: Vec<Job>,
+    attrs: Vec<f64>,
+    mask: AttrMask,
+    /// Values per vertex: the slots of `mask`.
+    width: usize,
+}
+
+impl JobList {
+    fn new(mask: AttrMask) -> Self {
+        let width = mask.iter().count();
+        JobList { jobs: Vec::with_capacity(JOB_BATCH), attrs: Vec::with_capacity(JOB_BATCH * 3 * width), mask, width }
+    }
+
+    /// Stores the consumed attributes of `v` (of a back face under two-sided
+    /// lighting: `back`) at window position `w`; the vertex to put in a job.
+    fn pack(&mut self, w: Position, v: &Vertex, back: bool) -> Packed {
+        let at = self.attrs.len() as u32;
+        self.attrs.extend(self.mask.iter().map(|s| v.attrs[source_slot(s, back)]));
+        Packed { x: w.x, y: w.y, z: w.z, inv_w: w.inv_w, at }
+    }
+
+    /// The rasterizer's view of a packed vertex.
+    fn corner(&self, p: &Packed) -> Corner<'_> {
+        let at = p.at as usize;
+        Corner { x: p.x, y: p.y, z: p.z, inv_w: p.inv_w, attrs: &self.attrs[at..at + self.width] }
+    }
+
+    fn len(&self) -> usize {
+        self.jobs.len()
+    }
+
+    fn clear(&mut self) {
+        self.jobs.clear();
+        self.attrs.clear();
+    }
 }
 
 /// Primitives gathered before they are rasterized together.
@@ -541,14 +634,15 @@ fn balanced_bands(jobs: &[Job], rect: &PixelRect, y0: i32, y1: i32, n: usize) ->
 
 /// Rasterizes every job into the rows `band` of `fb`, in order.
 #[allow(clippy::too_many_arguments)]
-fn rasterize_jobs(jobs: &[Job], fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, band: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
+fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, band: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
     let (tri_rect, rect) = (tri_rect.intersect(&band), rect.intersect(&band));
     let mut sink = FragmentPipeline::new(fb, fs, textures);
-    for job in jobs {
+    let c = |p: &Packed| list.corner(p);
+    for job in &list.jobs {
         match job {
-            Job::Point(v, size) => raster::point::rasterize(v, *size, rect, &fs.attr_mask, &mut sink),
-            Job::Line(a, b, width, stipple) => raster::line::rasterize(a, b, *width, rect, &fs.attr_mask, *stipple, &mut sink),
-            Job::Triangle(t) => raster::triangle::rasterize([&t[0], &t[1], &t[2]], tri_rect, &fs.attr_mask, stipple, &mut sink),
+            Job::Point(v, size) => raster::point::rasterize(&c(v), *size, rect, &fs.attr_mask, &mut sink),
+            Job::Line(a, b, width, stipple) => raster::line::rasterize(&c(a), &c(b), *width, rect, &fs.attr_mask, *stipple, &mut sink),
+            Job::Triangle(t) => raster::triangle::rasterize([&c(&t[0]), &c(&t[1]), &c(&t[2])], tri_rect, &fs.attr_mask, stipple, &mut sink),
         }
     }
     sink.samples_passed
@@ -581,8 +675,8 @@ struct Batches<'scope, 'env> {
 }
 
 struct Worker<'scope> {
-    batches: std::sync::mpsc::SyncSender<Vec<Job>>,
-    emptied: std::sync::mpsc::Receiver<Vec<Job>>,
+    batches: std::sync::mpsc::SyncSender<JobList>,
+    emptied: std::sync::mpsc::Receiver<JobList>,
     done: std::thread::ScopedJoinHandle<'scope, u64>,
 }
 
@@ -593,13 +687,13 @@ impl<'scope, 'env> Batches<'scope, 'env> {
 
     /// Hands on the jobs gathered so far (`last`: the draw's final batch),
     /// leaving `jobs` empty.
-    fn submit(&mut self, jobs: &mut Vec<Job>, last: bool) {
+    fn submit(&mut self, jobs: &mut JobList, last: bool) {
         self.submitted += 1;
         if self.worker.is_none() && !last && self.submitted >= 2 && thread_count() > 1 {
             self.start_worker();
         }
         if let Some(w) = &self.worker {
-            let next = w.emptied.try_recv().unwrap_or_else(|_| Vec::with_capacity(JOB_BATCH));
+            let next = w.emptied.try_recv().unwrap_or_else(|_| JobList::new(jobs.mask));
             // A worker that panicked takes no more batches, and the draw
             // ends without them (its join then gives no samples).
             let _ = w.batches.send(std::mem::replace(jobs, next));
@@ -614,8 +708,8 @@ impl<'scope, 'env> Batches<'scope, 'env> {
 
     fn start_worker(&mut self) {
         let Some(fb) = self.fb.take() else { return };
-        let (batches, inbox) = std::sync::mpsc::sync_channel::<Vec<Job>>(1);
-        let (give_back, emptied) = std::sync::mpsc::channel::<Vec<Job>>();
+        let (batches, inbox) = std::sync::mpsc::sync_channel::<JobList>(1);
+        let (give_back, emptied) = std::sync::mpsc::channel::<JobList>();
         let t = self.target;
         let done = self.scope.spawn(move || {
             let mut samples = 0u64;
@@ -646,13 +740,13 @@ impl<'scope, 'env> Batches<'scope, 'env> {
 /// to it, in submission order, so the result is the same for any number of
 /// threads (each pixel sees the same fragments in the same order).
 /// Returns the samples that passed (for occlusion queries).
-fn render(jobs: &[Job], fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
+fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
     let n = thread_count();
     let (y0, y1) = (rect.y0.max(0), rect.y1.min(fb.height));
     // A textured fragment costs several untextured ones.
     let weight = 1.0 + TEXTURED_PIXEL_WEIGHT * textures.units.len() as f64;
-    let work: f64 = if n > 1 { weight * jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() } else { 0.0 };
+    let work: f64 = if n > 1 { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() } else { 0.0 };
     // Batches of small primitives stay on one thread: their cost is mostly
     // per primitive (set-up, which every band repeats), and measured on
     // two cores they drew slower on two threads than on one.
@@ -668,7 +762,7 @@ fn render(jobs: &[Job], fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentS
         bands.push((0, y0));
     }
     let first_work_band = bands.len();
-    bands.extend(balanced_bands(jobs, &rect, y0, y1, n));
+    bands.extend(balanced_bands(&jobs.jobs, &rect, y0, y1, n));
     if y1 < fb.height {
         bands.push((y1, fb.height));
     }
