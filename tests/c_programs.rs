@@ -860,6 +860,38 @@ fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_a
     }
 }
 
+/// The f64 reference mode (`SOFTGL_REFERENCE=1`) against the default at
+/// 256 × 256: every stage computes in `f64` in both, so the scenes are the
+/// same bytes, except where the default takes the one approximation the
+/// reference does not: texture λ once per 2 × 2 quad. The mipmapped plane
+/// shows it (its level boundaries move by at most a quad), and shows that
+/// the mode is live.
+#[test]
+fn reference_mode_gives_the_default_bytes_except_where_lod_is_taken_per_quad() {
+    let dir = work_dir("bench_reference");
+    let link = Link::Softgl(lib_dir());
+    for src in cprog::bench_programs().unwrap() {
+        let exe = cprog::compile(&src, &link, &dir).unwrap_or_else(|e| panic!("{e}"));
+        let frame = |tag: &str, env: &[(&str, &str)]| {
+            let out = dir.join(format!("{}-{tag}.pam", stem(&src)));
+            let _ = std::fs::remove_file(&out);
+            let out_arg = out.to_string_lossy().into_owned();
+            cprog::run(&exe, &[out_arg.as_str(), "256", "256", "1", "0"], env).unwrap_or_else(|e| panic!("{}: {e}", stem(&src)));
+            images::read_netpbm(&out).unwrap_or_else(|e| panic!("{}: {e}", stem(&src)))
+        };
+        let base = frame("base", &[]);
+        let reference = frame("reference", &[("SOFTGL_REFERENCE", "1")]);
+        let d = images::compare(&base, &reference, 0);
+        if stem(&src) == "mipmap_plane" {
+            let share = d.differing as f64 / (256.0 * 256.0);
+            assert!(d.differing > 0, "mipmap_plane: the reference mode changed nothing");
+            assert!(share < 0.25, "mipmap_plane: {:.1} % of pixels differ from the reference", 100.0 * share);
+        } else {
+            assert_eq!(d.differing, 0, "{}: {} pixels differ from the reference", stem(&src), d.differing);
+        }
+    }
+}
+
 // ---------------------------------------------------------------- the Programming Guide gallery
 
 /// Renders a gallery program (`c-tests/guide/`) on softgl, drawn directly

@@ -309,8 +309,30 @@ pub fn compare<T: PartialOrd>(func: GLenum, a: T, b: T) -> bool {
 }
 
 /// `SOFTGL_GENERIC=1` runs every state on the generic path (for comparing
-/// against it and measuring what the specialisations gain).
+/// against it and measuring what the specialisations gain); the reference
+/// mode implies it.
 pub(crate) fn force_generic() -> bool {
     static FORCE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *FORCE.get_or_init(|| std::env::var_os("SOFTGL_GENERIC").is_some_and(|v| v != "0"))
+    *FORCE.get_or_init(|| reference() || env_flag("SOFTGL_GENERIC"))
+}
+
+/// `SOFTGL_REFERENCE=1`: the reference mode, the spec's real-number
+/// equations in `f64` with no approximation a fast path may take. Every
+/// stage already computes in `f64` (vertex transformation, lighting,
+/// clipping, interpolation, filtering, combiners, blending) and rounds only
+/// where the spec converts to the framebuffer's fixed point; the reference
+/// mode adds what the default leaves out on purpose: it runs the generic
+/// fragment path (no specialisation) and evaluates texture λ exactly per
+/// fragment (§3.8.8's ρ from the exact derivatives, as under
+/// `GL_PERSPECTIVE_CORRECTION_HINT` `GL_NICEST`) whatever the hint. It
+/// shares the rasterizer's coverage rule, so against it a fast path's error
+/// is arithmetic, never edge placement.
+pub(crate) fn reference() -> bool {
+    static REFERENCE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *REFERENCE.get_or_init(|| env_flag("SOFTGL_REFERENCE"))
+}
+
+/// An environment switch: set, and not `0`.
+fn env_flag(name: &str) -> bool {
+    std::env::var_os(name).is_some_and(|v| v != "0")
 }

@@ -93,8 +93,11 @@ impl<'a> TextureSetup<'a> {
     /// object bound to the enabled target of highest precedence (§3.8.10,
     /// §3.8.15). Specialised samplers are used where they apply, except
     /// under `SOFTGL_GENERIC=1`. λ is evaluated as `lod_eval` says (from
-    /// `GL_PERSPECTIVE_CORRECTION_HINT`, [`LodEvaluation::from_hint`]).
+    /// `GL_PERSPECTIVE_CORRECTION_HINT`, [`LodEvaluation::from_hint`]), or
+    /// exactly per fragment in the reference mode ([`super::reference`]).
     pub fn new(state: &'a TextureState, lod_eval: LodEvaluation) -> Self {
+        // The reference mode takes the exact λ whatever the hint.
+        let lod_eval = if super::reference() { LodEvaluation::PerFragment } else { lod_eval };
         Self::with_fast_paths(state, lod_eval, !super::force_generic())
     }
 

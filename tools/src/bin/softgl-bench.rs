@@ -214,23 +214,15 @@ impl Imp {
         }
     }
 
-    /// The reference: softgl's generic path, single-threaded, with
-    /// `SOFTGL_REFERENCE=1` for the f64 mode once the library has it.
-    fn reference(real: bool) -> Imp {
+    /// The reference: softgl's f64 reference mode (`SOFTGL_REFERENCE=1`:
+    /// the generic path, exact per-fragment λ), single-threaded.
+    fn reference() -> Imp {
         Imp {
             key: "reference".into(),
-            label: if real {
-                "softgl reference".into()
-            } else {
-                "softgl generic (reference stand-in)".into()
-            },
+            label: "softgl reference (f64)".into(),
             family: Family::Softgl,
             threads: Some(1),
-            env: vec![
-                ("SOFTGL_REFERENCE".into(), "1".into()),
-                ("SOFTGL_GENERIC".into(), "1".into()),
-                ("SOFTGL_THREADS".into(), "1".into()),
-            ],
+            env: vec![("SOFTGL_REFERENCE".into(), "1".into()), ("SOFTGL_THREADS".into(), "1".into())],
             slow: false,
         }
     }
@@ -438,7 +430,6 @@ fn run_all(config: &Config) -> cprog::Result<()> {
     let libs = cprog::libraries(true)?;
     let mesa = cprog::mesa_available();
     let nproc = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let reference_real = library_reads(&libs.join(cprog::SOFTGL_LIB), "SOFTGL_REFERENCE");
 
     let out_dir = cprog::repo_root().join("out").join("bench");
     let image_dir = out_dir.join("images");
@@ -500,7 +491,7 @@ fn run_all(config: &Config) -> cprog::Result<()> {
         imps.extend(threads.iter().map(|&t| Imp::llvmpipe(t)));
         imps.push(Imp::softpipe());
     }
-    let reference = Imp::reference(reference_real);
+    let reference = Imp::reference();
     let mut runner = Runner {
         renderers: BTreeMap::new(),
         rss_fallbacks: 0,
@@ -739,7 +730,6 @@ fn run_all(config: &Config) -> cprog::Result<()> {
         nproc,
         mesa,
         reference: &reference,
-        reference_real,
         scenes: &scenes,
         imps: &imps,
         cells: &cells,
@@ -776,14 +766,6 @@ fn run_all(config: &Config) -> cprog::Result<()> {
 
 fn first_line(s: &str) -> String {
     s.lines().next().unwrap_or("").to_owned()
-}
-
-/// Whether the library's binary mentions `name` (an environment variable it
-/// reads): how the bench tells whether `SOFTGL_REFERENCE` exists yet.
-fn library_reads(lib: &Path, name: &str) -> bool {
-    fs::read(lib)
-        .map(|bytes| bytes.windows(name.len()).any(|w| w == name.as_bytes()))
-        .unwrap_or(false)
 }
 
 /// Single-threaded memset and memcpy rates over a buffer of `mib` MiB, best
@@ -825,7 +807,6 @@ struct Report<'a> {
     nproc: usize,
     mesa: bool,
     reference: &'a Imp,
-    reference_real: bool,
     scenes: &'a [Scene],
     imps: &'a [Imp],
     cells: &'a Cells,
@@ -929,24 +910,14 @@ impl Report<'_> {
             self.elapsed_s
         )
         .unwrap();
-        if self.reference_real {
-            writeln!(
-                md,
-                "Reference image: softgl with `SOFTGL_REFERENCE=1` (f64 arithmetic, generic \
-                 path, 1 thread), same C scene, same size.\n"
-            )
-            .unwrap();
-        } else {
-            writeln!(
-                md,
-                "Reference image: **stand-in** — softgl's generic fragment path \
-                 (`SOFTGL_GENERIC=1`, 1 thread), same C scene, same size. The f64 reference \
-                 (`SOFTGL_REFERENCE=1`, also set for this run) is not in the library yet; \
-                 until it is, softgl's errors below measure its fast paths against its own \
-                 generic path, and Mesa's measure Mesa against softgl.\n"
-            )
-            .unwrap();
-        }
+        writeln!(
+            md,
+            "Reference image: softgl with `SOFTGL_REFERENCE=1` (the spec's equations in f64, \
+             generic path, exact per-fragment texture λ, 1 thread), same C scene, same size. \
+             It shares softgl's coverage rule: softgl's errors are arithmetic only, while \
+             Mesa's include edge placement (pixels its rasterizer covers differently).\n"
+        )
+        .unwrap();
         md.push_str("Implementations (GL_RENDERER, GL_VERSION as each program printed them):\n\n");
         for (label, (r, v)) in self.renderers {
             writeln!(md, "- {label}: `{r}`, `{v}`").unwrap();
