@@ -37,7 +37,7 @@ impl Plane {
     fn distance(&self, v: &Vertex) -> Dd {
         let p = &self.0;
         let c = &v.clip;
-        (0..4).fold(Dd::ZERO, |acc, i| acc.add(Dd::product(p[i], c[i] as f64)))
+        (0..4).fold(Dd::ZERO, |acc, i| acc.add(Dd::product(p[i], c[i])))
     }
 
     /// Whether the vertex lies strictly inside, decided in plain `f64`
@@ -49,7 +49,7 @@ impl Plane {
     fn surely_inside(&self, v: &Vertex) -> bool {
         let p = &self.0;
         let c = &v.clip;
-        let terms = [0, 1, 2, 3].map(|i| p[i] * c[i] as f64);
+        let terms = [0, 1, 2, 3].map(|i| p[i] * c[i]);
         let sum = ((terms[0] + terms[1]) + terms[2]) + terms[3];
         let size = terms.iter().map(|t| t.abs()).sum::<f64>();
         sum > size * (1.0 / (1u64 << 50) as f64) && size.is_finite()
@@ -118,6 +118,13 @@ fn intersect(a: &Vertex, b: &Vertex, da: Dd, db: Dd, edge: bool) -> Vertex {
     }
     v.edge = edge;
     v
+}
+
+/// Whether the vertex is certainly strictly inside every one of `planes`
+/// (decided in plain `f64`; false also means "not known"). A polygon whose
+/// vertices all are needs no clipping.
+pub fn surely_inside_all(v: &Vertex, planes: &[Plane]) -> bool {
+    planes.iter().all(|p| p.surely_inside(v))
 }
 
 /// Whether the point lies inside all `planes` (for points, §2.12).

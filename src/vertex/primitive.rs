@@ -17,6 +17,8 @@ use crate::fragment::texturing::TextureSetup;
 use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentPipeline, FragmentState};
 use crate::framebuffer::clear::PixelRect;
+use std::borrow::Borrow;
+
 use crate::raster::{self, AttrMask, Corner, WindowVertex};
 use crate::state::rasterization::RasterizationState;
 use crate::vertex::derived::ViewportMap;
@@ -200,16 +202,18 @@ impl Context {
                             draw_line(&setup, &va, &vb, jobs, &mut stipple_count);
                         }
                         Primitive::Triangle { v, provoking, boundary } => {
-                            poly.clear();
-                            for (k, &i) in v.iter().enumerate() {
-                                let mut vert = vertices[i];
-                                vert.edge = vert.edge && boundary[k];
-                                poly.push(vert);
+                            if !draw_unclipped_triangle(&setup, v.map(|i| &vertices[i]), &mut win, jobs) {
+                                poly.clear();
+                                for (k, &i) in v.iter().enumerate() {
+                                    let mut vert = vertices[i];
+                                    vert.edge = vert.edge && boundary[k];
+                                    poly.push(vert);
+                                }
+                                if setup.flat {
+                                    flatten(&mut poly, &vertices[provoking]);
+                                }
+                                draw_polygon(&setup, &mut poly, &mut scratch, &mut win, jobs);
                             }
-                            if setup.flat {
-                                flatten(&mut poly, &vertices[provoking]);
-                            }
-                            draw_polygon(&setup, &mut poly, &mut scratch, &mut win, jobs);
                         }
                     }
                     if jobs.len() >= JOB_BATCH {
@@ -259,9 +263,8 @@ fn draw_line(setup: &DrawSetup, a: &Vertex, b: &Vertex, jobs: &mut JobList, stip
 
 /// Clips a polygon against `planes` and maps it to window coordinates
 /// (into `win`, one position per vertex `poly` is left with), decides its
-/// facing (§3.5.1, eq. 3.6) and culls: `None` when nothing is left to
-/// draw, else whether it faces front. A back face under two-sided lighting
-/// takes its colours from the back slots (the caller reads them so).
+/// facing and culls ([`place_and_face`]): `None` when nothing is left to
+/// draw, else whether it faces front.
 fn clip_and_face(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, planes: &[clip::Plane], win: &mut Vec<Position>) -> Option<bool> {
     if !poly.iter().all(Vertex::is_finite) {
         return None;
@@ -269,9 +272,17 @@ fn clip_and_face(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ve
     if !clip::clip_polygon(poly, planes, scratch) {
         return None;
     }
+    place_and_face(setup, poly, win)
+}
+
+/// Maps a clipped polygon to window coordinates (into `win`), decides its
+/// facing (§3.5.1, eq. 3.6) and culls: `None` when nothing is left to
+/// draw, else whether it faces front. A back face under two-sided lighting
+/// takes its colours from the back slots (the caller reads them so).
+fn place_and_face<V: Borrow<Vertex>>(setup: &DrawSetup, poly: &[V], win: &mut Vec<Position>) -> Option<bool> {
     win.clear();
-    for v in poly.iter() {
-        win.push(window_position(v, setup.viewport)?);
+    for v in poly {
+        win.push(window_position(v.borrow(), setup.viewport)?);
     }
     let n = win.len();
     let area: f64 = (0..n).map(|i| {
@@ -309,7 +320,32 @@ fn source_slot(s: usize, back: bool) -> usize {
 }
 
 fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, win: &mut Vec<Position>, jobs: &mut JobList) {
-    let Some(front) = clip_and_face(setup, poly, scratch, &setup.planes.polygon, win) else { return };
+    if let Some(front) = clip_and_face(setup, poly, scratch, &setup.planes.polygon, win) {
+        emit_polygon(setup, poly, front, win, jobs);
+    }
+}
+
+/// A triangle that needs no clipping (every vertex surely inside every
+/// polygon plane, so [`clip::clip_polygon`] would leave it as it is),
+/// drawn filled and smooth-shaded from the vertices where they are:
+/// what [`draw_polygon`] does with a copy of them. False when the
+/// triangle does not qualify (the caller then takes `draw_polygon`).
+fn draw_unclipped_triangle(setup: &DrawSetup, tri: [&Vertex; 3], win: &mut Vec<Position>, jobs: &mut JobList) -> bool {
+    let fill = setup.raster.polygon_mode == [GL_FILL, GL_FILL];
+    if setup.flat || !fill || !tri.iter().all(|v| clip::surely_inside_all(v, &setup.planes.polygon)) {
+        return false;
+    }
+    if let Some(front) = place_and_face(setup, &tri, win) {
+        emit_polygon(setup, &tri, front, win, jobs);
+    }
+    true
+}
+
+/// Hands on a placed polygon (`win` its window positions) as the jobs its
+/// polygon mode makes: points at, or lines along, its boundary edges
+/// (the edge flags), or a fan of triangles; with polygon offset (§3.5.5).
+fn emit_polygon<V: Borrow<Vertex>>(setup: &DrawSetup, poly: &[V], front: bool, win: &mut [Position], jobs: &mut JobList) {
+    let v = |i: usize| -> &Vertex { poly[i].borrow() };
     let back = setup.two_side && !front;
     let n = win.len();
     let r = setup.raster;
@@ -330,27 +366,27 @@ fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ver
             // Vertices that start a boundary edge are drawn; with the edge
             // flags assembly sets, each vertex of a quad or polygon is drawn once.
             for (i, w) in win.iter().enumerate() {
-                if poly[i].edge {
-                    let p = jobs.pack(*w, &poly[i], back);
-                    jobs.jobs.push(Job::Point(p, r.derived_point_size(poly[i].attrs[slot::EYE_DISTANCE])));
+                if v(i).edge {
+                    let p = jobs.pack(*w, v(i), back);
+                    jobs.jobs.push(Job::Point(p, r.derived_point_size(v(i).attrs[slot::EYE_DISTANCE])));
                 }
             }
         }
         GL_LINE => {
             for i in 0..n {
-                if poly[i].edge {
+                if v(i).edge {
                     let j = (i + 1) % n;
-                    let (a, b) = (jobs.pack(win[i], &poly[i], back), jobs.pack(win[j], &poly[j], back));
+                    let (a, b) = (jobs.pack(win[i], v(i), back), jobs.pack(win[j], v(j), back));
                     jobs.jobs.push(Job::Line(a, b, r.aliased_line_width(), setup.stipple));
                 }
             }
         }
         _ => {
             // Each vertex is packed once; the fan's triangles share them.
-            let first = jobs.pack(win[0], &poly[0], back);
-            let mut previous = jobs.pack(win[1], &poly[1], back);
-            for (w, v) in win[2..].iter().zip(&poly[2..]) {
-                let next = jobs.pack(*w, v, back);
+            let first = jobs.pack(win[0], v(0), back);
+            let mut previous = jobs.pack(win[1], v(1), back);
+            for (k, w) in win.iter().enumerate().skip(2) {
+                let next = jobs.pack(*w, v(k), back);
                 jobs.jobs.push(Job::Triangle([first, previous, next]));
                 previous = next;
             }

@@ -57,9 +57,13 @@ pub fn transform_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting
         ((c, s), (c, s))
     };
     let color_scale = d.color_scale;
+    let finals = |(primary, secondary): ([f64; 4], [f64; 4])| (final_color(primary, color_scale), final_color(secondary, color_scale));
+    let front = finals(front);
+    // The back colours differ from the front ones only with two-sided lighting.
+    let back = if lighting.enabled && lighting.two_side { finals(back) } else { front };
     for (base, (primary, secondary)) in [(slot::COLOR, front), (slot::BACK_COLOR, back)] {
-        attrs[base..base + 4].copy_from_slice(&final_color(primary, color_scale));
-        attrs[base + 4..base + 8].copy_from_slice(&final_color(secondary, color_scale));
+        attrs[base..base + 4].copy_from_slice(&primary);
+        attrs[base + 4..base + 8].copy_from_slice(&secondary);
     }
     for (u, tc) in cur.tex_coords.iter().enumerate() {
         let tc = match &d.texgen[u] {
