@@ -8,7 +8,7 @@
 //!   (§3.8.10; an incomplete texture disables its unit, so it is never
 //!   sampled), the coordinates `(s, t, r)` already divided by q (for a cube
 //!   map the direction `(rx, ry, rz)`), and λ from [`super::lod::lod`].
-//! * **Hands on** the filtered texel as `[f32; 4]` in the stored layout of
+//! * **Hands on** the filtered texel as `[f64; 4]` in the stored layout of
 //!   [`super::BaseFormat`] (see the module [`super`]) for the base format
 //!   [`sample_base_format`] names: a depth texture comes out as the
 //!   LUMINANCE, INTENSITY or ALPHA texel its `GL_DEPTH_TEXTURE_MODE` makes
@@ -18,8 +18,8 @@
 //!   colour, base and max level, compare mode and function, depth texture
 //!   mode) and its images.
 //! * Arithmetic is `f64` from the coordinate to the filtered value, which is
-//!   rounded to `f32` once, so the result is the spec's real-number value to
-//!   f32 rounding (the tests compare with an independent f64 reference).
+//!   handed on unrounded (the tests compare with an independent f64
+//!   reference: they agree to a few units of the last place).
 //! * Never panics and allocates nothing. NaN coordinates count as 0; ±∞ and
 //!   coordinates of any size wrap or clamp (the period reduction of REPEAT
 //!   and MIRRORED_REPEAT is exact in `f64`, but for REPEAT's `s + 1` when
@@ -554,19 +554,15 @@ mod tests {
     //! speed, compared with [`sample`] over random textures, parameters,
     //! coordinates and λ.
     //!
-    //! Bound: every component of [`sample`] is within 2⁻²⁴ of the reference
-    //! (half an f32 step at 1.0: the f64 value rounded to f32), far inside
-    //! one step of 8 bits (1/255), and a result that is not exactly the
-    //! reference rounded to f32 must be a rounding tie (the reference within
-    //! 10⁻¹⁵ of the midpoint of two f32 values: bilinear weights of ½ and ¼
-    //! on f32 texels land on midpoints, and f64 noise decides the side).
-    //! The tests print the largest difference and how many ties went the
-    //! other way.
+    //! Bound: every component of [`sample`] is within 2⁻⁴⁰ of the reference
+    //! (both are unrounded `f64` sums of the same products, in different
+    //! orders), far inside one step of 8 bits (1/255). The tests print the
+    //! largest difference and how many results differ in some bit.
 
     use super::*;
     use crate::texture::lod::{self, CoordDerivatives, LodEvaluation, Plane};
 
-    const BOUND: f64 = 1.0 / (1u64 << 24) as f64;
+    const BOUND: f64 = 1.0 / (1u64 << 40) as f64;
 
     // ----- a small deterministic generator (SplitMix64) -----
 
@@ -981,7 +977,7 @@ mod tests {
 
         fn report(&self, what: &str) {
             println!(
-                "{what}: {} samples, max |sample − reference| = {:e} (bound {:e}), {} f32 rounding ties went the other way",
+                "{what}: {} samples, max |sample − reference| = {:e} (bound {:e}), {} differ in some bit",
                 self.samples, self.max_diff, BOUND, self.inexact
             );
         }

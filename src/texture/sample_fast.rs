@@ -8,7 +8,7 @@
 //!   span, the fragments' coordinates `(s, t)` already divided by q and
 //!   their λ (from [`Sampler2D::lambda`], or 0 where the level of detail
 //!   cannot matter).
-//! * **Hands on** the filtered texels as `[f32; 4]`, exactly the values
+//! * **Hands on** the filtered texels as `[f64; 4]`, exactly the values
 //!   [`super::sample::sample`] returns for the same object, coordinates and
 //!   λ, bit for bit: it runs the same `f64` operations in the same order
 //!   (the wrap, tap and level-selection functions are the generic
