@@ -89,12 +89,14 @@ impl Context {
         let Some(asm) = self.assembly.as_mut() else { return Ok(()) };
         let cur = cur.unwrap_or(&self.state.current);
         asm.vertices.push(transform_vertex(&self.derived, obj, cur, &self.state.lighting));
-        if asm.vertices.len() >= EARLY_DRAW_THRESHOLD {
-            let n = asm.flushable();
-            if n > 0 {
-                let mode = asm.mode;
-                let done: Vec<_> = asm.vertices.drain(..n).collect();
-                self.draw(mode, &done);
+        if asm.vertices.len() >= EARLY_DRAW_THRESHOLD && asm.flushable() > 0 {
+            // Drawn where they are (the block is taken out for the draw and
+            // put back with the vertices of its unfinished primitive).
+            if let Some(mut asm) = self.assembly.take() {
+                let n = asm.flushable();
+                self.draw(asm.mode, &asm.vertices[..n]);
+                asm.vertices.drain(..n);
+                self.assembly = Some(asm);
             }
         }
         Ok(())

@@ -190,16 +190,19 @@ impl Context {
                     match p {
                         Primitive::Point(i) => draw_point(&setup, &vertices[i], jobs),
                         Primitive::Line([a, b]) => {
-                            let (mut va, mut vb) = (vertices[a], vertices[b]);
-                            if setup.flat {
-                                let pv = vertices[b];
-                                flatten(std::slice::from_mut(&mut va), &pv);
-                                flatten(std::slice::from_mut(&mut vb), &pv);
-                            }
                             if restart_each_segment {
                                 stipple_count = 0;
                             }
-                            draw_line(&setup, &va, &vb, jobs, &mut stipple_count);
+                            if setup.flat {
+                                // Copies with the provoking vertex's colours.
+                                let (mut va, mut vb) = (vertices[a], vertices[b]);
+                                let pv = vertices[b];
+                                flatten(std::slice::from_mut(&mut va), &pv);
+                                flatten(std::slice::from_mut(&mut vb), &pv);
+                                draw_line(&setup, &va, &vb, jobs, &mut stipple_count);
+                            } else {
+                                draw_line(&setup, &vertices[a], &vertices[b], jobs, &mut stipple_count);
+                            }
                         }
                         Primitive::Triangle { v, provoking, boundary } => {
                             if !draw_unclipped_triangle(&setup, v.map(|i| &vertices[i]), &mut win, jobs) {
