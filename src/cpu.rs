@@ -72,3 +72,18 @@ macro_rules! multiversioned {
     };
 }
 pub(crate) use multiversioned;
+
+/// Asks the CPU to bring the cache line holding `p` closer (a hint: it
+/// changes no value, and an address it cannot read is ignored, never
+/// faulted on).
+#[inline(always)]
+pub fn prefetch<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch reads nothing architecturally visible and does not
+    // fault, whatever the address.
+    unsafe {
+        std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(p.cast());
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
+}

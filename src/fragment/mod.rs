@@ -119,6 +119,9 @@ impl Default for Span {
 pub trait FragmentSink {
     fn scratch(&mut self) -> &mut Span;
     fn flush_scratch(&mut self);
+    /// A hint that fragments in pixels `x0..=x1` of rows `y0..=y1` follow
+    /// (the sink may fetch their memory ahead); changes no result.
+    fn expect(&mut self, _x0: i32, _x1: i32, _y0: i32, _y1: i32) {}
 }
 
 /// Depth test state, present only when the test is on and a depth buffer
@@ -245,6 +248,10 @@ impl<'a> FragmentPipeline<'a> {
 impl FragmentSink for FragmentPipeline<'_> {
     fn scratch(&mut self) -> &mut Span {
         &mut self.span
+    }
+
+    fn expect(&mut self, x0: i32, x1: i32, y0: i32, y1: i32) {
+        self.fb.prefetch(x0, x1, y0, y1);
     }
 
     fn flush_scratch(&mut self) {

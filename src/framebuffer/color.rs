@@ -165,6 +165,18 @@ impl ColorBuffer {
         )
     }
 
+    /// Where pixel `(x, y)` is in memory, for a prefetch (`None` outside
+    /// the buffer or its band).
+    pub fn pixel_ptr(&self, x: i32, y: i32) -> Option<*const u8> {
+        let (b0, b1) = self.band;
+        if !(b0..b1).contains(&y) || !(0..self.width).contains(&x) {
+            return None;
+        }
+        let bpp = self.bytes_per_pixel();
+        let at = (self.memory_row(y) * self.row_length as usize + x as usize) * bpp;
+        self.mem.as_slice().get(at).map(|b| b as *const u8)
+    }
+
     /// The bytes of window row `y`, pixels `0..width`.
     pub fn row(&self, y: i32) -> &[u8] {
         let bpp = self.bytes_per_pixel();

@@ -45,6 +45,15 @@ impl DepthBuffer {
         (y - self.y0) as usize * self.width as usize + x as usize
     }
 
+    /// Where the depth of `(x, y)` is in memory, for a prefetch (`None`
+    /// outside the buffer or its band).
+    pub fn pixel_ptr(&self, x: i32, y: i32) -> Option<*const u32> {
+        if y < self.y0 || !(0..self.width).contains(&x) {
+            return None;
+        }
+        self.data.get(self.index(x, y)).map(|d| d as *const u32)
+    }
+
     pub fn row_mut(&mut self, y: i32) -> &mut [u32] {
         let (w, r) = (self.width as usize, (y - self.y0) as usize);
         &mut self.data[r * w..(r + 1) * w]

@@ -19,6 +19,9 @@ pub use color::{ChannelType, ColorBuffer, PixelLayout};
 pub use depth::DepthBuffer;
 pub use stencil::StencilBuffer;
 
+/// Rows [`Framebuffer::prefetch`] asks for at most.
+pub const PREFETCH_ROWS: i32 = 32;
+
 /// The drawable of a context: what `OSMesaMakeCurrent` binds.
 #[derive(Debug, Default)]
 pub struct Framebuffer {
@@ -32,6 +35,23 @@ pub struct Framebuffer {
 }
 
 impl Framebuffer {
+    /// Prefetches the colour and depth memory of rows `y0..=y1` (at most
+    /// [`PREFETCH_ROWS`] of them) from pixel `x0` to `x1`, where a small
+    /// primitive is about to be drawn: its rows are a row pitch apart, so
+    /// without the hint each is a cache miss waited for in turn.
+    pub fn prefetch(&self, x0: i32, x1: i32, y0: i32, y1: i32) {
+        for y in y0..=y1.min(y0.saturating_add(PREFETCH_ROWS - 1)) {
+            for x in [x0, x1] {
+                if let Some(p) = self.depth.as_ref().and_then(|d| d.pixel_ptr(x, y)) {
+                    crate::cpu::prefetch(p);
+                }
+                if let Some(p) = self.color.as_ref().and_then(|c| c.pixel_ptr(x, y)) {
+                    crate::cpu::prefetch(p);
+                }
+            }
+        }
+    }
+
     /// Runs `f` on `n` row bands of the framebuffer, each a `Framebuffer`
     /// holding only its rows (bands are `[b0, b1)`, ascending, covering the
     /// height). Returns false, having run nothing, if the bands cannot be

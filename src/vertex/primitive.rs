@@ -15,7 +15,7 @@ use crate::ffi::enums::*;
 use crate::feedback::{FeedbackVertex, Reported};
 use crate::fragment::texturing::TextureSetup;
 use crate::texture::lod::LodEvaluation;
-use crate::fragment::{FragmentPipeline, FragmentState};
+use crate::fragment::{FragmentSink as _, FragmentPipeline, FragmentState};
 use crate::framebuffer::clear::PixelRect;
 use std::borrow::Borrow;
 
@@ -569,6 +569,10 @@ impl JobList {
 /// Primitives gathered before they are rasterized together.
 const JOB_BATCH: usize = 4096;
 
+/// How many jobs ahead of the one being drawn a triangle's memory is
+/// prefetched.
+const PREFETCH_AHEAD: usize = 4;
+
 /// How many untextured pixels of work one texture unit adds to a pixel,
 /// for the thread threshold (a bilinear sample and a combiner cost a few
 /// times what the rest of a fragment does).
@@ -677,7 +681,17 @@ fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: 
     let (tri_rect, rect) = (tri_rect.intersect(&band), rect.intersect(&band));
     let mut sink = FragmentPipeline::new(fb, fs, textures);
     let c = |p: &Packed| list.corner(p);
-    for job in &list.jobs {
+    for (k, job) in list.jobs.iter().enumerate() {
+        // The memory of a triangle a few jobs on is fetched while this one
+        // is drawn (small triangles are otherwise bound by cache misses).
+        if let Some(next @ Job::Triangle(_)) = list.jobs.get(k + PREFETCH_AHEAD) {
+            let (x0, x1, y0, y1) = job_bounds(next);
+            let r = &tri_rect;
+            let clamp = |v: f64, lo: i32, hi: i32| (v as i32).clamp(lo, hi - 1);
+            if r.x0 < r.x1 && r.y0 < r.y1 {
+                sink.expect(clamp(x0, r.x0, r.x1), clamp(x1, r.x0, r.x1), clamp(y0, r.y0, r.y1), clamp(y1, r.y0, r.y1));
+            }
+        }
         match job {
             Job::Point(v, size) => raster::point::rasterize(&c(v), *size, rect, &fs.attr_mask, &mut sink),
             Job::Line(a, b, width, stipple) => raster::line::rasterize(&c(a), &c(b), *width, rect, &fs.attr_mask, *stipple, &mut sink),
