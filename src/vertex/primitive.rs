@@ -682,11 +682,11 @@ fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: 
     let mut sink = FragmentPipeline::new(fb, fs, textures);
     let c = |p: &Packed| list.corner(p);
     for (k, job) in list.jobs.iter().enumerate() {
-        // The memory of a triangle a few jobs on is fetched while this one
-        // is drawn (small triangles are otherwise bound by cache misses).
-        if let Some(next @ Job::Triangle(_)) = list.jobs.get(k + PREFETCH_AHEAD) {
+        // The memory of the primitive a few jobs on is fetched while this
+        // one is drawn (small primitives are otherwise bound by cache misses).
+        if let Some(next) = list.jobs.get(k + PREFETCH_AHEAD) {
             let (x0, x1, y0, y1) = job_bounds(next);
-            let r = &tri_rect;
+            let r = if matches!(next, Job::Triangle(_)) { &tri_rect } else { &rect };
             let clamp = |v: f64, lo: i32, hi: i32| (v as i32).clamp(lo, hi - 1);
             if r.x0 < r.x1 && r.y0 < r.y1 {
                 sink.expect(clamp(x0, r.x0, r.x1), clamp(x1, r.x0, r.x1), clamp(y0, r.y0, r.y1), clamp(y1, r.y0, r.y1));
