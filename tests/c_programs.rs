@@ -830,6 +830,17 @@ fn every_program_renders_the_same_bytes_for_any_thread_count_and_without_simd() 
     }
 }
 
+/// One 256 × 256 frame of the compiled bench scene `exe` (from `src`) under
+/// `env`, kept in `dir` as `<scene>-<tag>.pam` (so both sides of a failed
+/// comparison are on disk).
+fn bench_frame(dir: &Path, exe: &Path, src: &Path, tag: &str, env: &[(&str, &str)]) -> RgbaImage {
+    let out = dir.join(format!("{}-{tag}.pam", stem(src)));
+    let _ = std::fs::remove_file(&out);
+    let out_arg = out.to_string_lossy().into_owned();
+    cprog::run(exe, &[out_arg.as_str(), "256", "256", "1", "0"], env).unwrap_or_else(|e| panic!("{}: {e}", stem(src)));
+    images::read_netpbm(&out).unwrap_or_else(|e| panic!("{}: {e}", stem(src)))
+}
+
 /// The benchmark's scenes, which drive the specialised paths hardest, at
 /// 256 × 256 (one frame): the generic path (`SOFTGL_GENERIC=1`), two
 /// threads on every batch, and the baseline copies of the span loops
@@ -840,13 +851,7 @@ fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_a
     let link = Link::Softgl(lib_dir());
     for src in cprog::bench_programs().unwrap() {
         let exe = cprog::compile(&src, &link, &dir).unwrap_or_else(|e| panic!("{e}"));
-        let frame = |tag: &str, env: &[(&str, &str)]| {
-            let out = dir.join(format!("{}-{tag}.pam", stem(&src)));
-            let _ = std::fs::remove_file(&out);
-            let out_arg = out.to_string_lossy().into_owned();
-            cprog::run(&exe, &[out_arg.as_str(), "256", "256", "1", "0"], env).unwrap_or_else(|e| panic!("{}: {e}", stem(&src)));
-            images::read_netpbm(&out).unwrap_or_else(|e| panic!("{}: {e}", stem(&src)))
-        };
+        let frame = |tag: &str, env: &[(&str, &str)]| bench_frame(&dir, &exe, &src, tag, env);
         let base = frame("base", &[("SOFTGL_THREADS", "1")]);
         let variants: [(&str, &[(&str, &str)]); 3] = [
             ("generic", &[("SOFTGL_THREADS", "1"), ("SOFTGL_GENERIC", "1")]),
@@ -872,13 +877,7 @@ fn reference_mode_gives_the_default_bytes_except_where_lod_is_taken_per_quad() {
     let link = Link::Softgl(lib_dir());
     for src in cprog::bench_programs().unwrap() {
         let exe = cprog::compile(&src, &link, &dir).unwrap_or_else(|e| panic!("{e}"));
-        let frame = |tag: &str, env: &[(&str, &str)]| {
-            let out = dir.join(format!("{}-{tag}.pam", stem(&src)));
-            let _ = std::fs::remove_file(&out);
-            let out_arg = out.to_string_lossy().into_owned();
-            cprog::run(&exe, &[out_arg.as_str(), "256", "256", "1", "0"], env).unwrap_or_else(|e| panic!("{}: {e}", stem(&src)));
-            images::read_netpbm(&out).unwrap_or_else(|e| panic!("{}: {e}", stem(&src)))
-        };
+        let frame = |tag: &str, env: &[(&str, &str)]| bench_frame(&dir, &exe, &src, tag, env);
         let base = frame("base", &[]);
         let reference = frame("reference", &[("SOFTGL_REFERENCE", "1")]);
         let d = images::compare(&base, &reference, 0);
