@@ -7,6 +7,8 @@
 //! culling, polygon mode, point size, line width, and the derived viewport,
 //! draw rectangle and fragment snapshot.
 
+use std::borrow::Borrow;
+
 use super::assemble::{decompose, decompose_whole, Primitive, Whole};
 use super::{slot, Vertex};
 use crate::clip::{self, ClipPlanes};
@@ -17,8 +19,6 @@ use crate::fragment::texturing::TextureSetup;
 use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentSink as _, FragmentPipeline, FragmentState};
 use crate::framebuffer::clear::PixelRect;
-use std::borrow::Borrow;
-
 use crate::raster::{self, AttrMask, Corner, WindowVertex};
 use crate::state::rasterization::RasterizationState;
 use crate::vertex::derived::ViewportMap;
