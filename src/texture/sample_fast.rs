@@ -154,7 +154,7 @@ impl<'a> Sampler2D<'a> {
     fn sample_one<const WS: u8, const WT: u8>(&self, st: [f64; 2], lambda: f64) -> [f64; 4] {
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
         let st = [nan0(st[0]), nan0(st[1])];
-        let v = if lambda > self.c {
+        if lambda > self.c {
             match sample::select_levels(self.params, lambda, self.base, self.q) {
                 Levels::One { level, linear } => filter::<WS, WT>(&self.levels[level], st, linear),
                 Levels::Two { levels: [l1, l2], frac, linear } => {
@@ -169,8 +169,7 @@ impl<'a> Sampler2D<'a> {
             }
         } else {
             filter::<WS, WT>(&self.levels[self.base], st, self.mag_linear)
-        };
-        v
+        }
     }
 }
 
