@@ -842,7 +842,8 @@ fn bench_frame(dir: &Path, exe: &Path, src: &Path, tag: &str, env: &[(&str, &str
 }
 
 /// The benchmark's scenes, which drive the specialised paths hardest, at
-/// 256 × 256 (one frame): the generic path (`SOFTGL_GENERIC=1`), two
+/// 256 × 256 (one frame): the generic path (`SOFTGL_GENERIC=1`: the generic
+/// fragment path and samplers, and every triangle through the clipper), two
 /// threads on every batch, and the baseline copies of the span loops
 /// (`SOFTGL_SIMD=0`) all give the bytes of the default single-threaded run.
 #[test]

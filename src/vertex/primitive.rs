@@ -39,6 +39,11 @@ struct DrawSetup<'a> {
     depth_step: f64,
     /// Line stipple, when enabled (`start` is filled per segment).
     stipple: Option<raster::line::Stipple>,
+    /// Triangles that need no clipping may skip the copy into a polygon
+    /// ([`draw_unclipped_triangle`]): smooth shading, both faces filled,
+    /// and not `SOFTGL_GENERIC=1` (which keeps every triangle on the
+    /// clipping path, so tests can compare the two).
+    unclipped_in_place: bool,
 }
 
 impl<'a> DrawSetup<'a> {
@@ -57,6 +62,9 @@ impl<'a> DrawSetup<'a> {
                 factor: state.rasterization.line_stipple_factor as u32,
                 start: 0,
             }),
+            unclipped_in_place: state.rasterization.shade_model != GL_FLAT
+                && state.rasterization.polygon_mode == [GL_FILL, GL_FILL]
+                && !crate::fragment::force_generic(),
         }
     }
 }
@@ -331,11 +339,12 @@ fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ver
 /// A triangle that needs no clipping (every vertex surely inside every
 /// polygon plane, so [`clip::clip_polygon`] would leave it as it is),
 /// drawn filled and smooth-shaded from the vertices where they are:
-/// what [`draw_polygon`] does with a copy of them. False when the
-/// triangle does not qualify (the caller then takes `draw_polygon`).
+/// what [`draw_polygon`] does with a copy of them (the bench scenes render
+/// the same bytes with `SOFTGL_GENERIC=1`, which turns this off). False
+/// when the triangle does not qualify (the caller then takes
+/// `draw_polygon`).
 fn draw_unclipped_triangle(setup: &DrawSetup, tri: [&Vertex; 3], win: &mut Vec<Position>, jobs: &mut JobList) -> bool {
-    let fill = setup.raster.polygon_mode == [GL_FILL, GL_FILL];
-    if setup.flat || !fill || !tri.iter().all(|v| clip::surely_inside_all(v, &setup.planes.polygon)) {
+    if !setup.unclipped_in_place || !tri.iter().all(|v| clip::surely_inside_all(v, &setup.planes.polygon)) {
         return false;
     }
     if let Some(front) = place_and_face(setup, &tri, win) {
