@@ -163,15 +163,25 @@ pub fn log2_rho(rho: f64, eval: LodEvaluation) -> f64 {
     if eval == LodEvaluation::PerFragment {
         return rho.log2();
     }
-    let sq = rho * rho;
+    log2_rho_squared(rho * rho, eval)
+}
+
+/// [`log2_rho`] from ρ² (what [`scale_factor_squared`] gives, so the
+/// per-quad form takes no square root): the exact form is `log₂ √(ρ²)`, the
+/// per-quad form reads `ρ²`'s exponent and mantissa as [`log2_rho`] says.
+#[inline(always)]
+pub fn log2_rho_squared(sq: f64, eval: LodEvaluation) -> f64 {
+    if eval == LodEvaluation::PerFragment {
+        return sq.sqrt().log2();
+    }
     let bits = sq.to_bits();
     let e = ((bits >> 52) & 0x7FF) as i64 - 1023;
     let m = f64::from_bits((bits & ((1u64 << 52) - 1)) | 1.0f64.to_bits());
     let approx = 0.5 * (e as f64 + (m - 1.0));
     let approx = if sq > 0.0 { approx } else { f64::NEG_INFINITY };
     let approx = if sq < f64::INFINITY { approx } else { f64::INFINITY };
-    if rho.is_nan() {
-        rho
+    if sq.is_nan() {
+        sq
     } else {
         approx
     }
@@ -187,12 +197,20 @@ pub fn log2_rho(rho: f64, eval: LodEvaluation) -> f64 {
 /// 1D and 2D textures).
 #[inline(always)]
 pub fn scale_factor(d: &CoordDerivatives, size: [f64; 3]) -> f64 {
-    let len = |g: &[f64; 3]| {
+    scale_factor_squared(d, size).sqrt()
+}
+
+/// ρ² of [`scale_factor`]: the larger squared length. (The square root
+/// is monotonic and correctly rounded, so `√(ρ²)` is `max` of the two
+/// lengths' square roots, bit for bit.)
+#[inline(always)]
+pub fn scale_factor_squared(d: &CoordDerivatives, size: [f64; 3]) -> f64 {
+    let len2 = |g: &[f64; 3]| {
         let (u, v, w) = (g[0] * size[0], g[1] * size[1], g[2] * size[2]);
-        (u * u + v * v + w * w).sqrt()
+        u * u + v * v + w * w
     };
     // NaN-propagating max: a NaN length must not be hidden by the other.
-    let (lx, ly) = (len(&d.dx), len(&d.dy));
+    let (lx, ly) = (len2(&d.dx), len2(&d.dy));
     if lx.is_nan() || ly.is_nan() {
         f64::NAN
     } else {
@@ -210,7 +228,21 @@ pub fn scale_factor(d: &CoordDerivatives, size: [f64; 3]) -> f64 {
 /// is [`log2_rho`]'s for `eval`.
 #[inline(always)]
 pub fn lambda(rho: f64, eval: LodEvaluation, params: &SamplerParams, unit_bias: f32) -> f64 {
-    let base = if rho.is_nan() { 0.0 } else { log2_rho(rho, eval) };
+    biased(if rho.is_nan() { 0.0 } else { log2_rho(rho, eval) }, params, unit_bias)
+}
+
+/// [`lambda`] from ρ² ([`scale_factor_squared`]), through
+/// [`log2_rho_squared`]: what sampling computes (the exact form gives the
+/// same bits as [`lambda`] of the exact ρ; a ρ so large or small that its
+/// square leaves the `f64` range selects the same level either way).
+#[inline(always)]
+pub fn lambda_squared(sq: f64, eval: LodEvaluation, params: &SamplerParams, unit_bias: f32) -> f64 {
+    biased(if sq.is_nan() { 0.0 } else { log2_rho_squared(sq, eval) }, params, unit_bias)
+}
+
+/// λ_base with the biases added and the clamps of §3.8.8 applied.
+#[inline(always)]
+fn biased(base: f64, params: &SamplerParams, unit_bias: f32) -> f64 {
     let max_bias = MAX_TEXTURE_LOD_BIAS as f64;
     let bias = params.lod_bias as f64 + unit_bias as f64;
     // A NaN bias (glTexEnvf with NaN) counts as no bias.
@@ -242,8 +274,8 @@ pub fn lod(tex: &TextureObject, coord: [f64; 3], d: &CoordDerivatives, unit_bias
     if tex.target == Target::CubeMap {
         let (face, face_d) = cube_face_derivatives(coord, d);
         let Some(img) = tex.image(face, base as usize) else { return 0.0 };
-        let rho = scale_factor(&face_d, [img.width as f64, img.height as f64, 0.0]);
-        return lambda(rho, eval, &tex.params, unit_bias);
+        let sq = scale_factor_squared(&face_d, [img.width as f64, img.height as f64, 0.0]);
+        return lambda_squared(sq, eval, &tex.params, unit_bias);
     }
     let Some(img) = tex.image(0, base as usize) else { return 0.0 };
     let size = [
@@ -251,7 +283,7 @@ pub fn lod(tex: &TextureObject, coord: [f64; 3], d: &CoordDerivatives, unit_bias
         if img.dims >= 2 { img.height as f64 } else { 0.0 },
         if img.dims >= 3 { img.depth as f64 } else { 0.0 },
     ];
-    lambda(scale_factor(d, size), eval, &tex.params, unit_bias)
+    lambda_squared(scale_factor_squared(d, size), eval, &tex.params, unit_bias)
 }
 
 /// The cube face that `r` selects and the derivatives of that face's
@@ -309,6 +341,24 @@ mod tests {
         assert!(log2_rho(f64::NAN, LodEvaluation::PerQuad).is_nan());
         assert!(log2_rho(1e-160, LodEvaluation::PerQuad) < -500.0, "ρ² below the normal range");
         assert_eq!(log2_rho(-2.0, LodEvaluation::PerQuad), 1.0, "ρ is a length; its square decides");
+    }
+
+    proptest! {
+        /// λ from ρ² (what sampling computes) against λ from ρ: the exact
+        /// form gives the same bits; the per-quad form differs only by the
+        /// rounding of squaring √(ρ²) again.
+        #[test]
+        fn lambda_from_rho_squared_matches_lambda_from_rho(d in proptest::collection::vec(-4.0f64..4.0, 6), size in [1.0f64..512.0, 1.0f64..512.0, 0.0f64..64.0], bias in -3.0f32..3.0) {
+            let d = CoordDerivatives { dx: [d[0], d[1], d[2]], dy: [d[3], d[4], d[5]] };
+            let p = SamplerParams::default();
+            let (rho, sq) = (scale_factor(&d, size), scale_factor_squared(&d, size));
+            prop_assert_eq!(rho.to_bits(), sq.sqrt().to_bits());
+            let exact = |e| (lambda(rho, e, &p, bias), lambda_squared(sq, e, &p, bias));
+            let (a, b) = exact(LodEvaluation::PerFragment);
+            prop_assert_eq!(a.to_bits(), b.to_bits());
+            let (a, b) = exact(LodEvaluation::PerQuad);
+            prop_assert!((a - b).abs() <= 1e-12, "{} vs {}", a, b);
+        }
     }
 
     /// Planes of `(s/w, t/w, r/w)` and `q/w` at window position `p`, from

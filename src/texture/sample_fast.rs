@@ -138,7 +138,7 @@ impl<'a> Sampler2D<'a> {
     /// `level_base` image up again.
     #[inline(always)]
     pub fn lambda(&self, d: &CoordDerivatives, unit_bias: f32, eval: LodEvaluation) -> f64 {
-        lod::lambda(lod::scale_factor(d, self.size), eval, self.params, unit_bias)
+        lod::lambda_squared(lod::scale_factor_squared(d, self.size), eval, self.params, unit_bias)
     }
 
     /// Samples a span: `out[i]` is `sample(tex, [st[i].0, st[i].1, r], lambda[i])`
