@@ -59,8 +59,3 @@ pub fn widen4(v: [f32; 4]) -> [f64; 4] {
     [v[0] as f64, v[1] as f64, v[2] as f64, v[3] as f64]
 }
 
-/// `[f64; 4]` narrowed to `f32`, written out.
-#[inline(always)]
-pub fn narrow4(v: [f64; 4]) -> [f32; 4] {
-    [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]
-}

@@ -543,19 +543,30 @@ struct JobList {
     mask: AttrMask,
     /// Values per vertex: the slots of `mask`.
     width: usize,
+    /// The vertex slot each packed value is read from, for a front face
+    /// (`[0]`) and for a back face under two-sided lighting (`[1]`),
+    /// resolved once per batch ([`source_slot`]).
+    sources: [[usize; slot::COUNT]; 2],
 }
 
 impl JobList {
     fn new(mask: AttrMask) -> Self {
-        let width = mask.iter().count();
-        JobList { jobs: Vec::with_capacity(JOB_BATCH), attrs: Vec::with_capacity(JOB_BATCH * 3 * width), mask, width }
+        let mut sources = [[0; slot::COUNT]; 2];
+        let mut width = 0;
+        for (k, s) in mask.iter().enumerate().take(slot::COUNT) {
+            sources[0][k] = source_slot(s, false);
+            sources[1][k] = source_slot(s, true);
+            width = k + 1;
+        }
+        JobList { jobs: Vec::with_capacity(JOB_BATCH), attrs: Vec::with_capacity(JOB_BATCH * 3 * width), mask, width, sources }
     }
 
     /// Stores the consumed attributes of `v` (of a back face under two-sided
     /// lighting: `back`) at window position `w`; the vertex to put in a job.
     fn pack(&mut self, w: Position, v: &Vertex, back: bool) -> Packed {
         let at = self.attrs.len() as u32;
-        self.attrs.extend(self.mask.iter().map(|s| v.attrs[source_slot(s, back)]));
+        let sources = &self.sources[usize::from(back)][..self.width];
+        self.attrs.extend(sources.iter().map(|&s| v.attrs[s]));
         Packed { x: w.x, y: w.y, z: w.z, inv_w: w.inv_w, at }
     }
 
