@@ -41,8 +41,10 @@ crate::cpu::multiversioned! {
 fn run(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
     for ((&zi, s), l) in z.iter().zip(stored.iter_mut()).zip(live.iter_mut()) {
         let v = conv.convert(zi);
-        let p = *l && pass(v, *s);
-        *s = if p && write { v } else { *s };
+        // `&`, not `&&`: both sides are cheap and read anyway, and without
+        // the short circuit the loop vectorises.
+        let p = *l & pass(v, *s);
+        *s = if p & write { v } else { *s };
         *l = p;
     }
 }

@@ -50,8 +50,17 @@ pub struct Span {
     /// Bit `s` set: slot `s` has the same value at every fragment of the
     /// span (a specialised path may then convert it once).
     pub constant: u64,
+    /// Bit `s` set: slot `s` is constant and only its fragment 0 is
+    /// written ([`Span::expand_compact`] fills the rest). Only the
+    /// 8-bit path, which reads a constant slot's fragment 0 alone, takes
+    /// spans with compact slots; the sink expands them for every other
+    /// reader. A subset of `constant`.
+    pub compact: u64,
     /// 1/w_c at each fragment (linear in window coordinates, §3.5.1).
     pub inv_w: [f64; SPAN_MAX],
+    /// `inv_w` is the same at every fragment and only its fragment 0 is
+    /// written (as for `compact`).
+    pub inv_w_compact: bool,
     /// For each interpolated slot, the gradient of attribute/w_c in window
     /// x and y (constant over a triangle; zero for points and lines), and
     /// the same for 1/w_c: what texture LOD needs for exact derivatives.
@@ -68,7 +77,9 @@ impl Span {
             z: [0.0; SPAN_MAX],
             attrs: [[0.0; SPAN_MAX]; slot::COUNT],
             constant: 0,
+            compact: 0,
             inv_w: [1.0; SPAN_MAX],
+            inv_w_compact: false,
             grad: [[0.0; 2]; slot::COUNT],
             inv_w_grad: [0.0; 2],
         }
@@ -91,6 +102,33 @@ impl Span {
         self.y = y;
         self.len = len;
         self.constant = 0;
+        self.compact = 0;
+        self.inv_w_compact = false;
+    }
+
+    /// Fills every compact slot (and a compact `inv_w`) from its fragment
+    /// 0, so that every fragment holds its value.
+    pub fn expand_compact(&mut self) {
+        let len = self.len.min(SPAN_MAX);
+        let mut bits = self.compact;
+        while bits != 0 {
+            let s = bits.trailing_zeros() as usize;
+            let v = self.attrs[s][0];
+            self.attrs[s][..len].fill(v);
+            bits &= bits - 1;
+        }
+        if self.inv_w_compact {
+            let v = self.inv_w[0];
+            self.inv_w[..len].fill(v);
+        }
+        self.compact = 0;
+        self.inv_w_compact = false;
+    }
+
+    /// Whether slot `s` is constant over the span.
+    #[inline]
+    pub fn is_constant(&self, s: usize) -> bool {
+        (self.constant >> s) & 1 == 1
     }
 
     /// Whether all four slots from `first` are constant over the span.
@@ -122,6 +160,15 @@ pub trait FragmentSink {
     /// A hint that fragments in pixels `x0..=x1` of rows `y0..=y1` follow
     /// (the sink may fetch their memory ahead); changes no result.
     fn expect(&mut self, _x0: i32, _x1: i32, _y0: i32, _y1: i32) {}
+    /// Fragments `x..x + len` of row `y` (within the primitive's
+    /// rectangle), each with the values of the scratch span's fragment 0,
+    /// whose every consumed slot is compact and whose z is not read. A
+    /// sink that can store the run at once does so and returns `true`;
+    /// `false` (the default) asks for it as spans. The answer depends on
+    /// the state alone, so it is the same for every run of a primitive.
+    fn uniform_run(&mut self, _x: i32, _y: i32, _len: usize) -> bool {
+        false
+    }
 }
 
 /// Depth test state, present only when the test is on and a depth buffer
@@ -254,7 +301,20 @@ impl FragmentSink for FragmentPipeline<'_> {
         self.fb.prefetch(x0, x1, y0, y1);
     }
 
+    fn uniform_run(&mut self, x: i32, y: i32, len: usize) -> bool {
+        let plain = matches!(self.state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: false, blend: false }));
+        if !plain || self.texture_scratch.is_some() || self.state.alpha_test.is_some() || !self.span.is_constant4(slot::COLOR) {
+            return false;
+        }
+        rgba8::store_run(self.fb, self.span.color(0), x, y, len);
+        self.samples_passed += len as u64;
+        true
+    }
+
     fn flush_scratch(&mut self) {
+        if self.texture_scratch.is_some() || !matches!(self.state.path, SpanPath::Rgba8(_)) {
+            self.span.expand_compact();
+        }
         if let Some(scratch) = self.texture_scratch.as_deref_mut() {
             let live = early_depth(self.fb, self.state, &self.span);
             self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), scratch, &live);

@@ -111,19 +111,20 @@ crate::cpu::multiversioned! {
         // One colour, no test and no blend: every pixel of the span gets
         // the same word, stored as a fill.
         if !DEPTH && !BLEND && fs.alpha_test.is_none() && span.is_constant4(slot::COLOR) {
-            let word = (0..4).fold(0u32, |w, c| w | (to_u8(span.attrs[slot::COLOR + c][0]) << shift[c]));
-            let bytes = word.to_le_bytes();
-            for px in cb.row_mut(y)[4 * x0..4 * (x0 + len)].chunks_exact_mut(4) {
-                px.copy_from_slice(&bytes);
-            }
+            store_run(fb, span.color(0), span.x, y, len);
             return len as u32;
         }
 
+        // One colour and no blend: only fragment 0's colour is converted
+        // and read (below).
+        let uniform = !BLEND && span.is_constant4(slot::COLOR);
         // Colour conversion, channel by channel (element-wise loops), or once
-        // for a constant colour.
+        // for a constant channel.
         for (c, out) in src.iter_mut().enumerate() {
             let input = &span.attrs[slot::COLOR + c][..len];
-            if span.is_constant4(slot::COLOR) {
+            if uniform {
+                out[0] = to_u8(input[0]);
+            } else if span.is_constant(slot::COLOR + c) {
                 out[..len].fill(to_u8(input[0]));
             } else {
                 for (o, &v) in out.iter_mut().zip(input) {
@@ -135,8 +136,13 @@ crate::cpu::multiversioned! {
         // Alpha test, then depth: which fragments survive.
         live[..len].fill(true);
         if let Some((func, reference)) = fs.alpha_test {
-            for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
-                *l = super::compare(func, a as f64 / 255.0, reference);
+            let test = |a: u32| super::compare(func, a as f64 / 255.0, reference);
+            if uniform {
+                live[..len].fill(test(src[3][0]));
+            } else {
+                for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
+                    *l = test(a);
+                }
             }
         }
         if DEPTH {
@@ -145,6 +151,18 @@ crate::cpu::multiversioned! {
                 let drow = &mut db.row_mut(y)[x0..x0 + len];
                 depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]);
             }
+        }
+
+        // One colour and no blend: the same word at every live pixel,
+        // selected against the stored one (no branch per fragment).
+        if uniform {
+            let word = (0..4).fold(0u32, |w, c| w | (src[c][0] << shift[c]));
+            let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
+            for (px, &l) in row.chunks_exact_mut(4).zip(&live[..len]) {
+                let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+                px.copy_from_slice(&(if l { word } else { old }).to_le_bytes());
+            }
+            return live[..len].iter().filter(|&&l| l).count() as u32;
         }
 
         // Blend channel by channel over the whole span (element-wise loops),
@@ -179,6 +197,22 @@ crate::cpu::multiversioned! {
             }
         }
         live[..len].iter().filter(|&&l| l).count() as u32
+    }
+}
+
+/// Stores `color` (in units of 1/255, converted as every fragment is) at
+/// pixels `x..x + len` of row `y`: what the path does for a run of
+/// fragments of one colour with no test and no blend, at any length.
+pub fn store_run(fb: &mut Framebuffer, color: [f64; 4], x: i32, y: i32, len: usize) {
+    let Some(cb) = fb.color.as_mut() else { return };
+    let shift = cb.layout.rgba.map(|k| 8 * k as u32);
+    let word = (0..4).fold(0u32, |w, c| w | (to_u8(color[c]) << shift[c]));
+    let bytes = word.to_le_bytes();
+    let x0 = x.max(0) as usize;
+    if let Some(row) = cb.row_mut(y).get_mut(4 * x0..4 * (x0 + len)) {
+        for px in row.chunks_exact_mut(4) {
+            px.copy_from_slice(&bytes);
+        }
     }
 }
 
@@ -344,15 +378,24 @@ mod tests {
         }
         let mut span = Box::new(Span::new());
         span.begin(0, 0, W as usize);
+        // A flat colour comes as the rasterizer gives it: constant and
+        // compact (fragment 0 alone written), which the sink expands for
+        // the generic path only.
         for i in 0..W as usize {
-            let color = if case.flat { case.colors[0] } else { case.colors[i] };
-            for c in 0..4 {
-                span.attrs[crate::vertex::slot::COLOR + c][i] = color[c] as f64;
+            if !case.flat || i == 0 {
+                let color = if case.flat { case.colors[0] } else { case.colors[i] };
+                for c in 0..4 {
+                    span.attrs[crate::vertex::slot::COLOR + c][i] = color[c] as f64;
+                }
             }
             span.z[i] = case.z[i];
         }
         if case.flat {
             span.constant = 0xF << crate::vertex::slot::COLOR;
+            span.compact = span.constant;
+            if generic_path {
+                span.expand_compact();
+            }
         }
         let path = fs.path;
         let passed = crate::fragment::process_span(&mut fb, &fs, &span, &mut Work::new());

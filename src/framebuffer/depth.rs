@@ -76,8 +76,44 @@ impl DepthConversion {
         // span loops.
         let z = if z > 0.0 { z } else { 0.0 };
         let z = if z < 1.0 { z } else { 1.0 };
-        // SAFETY: the value lies in [0.5, max + 0.5] with max ≤ 2³² − 1, so
-        // its truncation fits u32.
-        unsafe { (z * self.max + 0.5).to_int_unchecked::<u32>() }
+        let v = z * self.max + 0.5;
+        // v lies in [0.5, max + 0.5], so its truncation is ⌊v⌋. Below 32
+        // bits it fits i32, whose conversion from f64 vectorises (the u32
+        // one has no vector instruction before AVX-512); the test is the
+        // same for a whole span, so loops are split on it.
+        if self.max < 2_147_483_648.0 {
+            // SAFETY: v < 2³¹.
+            unsafe { v.to_int_unchecked::<i32>() as u32 }
+        } else {
+            // SAFETY: v ≤ 2³² − 0.5.
+            unsafe { v.to_int_unchecked::<u32>() }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn depth_conversion_is_the_rounded_clamped_product_for_every_depth_size() {
+        for bits in [16u32, 24, 31, 32] {
+            let max = ((1u64 << bits) - 1) as f64;
+            let conv = DepthConversion { max };
+            let reference = |z: f64| (z.clamp(0.0, 1.0) * max + 0.5).floor() as u64 as u32;
+            let mut zs = vec![f64::NAN, -1.0, -0.0, 0.0, 1.0, 2.0, f64::INFINITY, f64::NEG_INFINITY, 0.5];
+            // Values near every rounding boundary of the first and last levels,
+            // and a sweep through the middle.
+            for k in [0.0, 1.0, 2.0, max / 2.0, max - 1.0, max] {
+                for d in [-0.5, -0.4999999, 0.0, 0.4999999, 0.5] {
+                    zs.push((k + d) / max);
+                }
+            }
+            zs.extend((0..10_000).map(|i| i as f64 / 9_999.0));
+            for z in zs {
+                let want = if z.is_nan() { 0 } else { reference(z) };
+                assert_eq!(conv.convert(z), want, "{bits} bits, z = {z}");
+            }
+        }
     }
 }

@@ -105,6 +105,14 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
     // before it is read).
     let mut l1 = [0.0f64; SPAN_MAX];
     let mut l2 = [0.0f64; SPAN_MAX];
+    // Nothing varies and z is not read: every fragment has the values of
+    // the first, so a sink that can may take whole rows at once.
+    let mut runs = !setup.weighted && stipple.is_none();
+    if runs {
+        let span = sink.scratch();
+        span.begin_planar(px0 as i32, py0 as i32, 1);
+        fill_span(&setup, span, 1, &mut l1, &mut l2);
+    }
 
     for py in py0..=py1 {
         // Solve each edge for the pixels where E − bias ≥ 0.
@@ -119,6 +127,12 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
             } else if e0 < 0 {
                 hi = lo - 1;
             }
+        }
+        if runs && lo <= hi {
+            if sink.uniform_run(lo as i32, py as i32, (hi - lo + 1) as usize) {
+                continue;
+            }
+            runs = false;
         }
         let mut x = lo;
         while x <= hi {
@@ -249,8 +263,10 @@ crate::cpu::multiversioned! {
         // Without the weights (nothing varies and z is not read) the
         // loops below only fill constants.
         if it.depth {
-            for i in 0..len {
-                span.z[i] = it.z0 + l1[i] * it.dz[0] + l2[i] * it.dz[1];
+            // Over zipped slices: no bounds check per fragment, so it
+            // vectorises.
+            for ((z, &a), &b) in span.z[..len].iter_mut().zip(&l1[..len]).zip(&l2[..len]) {
+                *z = it.z0 + a * it.dz[0] + b * it.dz[1];
             }
         }
         for k in 0..it.count {
@@ -271,16 +287,21 @@ crate::cpu::multiversioned! {
                 l2[i] = t2 * inv;
             }
         } else {
-            span.inv_w[..len].fill(it.q[0]);
+            span.inv_w[0] = it.q[0];
+            span.inv_w_compact = true;
         }
         let (m1, m2) = (&*l1, &*l2);
         for k in 0..it.count {
             let [a0, d1, d2] = it.base[k];
-            let out = &mut span.attrs[it.slots[k]][..len];
+            let s = it.slots[k];
+            let out = &mut span.attrs[s][..len];
             if d1 == 0.0 && d2 == 0.0 {
-                // What the formula gives for a constant (weights are ≥ 0).
-                out.fill(a0 + 0.0);
-                span.constant |= 1 << it.slots[k];
+                // What the formula gives for a constant (weights are ≥ 0),
+                // written once: the sink expands it for readers that need
+                // every fragment.
+                out[0] = a0 + 0.0;
+                span.constant |= 1 << s;
+                span.compact |= 1 << s;
             } else {
                 for (i, o) in out.iter_mut().enumerate() {
                     *o = a0 + m1[i] * d1 + m2[i] * d2;
@@ -303,6 +324,68 @@ pub(crate) fn ceil_div(a: i64, b: i64) -> i64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    /// Records every fragment a triangle gives, as (x, y, colour), taking
+    /// uniform runs or not.
+    struct Recorder {
+        span: Box<Span>,
+        takes_runs: bool,
+        runs: usize,
+        fragments: Vec<(i32, i32, [u64; 4])>,
+    }
+
+    impl FragmentSink for Recorder {
+        fn scratch(&mut self) -> &mut Span {
+            &mut self.span
+        }
+
+        fn flush_scratch(&mut self) {
+            self.span.expand_compact();
+            for i in 0..self.span.len {
+                let c = self.span.color(i).map(f64::to_bits);
+                self.fragments.push((self.span.x + i as i32, self.span.y, c));
+            }
+        }
+
+        fn uniform_run(&mut self, x: i32, y: i32, len: usize) -> bool {
+            if self.takes_runs {
+                self.runs += 1;
+                let c = self.span.color(0).map(f64::to_bits);
+                self.fragments.extend((0..len).map(|i| (x + i as i32, y, c)));
+            }
+            self.takes_runs
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn uniform_runs_cover_the_pixels_and_values_of_spans(
+            xy in proptest::collection::vec(-20.0f64..220.0, 6),
+            color in proptest::array::uniform4(0.0f64..255.0),
+            rect in (0i32..60, 0i32..60, 100i32..200, 100i32..200),
+        ) {
+            let attrs = color;
+            let corner = |i: usize| Corner { x: xy[2 * i], y: xy[2 * i + 1], z: 0.5, inv_w: 1.0, attrs: &attrs };
+            let mut mask = AttrMask::new(&[(slot::COLOR, slot::COLOR + 4)]);
+            mask.depth = false;
+            let rect = PixelRect { x0: rect.0, y0: rect.1, x1: rect.2, y1: rect.3 };
+            let draw = |takes_runs: bool| {
+                let mut r = Recorder { span: Box::new(Span::new()), takes_runs, runs: 0, fragments: Vec::new() };
+                rasterize([&corner(0), &corner(1), &corner(2)], rect, &mask, None, &mut r);
+                r.fragments.sort();
+                (r.fragments, r.runs)
+            };
+            let (spans, no_runs) = draw(false);
+            let (runs, run_count) = draw(true);
+            prop_assert_eq!(no_runs, 0);
+            prop_assert_eq!(spans.len(), runs.len());
+            prop_assert!(spans == runs, "runs and spans give different fragments");
+            // A triangle covering more than one span's width in some row
+            // must have been taken in runs.
+            prop_assert!(spans.is_empty() || run_count > 0);
+        }
+    }
 
     #[test]
     fn division_rounds_towards_the_named_infinity() {
