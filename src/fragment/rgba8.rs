@@ -82,6 +82,8 @@ pub struct Work {
     dst: [[u32; SPAN_MAX]; 4],
     blended: [[u32; SPAN_MAX]; 4],
     factors: [[u32; SPAN_MAX]; 2],
+    /// Pixels as stored words (read for blending, then written).
+    words: [u32; SPAN_MAX],
     live: [bool; SPAN_MAX],
 }
 
@@ -92,6 +94,7 @@ impl Work {
             dst: [[0; SPAN_MAX]; 4],
             blended: [[0; SPAN_MAX]; 4],
             factors: [[0; SPAN_MAX]; 2],
+            words: [0; SPAN_MAX],
             live: [true; SPAN_MAX],
         })
     }
@@ -105,7 +108,7 @@ crate::cpu::multiversioned! {
         let len = span.len.min(SPAN_MAX);
         let x0 = span.x as usize;
         let y = span.y;
-        let Work { src, dst, blended, factors, live } = work;
+        let Work { src, dst, blended, factors, words, live } = work;
         let shift = cb.layout.rgba.map(|k| 8 * k as u32);
 
         // One colour, no test and no blend: every pixel of the span gets
@@ -171,10 +174,14 @@ crate::cpu::multiversioned! {
         let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
         let out: &[[u32; SPAN_MAX]; 4] = match (&fs.blend, BLEND) {
             (Some(b), true) => {
-                for (i, px) in row.chunks_exact(4).enumerate() {
-                    let word = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-                    for c in 0..4 {
-                        dst[c][i] = (word >> shift[c]) & 0xFF;
+                // Whole words first, then one channel at a time: two
+                // element-wise loops instead of a loop over bytes.
+                for (w, px) in words[..len].iter_mut().zip(row.chunks_exact(4)) {
+                    *w = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+                }
+                for c in 0..4 {
+                    for (d, &w) in dst[c][..len].iter_mut().zip(&words[..len]) {
+                        *d = (w >> shift[c]) & 0xFF;
                     }
                 }
                 blend_span(b, src, dst, len, factors, blended);
@@ -182,18 +189,21 @@ crate::cpu::multiversioned! {
             }
             _ => src,
         };
-        let word = |i: usize| (out[0][i] << shift[0]) | (out[1][i] << shift[1]) | (out[2][i] << shift[2]) | (out[3][i] << shift[3]);
+        let [r, g, b, a] = out.each_ref().map(|o| &o[..len]);
+        for ((((w, &r), &g), &b), &a) in words[..len].iter_mut().zip(r).zip(g).zip(b).zip(a) {
+            *w = (r << shift[0]) | (g << shift[1]) | (b << shift[2]) | (a << shift[3]);
+        }
         // Without a test every fragment lives: the store loop then has no
-        // branch (and vectorises).
+        // select.
         if !DEPTH && fs.alpha_test.is_none() {
-            for (i, px) in row.chunks_exact_mut(4).enumerate() {
-                px.copy_from_slice(&word(i).to_le_bytes());
+            for (px, &w) in row.chunks_exact_mut(4).zip(&words[..len]) {
+                px.copy_from_slice(&w.to_le_bytes());
             }
             return len as u32;
         }
         for (i, px) in row.chunks_exact_mut(4).enumerate() {
             if live[i] {
-                px.copy_from_slice(&word(i).to_le_bytes());
+                px.copy_from_slice(&words[i].to_le_bytes());
             }
         }
         live[..len].iter().filter(|&&l| l).count() as u32
@@ -217,13 +227,17 @@ pub fn store_run(fb: &mut Framebuffer, color: [f64; 4], x: i32, y: i32, len: usi
 }
 
 /// Factor `f` for channel `c` over a span (table 4.2), chosen once.
+/// Inlined, so that it is compiled with the instruction set of its
+/// caller's version.
+#[inline(always)]
 fn factor_span(f: GLenum, c: usize, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MAX]; 4], out: &mut [u32; SPAN_MAX], len: usize) {
     let o = &mut out[..len];
-    let map = |o: &mut [u32], v: &[u32], g: fn(u32) -> u32| {
+    #[inline(always)]
+    fn map(o: &mut [u32], v: &[u32], g: impl Fn(u32) -> u32) {
         for (o, &v) in o.iter_mut().zip(v) {
             *o = g(v);
         }
-    };
+    }
     match f {
         GL_ZERO => o.fill(0),
         GL_ONE => o.fill(255),
@@ -237,8 +251,8 @@ fn factor_span(f: GLenum, c: usize, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MA
         GL_ONE_MINUS_DST_ALPHA => map(o, &d[3][..len], |v| 255 - v),
         GL_SRC_ALPHA_SATURATE if c == 3 => o.fill(255),
         GL_SRC_ALPHA_SATURATE => {
-            for (i, o) in o.iter_mut().enumerate() {
-                *o = s[3][i].min(255 - d[3][i]);
+            for ((o, &sa), &da) in o.iter_mut().zip(&s[3][..len]).zip(&d[3][..len]) {
+                *o = sa.min(255 - da);
             }
         }
         _ => o.fill(0),
@@ -256,13 +270,13 @@ crate::cpu::multiversioned! {
             let (sc, dc, oc) = (&s[c][..len], &d[c][..len], &mut out[c][..len]);
             match eq {
                 GL_MIN => {
-                    for i in 0..len {
-                        oc[i] = sc[i].min(dc[i]);
+                    for ((o, &s), &d) in oc.iter_mut().zip(sc).zip(dc) {
+                        *o = s.min(d);
                     }
                 }
                 GL_MAX => {
-                    for i in 0..len {
-                        oc[i] = sc[i].max(dc[i]);
+                    for ((o, &s), &d) in oc.iter_mut().zip(sc).zip(dc) {
+                        *o = s.max(d);
                     }
                 }
                 _ => {
@@ -273,11 +287,13 @@ crate::cpu::multiversioned! {
                         _ => 1,
                     };
                     let reverse = eq == GL_FUNC_REVERSE_SUBTRACT;
-                    for i in 0..len {
-                        let ps = (sc[i] * sf[i]) as i32;
-                        let pd = (dc[i] * df[i]) as i32;
+                    // Zipped slices of one length: no bounds checks, so the
+                    // loop vectorises.
+                    for (((o, (&s, &fs)), &d), &fd) in oc.iter_mut().zip(sc.iter().zip(&sf[..len])).zip(dc).zip(&df[..len]) {
+                        let ps = (s * fs) as i32;
+                        let pd = (d * fd) as i32;
                         let num = if reverse { pd - ps } else { ps + sign * pd };
-                        oc[i] = round255(num) as u32;
+                        *o = round255(num) as u32;
                     }
                 }
             }
