@@ -58,7 +58,6 @@ pub struct Scratch {
     lambda: [f64; SPAN_MAX],
     texels: [[f64; 4]; SPAN_MAX],
     textures: [Lanes; MAX_TEXTURE_UNITS],
-    primary: Lanes,
     /// Two buffers for the units' results, used in turn.
     results: [Lanes; 2],
     /// Computed combiner operands.
@@ -73,7 +72,6 @@ impl Scratch {
             lambda: [0.0; SPAN_MAX],
             texels: [[0.0; 4]; SPAN_MAX],
             textures: [lanes; MAX_TEXTURE_UNITS],
-            primary: lanes,
             results: [lanes; 2],
             args: [[0.0; SPAN_MAX]; 3],
         })
@@ -183,12 +181,12 @@ impl<'a> TextureSetup<'a> {
             smp.sample_span(&w.st[..len], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
             env_span::texture_source_span(&w.texels[..len], a.base, s, &mut w.textures[a.unit]);
         }
-        for c in 0..4 {
-            w.primary[c][..len].copy_from_slice(&span.attrs[slot::COLOR + c][..len]);
-        }
+        // The primary colour is read where the span holds it (the four
+        // colour slots, an array of four lanes).
+        let Some(primary) = span.attrs[slot::COLOR..].first_chunk::<4>() else { return };
         // Unit results alternate between the two result buffers; the first
         // unit's previous colour is the primary colour itself.
-        let Scratch { primary, results, textures, args, .. } = w;
+        let Scratch { results, textures, args, .. } = w;
         let mut last: Option<usize> = None;
         for a in self.units.iter().filter(|a| a.blends) {
             let k = last.map_or(0, |l| 1 - l);
@@ -199,11 +197,13 @@ impl<'a> TextureSetup<'a> {
             env_span::evaluate_span(&a.combiner, &inputs, out, args);
             last = Some(k);
         }
-        let result = last.map_or(&*primary, |k| &results[k]);
-        for c in 0..4 {
-            span.attrs[slot::COLOR + c][..len].copy_from_slice(&result[c][..len]);
+        // With no blending unit the colour stays the primary one.
+        if let Some(k) = last {
+            for c in 0..4 {
+                span.attrs[slot::COLOR + c][..len].copy_from_slice(&results[k][c][..len]);
+            }
+            span.constant &= !(0xF << slot::COLOR);
         }
-        span.constant &= !(0xF << slot::COLOR);
     }
 
     /// Textures fragment `i` of `span`: `primary` in units of `s` levels.
