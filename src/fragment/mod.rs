@@ -109,20 +109,9 @@ impl Span {
     /// Fills every compact slot (and a compact `inv_w`) from its fragment
     /// 0, so that every fragment holds its value.
     pub fn expand_compact(&mut self) {
-        let len = self.len.min(SPAN_MAX);
-        let mut bits = self.compact;
-        while bits != 0 {
-            let s = bits.trailing_zeros() as usize;
-            let v = self.attrs[s][0];
-            self.attrs[s][..len].fill(v);
-            bits &= bits - 1;
+        if self.compact != 0 || self.inv_w_compact {
+            expand_compact(self);
         }
-        if self.inv_w_compact {
-            let v = self.inv_w[0];
-            self.inv_w[..len].fill(v);
-        }
-        self.compact = 0;
-        self.inv_w_compact = false;
     }
 
     /// Whether slot `s` is constant over the span.
@@ -142,6 +131,28 @@ impl Span {
     pub fn color(&self, i: usize) -> [f64; 4] {
         let c = slot::COLOR;
         [self.attrs[c][i], self.attrs[c + 1][i], self.attrs[c + 2][i], self.attrs[c + 3][i]]
+    }
+}
+
+crate::cpu::multiversioned! {
+    /// [`Span::expand_compact`]'s fills, compiled for the wide stores too.
+    fn expand_compact(span: &mut Span) {
+        let len = span.len.min(SPAN_MAX);
+        let mut bits = span.compact;
+        while bits != 0 {
+            let s = bits.trailing_zeros() as usize;
+            if let Some(lane) = span.attrs.get_mut(s) {
+                let v = lane[0];
+                lane[..len].fill(v);
+            }
+            bits &= bits - 1;
+        }
+        if span.inv_w_compact {
+            let v = span.inv_w[0];
+            span.inv_w[..len].fill(v);
+        }
+        span.compact = 0;
+        span.inv_w_compact = false;
     }
 }
 

@@ -82,7 +82,7 @@ pub struct Work {
     dst: [[u32; SPAN_MAX]; 4],
     blended: [[u32; SPAN_MAX]; 4],
     factors: [[u32; SPAN_MAX]; 2],
-    /// Pixels as stored words (read for blending, then written).
+    /// Stored pixels as words, read for blending.
     words: [u32; SPAN_MAX],
     live: [bool; SPAN_MAX],
 }
@@ -189,21 +189,18 @@ crate::cpu::multiversioned! {
             }
             _ => src,
         };
-        let [r, g, b, a] = out.each_ref().map(|o| &o[..len]);
-        for ((((w, &r), &g), &b), &a) in words[..len].iter_mut().zip(r).zip(g).zip(b).zip(a) {
-            *w = (r << shift[0]) | (g << shift[1]) | (b << shift[2]) | (a << shift[3]);
-        }
+        let word = |i: usize| (out[0][i] << shift[0]) | (out[1][i] << shift[1]) | (out[2][i] << shift[2]) | (out[3][i] << shift[3]);
         // Without a test every fragment lives: the store loop then has no
-        // select.
+        // branch (and vectorises).
         if !DEPTH && fs.alpha_test.is_none() {
-            for (px, &w) in row.chunks_exact_mut(4).zip(&words[..len]) {
-                px.copy_from_slice(&w.to_le_bytes());
+            for (i, px) in row.chunks_exact_mut(4).enumerate() {
+                px.copy_from_slice(&word(i).to_le_bytes());
             }
             return len as u32;
         }
         for (i, px) in row.chunks_exact_mut(4).enumerate() {
             if live[i] {
-                px.copy_from_slice(&words[i].to_le_bytes());
+                px.copy_from_slice(&word(i).to_le_bytes());
             }
         }
         live[..len].iter().filter(|&&l| l).count() as u32
