@@ -181,6 +181,9 @@ struct Interpolation {
 }
 
 impl Interpolation {
+    // Inlined, so that the set-up (over a kilobyte) is built in the
+    // rasterizer's frame rather than copied there.
+    #[inline(always)]
     fn new(v: [&Corner; 3], mask: &AttrMask, e: &[Edge; 3], inv_area: f64) -> Self {
         let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
         // Barycentric weights 1 and 2 change per pixel by these (edge k's

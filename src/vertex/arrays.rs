@@ -144,18 +144,22 @@ impl Context {
         let size = count.next_power_of_two().clamp(1, VERTEX_CACHE);
         let mut cache: Vec<Option<(usize, Vertex)>> = if may_repeat { vec![None; size] } else { Vec::new() };
         let mut cur = self.state.current.clone();
-        let mut element = move |derived: &Derived, state: &State, i: usize| -> Option<Vertex> {
+        // Appends element i's vertex to `out` (false: it does not load).
+        // Built where it is stored, not returned through temporaries: a
+        // vertex is a few hundred bytes.
+        let mut element = move |derived: &Derived, state: &State, i: usize, out: &mut Vec<Vertex>| -> bool {
             if let Some(Some((index, v))) = cache.get(i % size) {
                 if *index == i {
-                    return Some(*v);
+                    out.push(*v);
+                    return true;
                 }
             }
-            let p = load_element(&mut cur, mem, i)?;
-            let v = transform_vertex(derived, p, &cur, &state.lighting);
-            if let Some(slot) = cache.get_mut(i % size) {
-                *slot = Some((i, v));
+            let Some(p) = load_element(&mut cur, mem, i) else { return false };
+            out.push(transform_vertex(derived, p, &cur, &state.lighting));
+            if let (Some(slot), Some(v)) = (cache.get_mut(i % size), out.last()) {
+                *slot = Some((i, *v));
             }
-            Some(v)
+            true
         };
         let mut indices = indices;
         if matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) && count > DRAW_CHUNK {
@@ -168,12 +172,9 @@ impl Context {
                 mode,
                 VertexSource::Chunks(|derived: &Derived, state: &State, out: &mut Vec<Vertex>| {
                     for i in indices.by_ref().take(DRAW_CHUNK) {
-                        match element(derived, state, i) {
-                            Some(v) => out.push(v),
-                            None => {
-                                more = false;
-                                break;
-                            }
+                        if !element(derived, state, i, out) {
+                            more = false;
+                            break;
                         }
                     }
                     let produced = more && !out.is_empty();
@@ -190,11 +191,10 @@ impl Context {
         let mut vertices: Vec<Vertex> = Vec::new();
         vertices.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
         for i in indices {
-            match element(&self.derived, &self.state, i) {
-                Some(v) => vertices.push(v),
-                // An index past the checked memory: drop the whole draw
-                // rather than read outside the client's arrays.
-                None => return Ok(()),
+            // An index past the checked memory: drop the whole draw rather
+            // than read outside the client's arrays.
+            if !element(&self.derived, &self.state, i, &mut vertices) {
+                return Ok(());
             }
         }
         self.draw(mode, &vertices);
