@@ -69,40 +69,33 @@ impl ArrayMemory<'_> {
     }
 }
 
-fn read_scalar(bytes: &[u8], ty: GLenum, normalized: bool) -> f32 {
-    macro_rules! get {
-        ($t:ty) => {{
-            let mut b = [0u8; std::mem::size_of::<$t>()];
-            b.copy_from_slice(&bytes[..std::mem::size_of::<$t>()]);
-            let v = <$t>::from_ne_bytes(b);
-            if normalized {
-                v.normalize()
-            } else {
-                v as f32
-            }
-        }};
-    }
-    match ty {
-        GL_BYTE => get!(i8),
-        GL_UNSIGNED_BYTE => get!(u8),
-        GL_SHORT => get!(i16),
-        GL_UNSIGNED_SHORT => get!(u16),
-        GL_INT => get!(i32),
-        GL_UNSIGNED_INT => get!(u32),
-        GL_FLOAT => get!(f32),
-        GL_DOUBLE => get!(f64),
-        _ => 0.0,
-    }
-}
-
 /// Element `index` of an array: `size` components, the rest from `fill`.
+/// The type is matched once per element, not per component.
 fn fetch(a: &ClientArray, mem: &[u8], index: usize, normalized: bool, fill: [f32; 4]) -> Option<[f32; 4]> {
     let start = index.checked_mul(a.effective_stride())?;
     let bytes = mem.get(start..start.checked_add(a.element_size())?)?;
-    let ts = bytes.len() / a.size as usize;
     let mut out = fill;
-    for (c, o) in out.iter_mut().enumerate().take(a.size as usize) {
-        *o = read_scalar(&bytes[c * ts..], a.ty, normalized);
+    macro_rules! read {
+        ($t:ty) => {{
+            const N: usize = std::mem::size_of::<$t>();
+            for (o, c) in out.iter_mut().zip(bytes.chunks_exact(N)) {
+                let mut b = [0u8; N];
+                b.copy_from_slice(c);
+                let v = <$t>::from_ne_bytes(b);
+                *o = if normalized { v.normalize() } else { v as f32 };
+            }
+        }};
+    }
+    match a.ty {
+        GL_BYTE => read!(i8),
+        GL_UNSIGNED_BYTE => read!(u8),
+        GL_SHORT => read!(i16),
+        GL_UNSIGNED_SHORT => read!(u16),
+        GL_INT => read!(i32),
+        GL_UNSIGNED_INT => read!(u32),
+        GL_FLOAT => read!(f32),
+        GL_DOUBLE => read!(f64),
+        _ => out[..(a.size as usize).min(4)].fill(0.0),
     }
     Some(out)
 }
@@ -321,5 +314,60 @@ impl Context {
         set(self, ArrayKind::Color, f.sc > 0, f.sc.max(3), if f.sc > 0 { f.tc } else { GL_FLOAT }, f.pc)?;
         set(self, ArrayKind::Normal, f.normal, 3, GL_FLOAT, f.pn)?;
         set(self, ArrayKind::Vertex, true, f.sv, GL_FLOAT, f.pv)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every component type, size 1 to 4, packed and with a stride: each
+    /// component read from its own bytes, converted as the type says
+    /// (normalised or not), the rest from the fill.
+    #[test]
+    fn fetch_reads_every_type_size_and_stride_component_by_component() {
+        let types: [(GLenum, usize); 8] = [(GL_BYTE, 1), (GL_UNSIGNED_BYTE, 1), (GL_SHORT, 2), (GL_UNSIGNED_SHORT, 2), (GL_INT, 4), (GL_UNSIGNED_INT, 4), (GL_FLOAT, 4), (GL_DOUBLE, 8)];
+        // The expected value of one component, straight from the spec's
+        // conversions (table 2.9 for normalised components).
+        let expect = |ty: GLenum, b: &[u8], normalized: bool| -> f32 {
+            let u = |n: usize| b[..n].iter().rev().fold(0u64, |acc, &x| (acc << 8) | x as u64);
+            let (v, max): (f64, f64) = match ty {
+                GL_BYTE => (b[0] as i8 as f64, 255.0),
+                GL_UNSIGNED_BYTE => (b[0] as f64, 255.0),
+                GL_SHORT => (u(2) as u16 as i16 as f64, 65535.0),
+                GL_UNSIGNED_SHORT => (u(2) as f64, 65535.0),
+                GL_INT => (u(4) as u32 as i32 as f64, 4294967295.0),
+                GL_UNSIGNED_INT => (u(4) as f64, 4294967295.0),
+                GL_FLOAT => return f32::from_bits(u(4) as u32),
+                _ => return f64::from_bits(u(8)) as f32,
+            };
+            let signed = matches!(ty, GL_BYTE | GL_SHORT | GL_INT);
+            match (normalized, signed) {
+                (false, _) => v as f32,
+                (true, false) => (v / max) as f32,
+                (true, true) => ((2.0 * v + 1.0) / max) as f32,
+            }
+        };
+        let mem: Vec<u8> = (0..512u32).map(|i| (i.wrapping_mul(97) ^ 0x5A) as u8).collect();
+        let fill = [9.0, 8.0, 7.0, 6.0];
+        for (ty, ts) in types {
+            for size in 1..=4i32 {
+                for stride in [0, 40] {
+                    for normalized in [false, true] {
+                        let a = ClientArray { enabled: true, size, ty, stride, pointer: 0, buffer: 0 };
+                        let step = if stride == 0 { size as usize * ts } else { stride as usize };
+                        for index in 0..5 {
+                            let got = fetch(&a, &mem, index, normalized, fill).expect("inside the memory");
+                            for c in 0..4 {
+                                let want = if c < size as usize { expect(ty, &mem[index * step + c * ts..], normalized) } else { fill[c] };
+                                assert_eq!(got[c].to_bits(), want.to_bits(), "type {ty:#x} size {size} stride {stride} index {index} component {c}");
+                            }
+                        }
+                        // An element reaching past the memory is not read.
+                        assert_eq!(fetch(&a, &mem[..step + size as usize * ts - 1], 1, normalized, fill), None);
+                    }
+                }
+            }
+        }
     }
 }
