@@ -841,6 +841,17 @@ fn bench_frame(dir: &Path, exe: &Path, src: &Path, tag: &str, env: &[(&str, &str
     images::read_netpbm(&out).unwrap_or_else(|e| panic!("{}: {e}", stem(src)))
 }
 
+/// Compiles every bench scene against softgl into the work dir `work` and
+/// hands `check` its source and a [`bench_frame`] renderer for it.
+fn for_each_bench_scene(work: &str, mut check: impl FnMut(&Path, &dyn Fn(&str, &[(&str, &str)]) -> RgbaImage)) {
+    let dir = work_dir(work);
+    let link = Link::Softgl(lib_dir());
+    for src in cprog::bench_programs().unwrap() {
+        let exe = cprog::compile(&src, &link, &dir).unwrap_or_else(|e| panic!("{e}"));
+        check(&src, &|tag, env| bench_frame(&dir, &exe, &src, tag, env));
+    }
+}
+
 /// The benchmark's scenes, which drive the specialised paths hardest, at
 /// 256 × 256 (one frame): the generic path (`SOFTGL_GENERIC=1`: the generic
 /// fragment path and samplers, and every triangle through the clipper), two
@@ -848,11 +859,7 @@ fn bench_frame(dir: &Path, exe: &Path, src: &Path, tag: &str, env: &[(&str, &str
 /// (`SOFTGL_SIMD=0`) all give the bytes of the default single-threaded run.
 #[test]
 fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_and_without_simd() {
-    let dir = work_dir("bench_identity");
-    let link = Link::Softgl(lib_dir());
-    for src in cprog::bench_programs().unwrap() {
-        let exe = cprog::compile(&src, &link, &dir).unwrap_or_else(|e| panic!("{e}"));
-        let frame = |tag: &str, env: &[(&str, &str)]| bench_frame(&dir, &exe, &src, tag, env);
+    for_each_bench_scene("bench_identity", |src, frame| {
         let base = frame("base", &[("SOFTGL_THREADS", "1")]);
         let variants: [(&str, &[(&str, &str)]); 3] = [
             ("generic", &[("SOFTGL_THREADS", "1"), ("SOFTGL_GENERIC", "1")]),
@@ -861,9 +868,9 @@ fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_a
         ];
         for (tag, env) in variants {
             let d = images::compare(&base, &frame(tag, env), 0);
-            assert_eq!(d.differing, 0, "{}: {} pixels differ with {tag}", stem(&src), d.differing);
+            assert_eq!(d.differing, 0, "{}: {} pixels differ with {tag}", stem(src), d.differing);
         }
-    }
+    });
 }
 
 /// The f64 reference mode (`SOFTGL_REFERENCE=1`) against the default at
@@ -874,22 +881,18 @@ fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_a
 /// the mode is live.
 #[test]
 fn reference_mode_gives_the_default_bytes_except_where_lod_is_taken_per_quad() {
-    let dir = work_dir("bench_reference");
-    let link = Link::Softgl(lib_dir());
-    for src in cprog::bench_programs().unwrap() {
-        let exe = cprog::compile(&src, &link, &dir).unwrap_or_else(|e| panic!("{e}"));
-        let frame = |tag: &str, env: &[(&str, &str)]| bench_frame(&dir, &exe, &src, tag, env);
+    for_each_bench_scene("bench_reference", |src, frame| {
         let base = frame("base", &[]);
         let reference = frame("reference", &[("SOFTGL_REFERENCE", "1")]);
         let d = images::compare(&base, &reference, 0);
-        if stem(&src) == "mipmap_plane" {
+        if stem(src) == "mipmap_plane" {
             let share = d.differing as f64 / (256.0 * 256.0);
             assert!(d.differing > 0, "mipmap_plane: the reference mode changed nothing");
             assert!(share < 0.25, "mipmap_plane: {:.1} % of pixels differ from the reference", 100.0 * share);
         } else {
-            assert_eq!(d.differing, 0, "{}: {} pixels differ from the reference", stem(&src), d.differing);
+            assert_eq!(d.differing, 0, "{}: {} pixels differ from the reference", stem(src), d.differing);
         }
-    }
+    });
 }
 
 // ---------------------------------------------------------------- the Programming Guide gallery

@@ -294,12 +294,21 @@ pub struct FragmentPipeline<'a> {
     pub work: Box<rgba8::Work>,
     /// Fragments that passed the alpha, stencil and depth tests.
     pub samples_passed: u64,
+    /// Spans reach the 8-bit path untextured, which reads compact slots as
+    /// they are; every other reader gets them expanded.
+    reads_compact: bool,
+    /// Uniform runs are stored at once: the 8-bit path with no test, blend
+    /// or texture.
+    stores_runs: bool,
 }
 
 impl<'a> FragmentPipeline<'a> {
     pub fn new(fb: &'a mut Framebuffer, state: &'a FragmentState, textures: &'a texturing::TextureSetup<'a>) -> Self {
         let texture_scratch = textures.is_active().then(texturing::Scratch::new);
-        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0 }
+        let reads_compact = texture_scratch.is_none() && matches!(state.path, SpanPath::Rgba8(_));
+        let plain = matches!(state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: false, blend: false }));
+        let stores_runs = reads_compact && plain && state.alpha_test.is_none();
+        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs }
     }
 }
 
@@ -313,8 +322,7 @@ impl FragmentSink for FragmentPipeline<'_> {
     }
 
     fn uniform_run(&mut self, x: i32, y: i32, len: usize) -> bool {
-        let plain = matches!(self.state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: false, blend: false }));
-        if !plain || self.texture_scratch.is_some() || self.state.alpha_test.is_some() || !self.span.is_constant4(slot::COLOR) {
+        if !self.stores_runs || !self.span.is_constant4(slot::COLOR) {
             return false;
         }
         rgba8::store_run(self.fb, self.span.color(0), x, y, len);
@@ -323,7 +331,7 @@ impl FragmentSink for FragmentPipeline<'_> {
     }
 
     fn flush_scratch(&mut self) {
-        if self.texture_scratch.is_some() || !matches!(self.state.path, SpanPath::Rgba8(_)) {
+        if !self.reads_compact {
             self.span.expand_compact();
         }
         if let Some(scratch) = self.texture_scratch.as_deref_mut() {
