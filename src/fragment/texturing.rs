@@ -252,10 +252,16 @@ crate::cpu::multiversioned! {
 #[inline(always)]
 fn lanes<const QUAD: bool>(unit: usize, bias: f32, smp: &Sampler2D<'_>, span: &Span, st: &mut [[f64; 2]], lambda: &mut [f64]) {
     let eval = if QUAD { LodEvaluation::PerQuad } else { LodEvaluation::PerFragment };
-    for (i, (st, l)) in st.iter_mut().zip(lambda.iter_mut()).enumerate() {
+    // Indices below SPAN_MAX, and the unit's slots checked once, leave the
+    // loop without bounds checks, so that it vectorises.
+    let n = st.len().min(lambda.len()).min(SPAN_MAX);
+    if slot::TEX + 4 * unit + 3 >= slot::COUNT {
+        return;
+    }
+    for i in 0..n {
         let (coord, deriv) = coords_and_derivatives(unit, eval, span, i);
-        *st = [coord[0], coord[1]];
-        *l = smp.lambda(&deriv, bias, eval);
+        st[i] = [coord[0], coord[1]];
+        lambda[i] = smp.lambda(&deriv, bias, eval);
     }
 }
 

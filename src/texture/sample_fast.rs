@@ -148,46 +148,22 @@ impl<'a> Sampler2D<'a> {
     pub fn sample_span(&self, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
         (self.span)(self, st, lambda, live, out)
     }
-
-    /// [`super::sample::sample`] at one fragment.
-    #[inline(always)]
-    fn sample_one<const WS: u8, const WT: u8>(&self, st: [f64; 2], lambda: f64) -> [f64; 4] {
-        let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
-        let st = [nan0(st[0]), nan0(st[1])];
-        if lambda > self.c {
-            match sample::select_levels(self.params, lambda, self.base, self.q) {
-                Levels::One { level, linear } => filter::<WS, WT>(&self.levels[level], st, linear),
-                Levels::Two { levels: [l1, l2], frac, linear } => {
-                    let t1 = filter::<WS, WT>(&self.levels[l1], st, linear);
-                    let t2 = filter::<WS, WT>(&self.levels[l2], st, linear);
-                    let mut t = [0.0; 4];
-                    for ch in 0..4 {
-                        t[ch] = (1.0 - frac) * t1[ch] + frac * t2[ch];
-                    }
-                    t
-                }
-            }
-        } else {
-            filter::<WS, WT>(&self.levels[self.base], st, self.mag_linear)
-        }
-    }
 }
 
 crate::cpu::multiversioned! {
-    /// The span: in one pass over its lanes ([`bilinear_span`]) where every
+    /// The span: in one pass over its lanes where every
     /// fragment reads `level_base` with LINEAR (both filters LINEAR, or every
-    /// λ on the magnification side with a LINEAR magnification filter), else
-    /// fragment by fragment.
+    /// λ on the magnification side with a LINEAR magnification filter)
+    /// ([`level_span`]), else in runs of fragments that read the same levels
+    /// ([`mip_span`]).
     fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
         let magnified = || lambda.iter().all(|&l| !(l > smp.c));
         let one_bilinear = smp.mag_linear && (smp.params.min_filter == GL_LINEAR || magnified());
         if one_bilinear {
-            bilinear_span::<WS, WT>(&smp.levels[smp.base], st, live, out);
+            level_span::<WS, WT>(&smp.levels[smp.base], true, st, live, out);
             return;
         }
-        for (((o, &c), &l), &on) in out.iter_mut().zip(st).zip(lambda).zip(live) {
-            *o = if on { smp.sample_one::<WS, WT>(c, l) } else { [0.0, 0.0, 0.0, 1.0] };
-        }
+        mip_span::<WS, WT>(smp, st, lambda, live, out);
     }
 }
 
@@ -213,81 +189,170 @@ fn linear_taps_lane<const W: u8>(s: f64, n: i32) -> ([i32; 2], f64) {
     let taps = if W == REPEAT {
         [if i0 < 0 { i0.wrapping_add(n) } else { i0 }, if i1 >= n { i1.wrapping_sub(n) } else { i1 }]
     } else {
-        [i0.clamp(0, n - 1), i1.clamp(0, n - 1)]
+        [i0.max(0).min(n - 1), i1.max(0).min(n - 1)]
     };
     (taps, x - f)
 }
 
-/// [`filter`] with LINEAR on one level for a span of fragments, lane by
-/// lane: first every fragment's texel indices and weights (vectorised),
-/// then the weighted sums. The weights and the order of the sums are
-/// `filter`'s; a tap of weight 0, which `filter` skips, adds `0 · t = +0`
-/// to a sum of non-negative products here (stored texels are finite and
-/// non-negative), which leaves it as it is. Lanes with `live` false get
-/// opaque black.
+/// The generic sampler's `filter` on one level for a run of fragments,
+/// lane by lane: first every fragment's four texel indices and weights
+/// ([`taps`]; vectorised), then the weighted sums. Lanes with `live` false
+/// get opaque black.
 #[inline(always)]
-fn bilinear_span<const WS: u8, const WT: u8>(lv: &Level<'_>, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
-    let n = st.len().min(live.len()).min(out.len()).min(SPAN_MAX);
-    let mut i = [[0i32; SPAN_MAX]; 2];
-    let mut j = [[0i32; SPAN_MAX]; 2];
-    let (mut a, mut b) = ([0.0f64; SPAN_MAX], [0.0f64; SPAN_MAX]);
-    for k in 0..n {
-        let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
-        let (ti, fa) = linear_taps_lane::<WS>(nan0(st[k][0]), lv.width);
-        let (tj, fb) = linear_taps_lane::<WT>(nan0(st[k][1]), lv.height);
-        (i[0][k], i[1][k], j[0][k], j[1][k], a[k], b[k]) = (ti[0], ti[1], tj[0], tj[1], fa, fb);
-    }
-    let width = lv.width as usize;
-    for k in 0..n {
-        let (r0, r1) = (j[0][k] as usize * width, j[1][k] as usize * width);
-        let index = [r0 + i[0][k] as usize, r0 + i[1][k] as usize, r1 + i[0][k] as usize, r1 + i[1][k] as usize];
-        let (wj0, wj1) = ((1.0 - b[k]) * 1.0, b[k] * 1.0);
-        let weight = [(1.0 - a[k]) * wj0, a[k] * wj0, (1.0 - a[k]) * wj1, a[k] * wj1];
-        let mut acc = [0.0f64; 4];
-        for tap in 0..4 {
-            let t = lv.texels.get(index[tap]).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
-            for ch in 0..4 {
-                acc[ch] += weight[tap] * t[ch] as f64;
-            }
-        }
-        out[k] = if live[k] { acc } else { [0.0, 0.0, 0.0, 1.0] };
+fn level_span<const WS: u8, const WT: u8>(lv: &Level<'_>, linear: bool, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
+    // The filter as a constant in each copy of the loops, so that both vectorise.
+    if linear {
+        level_span_of::<WS, WT, true>(lv, st, live, out)
+    } else {
+        level_span_of::<WS, WT, false>(lv, st, live, out)
     }
 }
 
-/// The generic sampler's `filter` for a borderless 2D level whose indices
-/// the wrap modes keep inside it: the same taps ([`linear_taps_lane`] is
-/// `linear_taps` for these wrap modes), the same weights
-/// `w = w_s · (w_t · 1)`, summed in the same order. `filter` skips a tap
-/// of weight 0; adding `0 · t = +0` to a sum of non-negative products, as
-/// here, leaves it as it is (stored texels are finite and non-negative).
+/// [`level_span`] for one filter (`LINEAR` or NEAREST).
 #[inline(always)]
-fn filter<const WS: u8, const WT: u8>(lv: &Level<'_>, st: [f64; 2], linear: bool) -> [f64; 4] {
-    let row = |j: i32| j as usize * lv.width as usize;
-    let texel = |i: i32, r: usize| lv.texels.get(r + i as usize).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
-    let mut acc = [0.0f64; 4];
+fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool>(lv: &Level<'_>, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
+    let n = st.len().min(live.len()).min(out.len()).min(SPAN_MAX);
+    if lv.texels.is_empty() {
+        // Not an accepted level (every one has texels); nothing to read.
+        out[..n].fill([0.0, 0.0, 0.0, 1.0]);
+        return;
+    }
+    let last = (lv.texels.len() - 1).min(i32::MAX as usize) as i32;
+    let mut index = [[0i32; SPAN_MAX]; 4];
+    let mut weight = [[0.0f64; SPAN_MAX]; 4];
+    for k in 0..n {
+        let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
+        let (i, w) = taps::<WS, WT>(lv, [nan0(st[k][0]), nan0(st[k][1])], LINEAR);
+        for tap in 0..4 {
+            // The clamp changes no index (the wrap keeps them in the image);
+            // it lets the sums below read without a bounds check.
+            (index[tap][k], weight[tap][k]) = (i[tap].max(0).min(last), w[tap]);
+        }
+    }
+    for k in 0..n {
+        // A branch, not a select: fragment by fragment, each tap is one
+        // load of its four channels (a loop vectorised across fragments
+        // would gather them channel by channel, which is slower).
+        if !live[k] {
+            out[k] = [0.0, 0.0, 0.0, 1.0];
+            continue;
+        }
+        let mut acc = [0.0f64; 4];
+        for tap in 0..4 {
+            // SAFETY: index[tap][k] lies in 0 ..= last < texels.len().
+            let t = unsafe { *lv.texels.get_unchecked(index[tap][k] as usize) };
+            for ch in 0..4 {
+                acc[ch] += weight[tap][k] * t[ch] as f64;
+            }
+        }
+        out[k] = acc;
+    }
+}
+
+/// The taps of the generic sampler's `filter` on a borderless 2D level
+/// whose indices the wrap modes keep inside it, as four texel indices and
+/// four weights:
+/// LINEAR's ([`linear_taps_lane`] is `linear_taps` for these wrap modes)
+/// with `filter`'s weights `w = w_s · (w_t · 1)`, or NEAREST's one texel
+/// with weight 1 and three taps of weight 0. Summed in tap order from
+/// `+0`, they give `filter`'s bits: `filter` skips a tap of weight 0, and
+/// adding `0 · t = +0` to a sum of non-negative products leaves it as it
+/// is (stored texels are finite and non-negative).
+#[inline(always)]
+fn taps<const WS: u8, const WT: u8>(lv: &Level<'_>, st: [f64; 2], linear: bool) -> ([i32; 4], [f64; 4]) {
+    // Indices are below w · h ≤ (2¹² + 2)², so the i32 products are exact.
     if linear {
         let ([i0, i1], a) = linear_taps_lane::<WS>(st[0], lv.width);
         let ([j0, j1], b) = linear_taps_lane::<WT>(st[1], lv.height);
-        for (j, wj) in [(j0, 1.0 - b), (j1, b)] {
-            let (r, wjk) = (row(j), wj * 1.0);
-            for (i, wi) in [(i0, 1.0 - a), (i1, a)] {
-                let w = wi * wjk;
-                let t = texel(i, r);
-                for ch in 0..4 {
-                    acc[ch] += w * t[ch] as f64;
+        let (r0, r1) = (j0.wrapping_mul(lv.width), j1.wrapping_mul(lv.width));
+        let index = [r0.wrapping_add(i0), r0.wrapping_add(i1), r1.wrapping_add(i0), r1.wrapping_add(i1)];
+        (index, [(1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b])
+    } else {
+        let i = sample::nearest_index(wrap_of(WS), st[0], lv.width);
+        let j = sample::nearest_index(wrap_of(WT), st[1], lv.height);
+        let t = j.wrapping_mul(lv.width).wrapping_add(i);
+        ([t; 4], [1.0, 0.0, 0.0, 0.0])
+    }
+}
+
+/// The levels and filter a fragment reads: [`sample::select_levels`] on
+/// the minification side of c, `level_base` with the magnification filter
+/// on the other. Fragments with the same choice form the runs of
+/// [`mip_span`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Choice {
+    levels: [u8; 2],
+    /// Two levels, blended by the fragment's frac.
+    two: bool,
+    linear: bool,
+}
+
+/// The generic sampler at every live fragment of a span, for any filters
+/// and levels: first each fragment's [`Choice`] and frac, then, for each
+/// run of fragments with the same choice, its level(s) through
+/// [`level_span`], and for two levels `(1 − frac) · τ₁ + frac · τ₂`
+/// (§3.8.8), as `sample` computes them. Lanes with `live` false get opaque
+/// black (they join the run they are in, so as not to break it).
+#[inline(always)]
+fn mip_span<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
+    let n = st.len().min(lambda.len()).min(live.len()).min(out.len()).min(SPAN_MAX);
+    let mut choice = [Choice::default(); SPAN_MAX];
+    let mut frac = [0.0f64; SPAN_MAX];
+    let level_u8 = |l: usize| l.min(MAX_LEVELS - 1) as u8;
+    let mut previous = None;
+    for k in 0..n {
+        if !live[k] {
+            continue;
+        }
+        let c = if lambda[k] > smp.c {
+            match sample::select_levels(smp.params, lambda[k], smp.base, smp.q) {
+                Levels::One { level, linear } => Choice { levels: [level_u8(level); 2], two: false, linear },
+                Levels::Two { levels: [l1, l2], frac: f, linear } => {
+                    frac[k] = f;
+                    Choice { levels: [level_u8(l1), level_u8(l2)], two: true, linear }
+                }
+            }
+        } else {
+            Choice { levels: [level_u8(smp.base); 2], two: false, linear: smp.mag_linear }
+        };
+        choice[k] = c;
+        // Dead lanes before the first live one take its choice.
+        if previous.is_none() {
+            choice[..k].fill(c);
+        }
+        previous = Some(c);
+    }
+    let Some(mut run_choice) = previous else {
+        out[..n].fill([0.0, 0.0, 0.0, 1.0]);
+        return;
+    };
+    for k in 0..n {
+        if live[k] {
+            run_choice = choice[k];
+        } else {
+            choice[k] = run_choice;
+        }
+    }
+    let mut second = [[0.0f64; 4]; SPAN_MAX];
+    let mut k = 0;
+    while k < n {
+        let c = choice[k];
+        let end = (k + 1..n).find(|&e| choice[e] != c).unwrap_or(n);
+        let level = |d: usize| smp.levels[c.levels[d] as usize];
+        let (st, live, frac) = (&st[k..end], &live[k..end], &frac[k..end]);
+        level_span::<WS, WT>(&level(0), c.linear, st, live, &mut out[k..end]);
+        if c.two {
+            level_span::<WS, WT>(&level(1), c.linear, st, live, &mut second[k..end]);
+            for (((t, t2), &f), &on) in out[k..end].iter_mut().zip(&second[k..end]).zip(frac).zip(live) {
+                if on {
+                    for ch in 0..4 {
+                        t[ch] = (1.0 - f) * t[ch] + f * t2[ch];
+                    }
                 }
             }
         }
-    } else {
-        let (ws, wt) = (wrap_of(WS), wrap_of(WT));
-        let i = sample::nearest_index(ws, st[0], lv.width);
-        let j = sample::nearest_index(wt, st[1], lv.height);
-        let t = texel(i, row(j));
-        for ch in 0..4 {
-            acc[ch] += 1.0 * t[ch] as f64;
-        }
+        k = end;
     }
-    acc
 }
 
 #[cfg(test)]
@@ -328,6 +393,8 @@ mod tests {
         base_level: i32,
         max_level: i32,
         points: Vec<([f64; 2], f64)>,
+        /// Which points are live (the rest must come back opaque black).
+        live: Vec<bool>,
     }
 
     fn case() -> impl Strategy<Value = Case> {
@@ -340,7 +407,7 @@ mod tests {
             [0..5usize, 0..5usize],
             0..3i32,
             prop_oneof![Just(1000), 0..6i32],
-            proptest::collection::vec(([coordinate(), coordinate()], lambda()), 1..64),
+            proptest::collection::vec(([coordinate(), coordinate()], lambda(), proptest::bool::weighted(0.8)), 1..64),
         )
             .prop_map(|(size, seed, fine, min, mag_linear, wrap, base_level, max_level, points)| Case {
                 size,
@@ -351,7 +418,8 @@ mod tests {
                 wrap,
                 base_level,
                 max_level,
-                points,
+                live: points.iter().map(|p| p.2).collect(),
+                points: points.into_iter().map(|p| (p.0, p.1)).collect(),
             })
     }
 
@@ -369,7 +437,9 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(3000))]
 
-        /// Every accepted texture samples to the generic sampler's bits.
+        /// Every accepted texture samples to the generic sampler's bits at
+        /// every live fragment of a span (whose fragments may read different
+        /// levels), and dead fragments come back opaque black.
         #[test]
         fn fast_sampler_gives_the_generic_samplers_bits(c in case()) {
             let tex = object(&c);
@@ -381,9 +451,9 @@ mod tests {
             let st: Vec<[f64; 2]> = c.points.iter().map(|p| p.0).collect();
             let lambdas: Vec<f64> = c.points.iter().map(|p| p.1).collect();
             let mut out = vec![[0.0f64; 4]; st.len()];
-            smp.sample_span(&st, &lambdas, &vec![true; st.len()], &mut out);
+            smp.sample_span(&st, &lambdas, &c.live, &mut out);
             for (k, (st, l)) in c.points.iter().enumerate() {
-                let want = sample(&tex, [st[0], st[1], 0.25], *l);
+                let want = if c.live[k] { sample(&tex, [st[0], st[1], 0.25], *l) } else { [0.0, 0.0, 0.0, 1.0] };
                 prop_assert_eq!(out[k].map(f64::to_bits), want.map(f64::to_bits), "at {:?}, λ {}", st, l);
             }
         }
