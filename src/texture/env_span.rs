@@ -87,6 +87,7 @@ crate::cpu::multiversioned! {
 /// operand of the source, as [`super::env`] takes it. A plain colour or
 /// alpha operand is the source's own lane; the others are computed into
 /// `scratch`.
+#[inline(always)]
 fn operand_lane<'a>(src: Source, op: Operand, channel: usize, k: &Combiner, inp: &'a SpanInputs, scratch: &'a mut Lane) -> &'a [f64] {
     let len = inp.len.min(SPAN_MAX);
     let s = inp.s;
@@ -122,6 +123,7 @@ fn operand_lane<'a>(src: Source, op: Operand, channel: usize, k: &Combiner, inp:
 }
 
 /// The lanes of a function's arguments (up to three) for one channel.
+#[inline(always)]
 fn arguments<'a>(f: Func, src: &[Source; 3], op: &[Operand; 3], channel: usize, k: &Combiner, inp: &'a SpanInputs, scratch: &'a mut [Lane; 3]) -> [&'a [f64]; 3] {
     let [s0, s1, s2] = scratch;
     let n = arity(f);
@@ -132,6 +134,7 @@ fn arguments<'a>(f: Func, src: &[Source; 3], op: &[Operand; 3], channel: usize, 
 }
 
 /// How many arguments a function reads.
+#[inline(always)]
 fn arity(f: Func) -> usize {
     match f {
         Func::Replace => 1,
