@@ -66,7 +66,9 @@ pub fn snapped_area(v: [&Corner; 3]) -> i64 {
 /// Rasterizes one triangle into `sink`, restricted to `rect`; with a
 /// polygon stipple (§3.5.6), only the pixels whose bit (x mod 32 of row
 /// y mod 32) is set.
-pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Option<&[u32; 32]>, sink: &mut impl FragmentSink) {
+/// `scratch` is working memory kept across triangles (its contents do
+/// not matter), so that no triangle clears or copies its set-up.
+pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Option<&[u32; 32]>, scratch: &mut TriangleScratch, sink: &mut impl FragmentSink) {
     let mut p = v.map(snap);
     let mut v = v;
     let mut area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
@@ -100,18 +102,18 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
     // k's barycentric weight.
     let e = [Edge::new(p[1], p[2]), Edge::new(p[2], p[0]), Edge::new(p[0], p[1])];
     let inv_area = 1.0 / area as f64;
-    let setup = Interpolation::new(v, mask, &e, inv_area);
-    // Barycentric weights of a span's fragments (working memory, written
-    // before it is read).
-    let mut l1 = [0.0f64; SPAN_MAX];
-    let mut l2 = [0.0f64; SPAN_MAX];
+    // The barycentric weights of a span's fragments are written before
+    // they are read.
+    let TriangleScratch { setup, l1, l2 } = scratch;
+    setup.init(v, mask, &e, inv_area);
+    let setup = &*setup;
     // Nothing varies and z is not read: every fragment has the values of
     // the first, so a sink that can may take whole rows at once.
     let mut runs = !setup.weighted && stipple.is_none();
     if runs {
         let span = sink.scratch();
         span.begin_planar(px0 as i32, py0 as i32, 1);
-        fill_span(&setup, span, 1, &mut l1, &mut l2);
+        fill_span(setup, span, 1, l1, l2);
     }
 
     for py in py0..=py1 {
@@ -153,15 +155,48 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
                 barycentric(e[1].at(x, py), e[1].step_x(), inv_area, &mut l1[..len]);
                 barycentric(e[2].at(x, py), e[2].step_x(), inv_area, &mut l2[..len]);
             }
-            fill_span(&setup, span, len, &mut l1, &mut l2);
+            fill_span(setup, span, len, l1, l2);
             sink.flush_scratch();
             x += len as i64;
         }
     }
 }
 
+/// The rasterizer's working memory, kept by its caller across triangles:
+/// the set-up of the triangle being drawn (over a kilobyte) and the
+/// barycentric weights of its current span.
+pub struct TriangleScratch {
+    setup: Interpolation,
+    l1: [f64; SPAN_MAX],
+    l2: [f64; SPAN_MAX],
+}
+
+impl TriangleScratch {
+    pub fn new() -> Box<TriangleScratch> {
+        Box::new(TriangleScratch {
+            setup: Interpolation {
+                z0: 0.0,
+                dz: [0.0; 2],
+                q: [0.0; 3],
+                perspective: false,
+                slots: [0; slot::COUNT],
+                base: [[0.0; 3]; slot::COUNT],
+                count: 0,
+                depth: false,
+                weighted: false,
+                grad: [[0.0; 2]; slot::COUNT],
+                inv_w_grad: [0.0; 2],
+            },
+            l1: [0.0; SPAN_MAX],
+            l2: [0.0; SPAN_MAX],
+        })
+    }
+}
+
 /// Per-triangle interpolation setup: for each consumed attribute, its value
-/// at vertex 0 and its differences to vertices 1 and 2.
+/// at vertex 0 and its differences to vertices 1 and 2. Only the entries of
+/// the consumed slots are meaningful (`slots[..count]`, `base[..count]`,
+/// `grad[s]` for those slots); the rest are left from earlier triangles.
 struct Interpolation {
     z0: f64,
     dz: [f64; 2],
@@ -181,10 +216,9 @@ struct Interpolation {
 }
 
 impl Interpolation {
-    // Inlined, so that the set-up (over a kilobyte) is built in the
-    // rasterizer's frame rather than copied there.
+    /// The set-up of a triangle, written in place over the previous one's.
     #[inline(always)]
-    fn new(v: [&Corner; 3], mask: &AttrMask, e: &[Edge; 3], inv_area: f64) -> Self {
+    fn init(&mut self, v: [&Corner; 3], mask: &AttrMask, e: &[Edge; 3], inv_area: f64) {
         let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
         // Barycentric weights 1 and 2 change per pixel by these (edge k's
         // value over the area is weight k).
@@ -193,30 +227,25 @@ impl Interpolation {
             [e[2].step_x() as f64 * inv_area, (e[2].dx * 256) as f64 * inv_area],
         ];
         let plane_grad = |n: [f64; 3]| [0, 1].map(|a| (n[1] - n[0]) * dl[0][a] + (n[2] - n[0]) * dl[1][a]);
-        let mut it = Interpolation {
-            z0: v[0].z,
-            dz: [v[1].z - v[0].z, v[2].z - v[0].z],
-            q,
-            perspective: !(q[0] == q[1] && q[1] == q[2]),
-            slots: [0; slot::COUNT],
-            base: [[0.0; 3]; slot::COUNT],
-            count: 0,
-            depth: mask.depth,
-            weighted: false,
-            grad: [[0.0; 2]; slot::COUNT],
-            inv_w_grad: plane_grad(q),
-        };
+        let it = self;
+        it.z0 = v[0].z;
+        it.dz = [v[1].z - v[0].z, v[2].z - v[0].z];
+        it.q = q;
+        it.perspective = !(q[0] == q[1] && q[1] == q[2]);
+        it.count = 0;
+        it.depth = mask.depth;
+        it.inv_w_grad = plane_grad(q);
         for (k, s) in mask.iter().enumerate() {
+            let (Some(slot), Some(base)) = (it.slots.get_mut(it.count), it.base.get_mut(it.count)) else { break };
             let a = [0, 1, 2].map(|i| v[i].attrs.get(k).copied().unwrap_or(0.0));
             let a0 = a[0];
-            it.slots[it.count] = s;
-            it.base[it.count] = [a0, a[1] - a0, a[2] - a0];
+            *slot = s;
+            *base = [a0, a[1] - a0, a[2] - a0];
             it.grad[s] = plane_grad([0, 1, 2].map(|i| a[i] * q[i]));
             it.count += 1;
         }
         let varies = it.base[..it.count].iter().any(|&[_, d1, d2]| !(d1 == 0.0 && d2 == 0.0));
         it.weighted = it.depth || it.perspective || varies;
-        it
     }
 }
 
@@ -375,7 +404,7 @@ mod tests {
             let rect = PixelRect { x0: rect.0, y0: rect.1, x1: rect.2, y1: rect.3 };
             let draw = |takes_runs: bool| {
                 let mut r = Recorder { span: Box::new(Span::new()), takes_runs, runs: 0, fragments: Vec::new() };
-                rasterize([&corner(0), &corner(1), &corner(2)], rect, &mask, None, &mut r);
+                rasterize([&corner(0), &corner(1), &corner(2)], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
                 r.fragments.sort();
                 (r.fragments, r.runs)
             };

@@ -700,6 +700,7 @@ fn balanced_bands(jobs: &[Job], rect: &PixelRect, y0: i32, y1: i32, n: usize) ->
 fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, band: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
     let (tri_rect, rect) = (tri_rect.intersect(&band), rect.intersect(&band));
     let mut sink = FragmentPipeline::new(fb, fs, textures);
+    let mut scratch = raster::triangle::TriangleScratch::new();
     let c = |p: &Packed| list.corner(p);
     for (k, job) in list.jobs.iter().enumerate() {
         // The memory of the primitive a few jobs on is fetched while this
@@ -715,7 +716,7 @@ fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: 
         match job {
             Job::Point(v, size) => raster::point::rasterize(&c(v), *size, rect, &fs.attr_mask, &mut sink),
             Job::Line(a, b, width, stipple) => raster::line::rasterize(&c(a), &c(b), *width, rect, &fs.attr_mask, *stipple, &mut sink),
-            Job::Triangle(t) => raster::triangle::rasterize([&c(&t[0]), &c(&t[1]), &c(&t[2])], tri_rect, &fs.attr_mask, stipple, &mut sink),
+            Job::Triangle(t) => raster::triangle::rasterize([&c(&t[0]), &c(&t[1]), &c(&t[2])], tri_rect, &fs.attr_mask, stipple, &mut scratch, &mut sink),
         }
     }
     sink.samples_passed
