@@ -151,11 +151,10 @@ impl<'a> Sampler2D<'a> {
 }
 
 crate::cpu::multiversioned! {
-    /// The span: in one pass over its lanes where every
-    /// fragment reads `level_base` with LINEAR (both filters LINEAR, or every
-    /// λ on the magnification side with a LINEAR magnification filter)
-    /// ([`level_span`]), else in runs of fragments that read the same levels
-    /// ([`mip_span`]).
+    /// The span: as one run ([`level_span`]) where every fragment reads
+    /// `level_base` with LINEAR (both filters LINEAR, or every λ on the
+    /// magnification side with a LINEAR magnification filter), else in runs
+    /// of fragments that read the same levels ([`mip_span`]).
     fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
         let magnified = || lambda.iter().all(|&l| !(l > smp.c));
         let one_bilinear = smp.mag_linear && (smp.params.min_filter == GL_LINEAR || magnified());
@@ -251,8 +250,8 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool>(lv: &Level<'_>,
 
 /// The taps of the generic sampler's `filter` on a borderless 2D level
 /// whose indices the wrap modes keep inside it, as four texel indices and
-/// four weights:
-/// LINEAR's ([`linear_taps_lane`] is `linear_taps` for these wrap modes)
+/// four weights: LINEAR's ([`linear_taps_lane`] is `linear_taps` for these
+/// wrap modes)
 /// with `filter`'s weights `w = w_s · (w_t · 1)`, or NEAREST's one texel
 /// with weight 1 and three taps of weight 0. Summed in tap order from
 /// `+0`, they give `filter`'s bits: `filter` skips a tap of weight 0, and
