@@ -16,7 +16,7 @@ pub struct DepthBuffer {
 impl DepthBuffer {
     pub fn new(bits: u32, width: i32, height: i32) -> Self {
         let n = width.max(0) as usize * height.max(0) as usize;
-        DepthBuffer { bits, width, height, data: vec![0; n].into(), y0: 0 }
+        DepthBuffer { bits, width, height, data: Storage::zeroed(n), y0: 0 }
     }
 
     /// The stored value that represents 1.0.

@@ -1,5 +1,10 @@
 //! Storage of the depth and stencil buffers: owned by the context, or, for
 //! a row band handed to a worker thread, a view of the owner's memory.
+//!
+//! A large buffer is placed on a 2 MiB boundary and, on Linux, marked for
+//! transparent huge pages (`madvise(MADV_HUGEPAGE)`, a hint the kernel may
+//! ignore): small primitives scattered over the screen touch a new 4 KiB
+//! page on almost every row, and each such page costs a TLB miss.
 
 use std::ops::{Deref, DerefMut};
 
@@ -8,7 +13,50 @@ use crate::ffi::boundary::ExternalSlice;
 #[derive(Debug)]
 pub enum Storage<T> {
     Owned(Vec<T>),
+    /// `len` elements from `start` of a vector allocated larger, so that
+    /// they begin on a huge-page boundary ([`Storage::zeroed`]).
+    Aligned { vec: Vec<T>, start: usize, len: usize },
     View(ExternalSlice<T>),
+}
+
+/// The size of a transparent huge page on x86-64 and most 64-bit Linux.
+const HUGE_PAGE: usize = 2 << 20;
+
+impl Storage<u32> {
+    /// `n` zeros. A buffer of at least two huge pages starts on a huge-page
+    /// boundary, its whole huge pages advised as such; smaller ones are a
+    /// plain vector (a huge page would add resident memory for nothing).
+    pub fn zeroed(n: usize) -> Self {
+        let pad = HUGE_PAGE / std::mem::size_of::<u32>();
+        if n.saturating_mul(std::mem::size_of::<u32>()) < 2 * HUGE_PAGE || !cfg!(target_os = "linux") {
+            return Storage::Owned(vec![0; n]);
+        }
+        // Zeroed memory from the allocator is not touched until written, so
+        // the advice comes before any page is faulted in.
+        let vec: Vec<u32> = vec![0; n + pad];
+        let addr = vec.as_ptr() as usize;
+        let start = (addr.next_multiple_of(HUGE_PAGE) - addr) / std::mem::size_of::<u32>();
+        let start = start.min(pad);
+        advise_huge_pages(&vec[start..start + n]);
+        Storage::Aligned { vec, start, len: n }
+    }
+}
+
+/// Asks for huge pages over the whole huge pages of `s` (no effect
+/// elsewhere, and none if the kernel declines).
+fn advise_huge_pages<T>(s: &[T]) {
+    #[cfg(target_os = "linux")]
+    {
+        let begin = s.as_ptr() as usize;
+        let end = (begin + std::mem::size_of_val(s)) & !(HUGE_PAGE - 1);
+        if end > begin && begin % HUGE_PAGE == 0 {
+            // SAFETY: the range lies inside `s`'s allocation; the advice
+            // changes how its pages are backed, never their contents.
+            unsafe { libc::madvise(begin as *mut libc::c_void, end - begin, libc::MADV_HUGEPAGE) };
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = s;
 }
 
 impl<T> Deref for Storage<T> {
@@ -16,6 +64,7 @@ impl<T> Deref for Storage<T> {
     fn deref(&self) -> &[T] {
         match self {
             Storage::Owned(v) => v,
+            Storage::Aligned { vec, start, len } => &vec[*start..*start + *len],
             Storage::View(s) => s.as_slice(),
         }
     }
@@ -25,6 +74,7 @@ impl<T> DerefMut for Storage<T> {
     fn deref_mut(&mut self) -> &mut [T] {
         match self {
             Storage::Owned(v) => v,
+            Storage::Aligned { vec, start, len } => &mut vec[*start..*start + *len],
             Storage::View(s) => s.as_mut_slice(),
         }
     }
@@ -40,5 +90,27 @@ impl<T> From<Vec<T>> for Storage<T> {
 impl<T: Clone> Clone for Storage<T> {
     fn clone(&self) -> Self {
         Storage::Owned(self.to_vec())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zeroed_storage_is_n_zeros_and_large_buffers_start_on_a_huge_page() {
+        for n in [0, 1, 1000, HUGE_PAGE / 4 - 1, HUGE_PAGE / 2, HUGE_PAGE / 2 + 3, 1 << 20] {
+            let mut s = Storage::zeroed(n);
+            assert_eq!(s.len(), n);
+            assert!(s.iter().all(|&v| v == 0));
+            if n * 4 >= 2 * HUGE_PAGE && cfg!(target_os = "linux") {
+                assert_eq!(s.as_ptr() as usize % HUGE_PAGE, 0, "{n} elements");
+            }
+            if let Some(last) = s.last_mut() {
+                *last = 7;
+            }
+            let copy = s.clone();
+            assert_eq!(&copy[..], &s[..]);
+        }
     }
 }
