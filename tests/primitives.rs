@@ -1277,3 +1277,61 @@ fn draw_elements_with_shared_vertices_gives_the_image_of_the_same_vertices_unsha
     assert!(shared.chunks(4).filter(|p| p[..3] != [0, 0, 0]).count() > 90 * 90, "the grid covers the canvas");
     assert!(shared == unshared, "glDrawElements differs from glDrawArrays on the same vertices");
 }
+
+/// A grid whose triangles cross the near and far planes and a client clip
+/// plane, its vertices shared through glDrawElements (where an array draw
+/// tests each vertex against the clip planes once, for all its triangles):
+/// the image is that of glDrawArrays over the same vertices copied out per
+/// element, and the clipping shows (the clip plane's side is empty, and
+/// triangles beyond the near and far planes are cut).
+#[test]
+fn draw_elements_clips_shared_vertices_as_it_clips_unshared_ones() {
+    const N: usize = 25;
+    let o = Offscreen::new(96, 96);
+    o.pixel_projection();
+    let (mut xyz, mut rgba) = (Vec::new(), Vec::new());
+    for j in 0..N {
+        for i in 0..N {
+            // Eye z from −1.6 to 1.6 across the grid: the view volume keeps −1 ≤ z ≤ 1.
+            let z = (i as f32 / (N - 1) as f32) * 3.2 - 1.6;
+            xyz.extend([i as f32 * 4.0, j as f32 * 4.0, z]);
+            rgba.extend([200, (j * 10) as u8, (i * 10) as u8, 255]);
+        }
+    }
+    let mut indices: Vec<u32> = Vec::new();
+    for j in 0..N - 1 {
+        for i in 0..N - 1 {
+            let k = (j * N + i) as u32;
+            indices.extend([k, k + 1, k + N as u32 + 1, k, k + N as u32 + 1, k + N as u32]);
+        }
+    }
+    // Keep y ≥ 20 (eye coordinates are pixels here).
+    unsafe { glClipPlane(GL_CLIP_PLANE0, [0.0f64, 1.0, 0.0, -20.0].as_ptr()) };
+    glEnable(GL_CLIP_PLANE0);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    let draw = |xyz: &[f32], rgba: &[u8], elements: Option<&[u32]>| {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
+        glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba.as_ptr().cast());
+        match elements {
+            Some(e) => unsafe { glDrawElements(GL_TRIANGLES, e.len() as GLsizei, GL_UNSIGNED_INT, e.as_ptr().cast()) },
+            None => glDrawArrays(GL_TRIANGLES, 0, (xyz.len() / 3) as GLsizei),
+        }
+        snapshot(&o)
+    };
+    let shared = draw(&xyz, &rgba, Some(&indices));
+    let (mut x2, mut c2) = (Vec::new(), Vec::new());
+    for &k in &indices {
+        let k = k as usize;
+        x2.extend_from_slice(&xyz[3 * k..3 * k + 3]);
+        c2.extend_from_slice(&rgba[4 * k..4 * k + 4]);
+    }
+    let unshared = draw(&x2, &c2, None);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let drawn = |x: i32, y: i32| shared[4 * (y * 96 + x) as usize] != 0;
+    assert!(drawn(48, 60), "the middle of the grid is drawn");
+    assert!(!drawn(48, 10), "below the clip plane nothing is drawn");
+    assert!(!drawn(2, 60) && !drawn(94, 60), "beyond the far and near planes nothing is drawn");
+    assert!(shared == unshared, "glDrawElements clips differently from glDrawArrays on the same vertices");
+}

@@ -117,6 +117,7 @@ fn intersect(a: &Vertex, b: &Vertex, da: Dd, db: Dd, edge: bool) -> Vertex {
         v.attrs[i] = a.attrs[i] + tf * (b.attrs[i] - a.attrs[i]);
     }
     v.edge = edge;
+    v.inside = None;
     v
 }
 

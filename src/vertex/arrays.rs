@@ -137,6 +137,10 @@ impl Context {
         let size = count.next_power_of_two().clamp(1, VERTEX_CACHE);
         let mut cache: Vec<Option<(usize, Vertex)>> = if may_repeat { vec![None; size] } else { Vec::new() };
         let mut cur = self.state.current.clone();
+        // Where elements can repeat, each vertex is tested against the
+        // polygon clip planes once, here, rather than by every triangle
+        // that shares it.
+        let planes = super::primitive::polygon_clip_planes(&self.state, &self.derived);
         // Appends element i's vertex to `out` (false: it does not load).
         // Built where it is stored, not returned through temporaries: a
         // vertex is a few hundred bytes.
@@ -149,6 +153,9 @@ impl Context {
             }
             let Some(p) = load_element(&mut cur, mem, i) else { return false };
             out.push(transform_vertex(derived, p, &cur, &state.lighting));
+            if let (true, Some(v)) = (may_repeat, out.last_mut()) {
+                v.inside = Some(crate::clip::surely_inside_all(v, &planes));
+            }
             if let (Some(slot), Some(v)) = (cache.get_mut(i % size), out.last()) {
                 *slot = Some((i, *v));
             }

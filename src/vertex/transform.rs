@@ -85,7 +85,7 @@ pub fn transform_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting
         let w = if e.w != 0.0 && e.w.is_finite() { e.w } else { 1.0 };
         attrs[slot::EYE_DISTANCE] = (e.truncate() / w).length();
     }
-    Vertex { clip: clip.to_array(), attrs, edge: cur.edge_flag }
+    Vertex { clip: clip.to_array(), attrs, edge: cur.edge_flag, inside: None }
 }
 
 impl Context {
