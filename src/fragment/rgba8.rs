@@ -159,7 +159,7 @@ crate::cpu::multiversioned! {
         // One colour and no blend: the same word at every live pixel,
         // selected against the stored one (no branch per fragment).
         if uniform {
-            let word = (0..4).fold(0u32, |w, c| w | (src[c][0] << shift[c]));
+            let word = pack(&shift, [src[0][0], src[1][0], src[2][0], src[3][0]]);
             let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
             for (px, &l) in row.chunks_exact_mut(4).zip(&live[..len]) {
                 let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
@@ -189,7 +189,7 @@ crate::cpu::multiversioned! {
             }
             _ => src,
         };
-        let word = |i: usize| (out[0][i] << shift[0]) | (out[1][i] << shift[1]) | (out[2][i] << shift[2]) | (out[3][i] << shift[3]);
+        let word = |i: usize| pack(&shift, [out[0][i], out[1][i], out[2][i], out[3][i]]);
         // Without a test every fragment lives: the store loop then has no
         // branch (and vectorises).
         if !DEPTH && fs.alpha_test.is_none() {
@@ -207,13 +207,20 @@ crate::cpu::multiversioned! {
     }
 }
 
+/// The 32-bit word of one pixel: 8-bit channels R, G, B, A at the bit
+/// positions `shift` of the buffer's layout.
+#[inline(always)]
+fn pack(shift: &[u32; 4], c: [u32; 4]) -> u32 {
+    (c[0] << shift[0]) | (c[1] << shift[1]) | (c[2] << shift[2]) | (c[3] << shift[3])
+}
+
 /// Stores `color` (in units of 1/255, converted as every fragment is) at
 /// pixels `x..x + len` of row `y`: what the path does for a run of
 /// fragments of one colour with no test and no blend, at any length.
 pub fn store_run(fb: &mut Framebuffer, color: [f64; 4], x: i32, y: i32, len: usize) {
     let Some(cb) = fb.color.as_mut() else { return };
     let shift = cb.layout.rgba.map(|k| 8 * k as u32);
-    let word = (0..4).fold(0u32, |w, c| w | (to_u8(color[c]) << shift[c]));
+    let word = pack(&shift, color.map(to_u8));
     let bytes = word.to_le_bytes();
     let x0 = x.max(0) as usize;
     if let Some(row) = cb.row_mut(y).get_mut(4 * x0..4 * (x0 + len)) {
