@@ -619,10 +619,14 @@ fn thread_threshold() -> f64 {
     })
 }
 
+/// The thread count, once asked for: finding the cores' number reads the
+/// process's cgroup files, a dozen system calls that a process drawing only
+/// small batches never needs to make.
+static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+
 /// `SOFTGL_THREADS=N` (default: every core).
 fn thread_count() -> usize {
-    static N: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    *N.get_or_init(|| {
+    *THREADS.get_or_init(|| {
         std::env::var("SOFTGL_THREADS")
             .ok()
             .and_then(|v| v.parse::<usize>().ok())
@@ -822,16 +826,18 @@ impl<'scope, 'env> Batches<'scope, 'env> {
 /// Returns the samples that passed (for occlusion queries).
 fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
-    let n = thread_count();
     let (y0, y1) = (rect.y0.max(0), rect.y1.min(fb.height));
     // A textured fragment costs several untextured ones.
     let weight = 1.0 + TEXTURED_PIXEL_WEIGHT * textures.units.len() as f64;
-    let work: f64 = if n > 1 { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() } else { 0.0 };
+    let one_thread = THREADS.get() == Some(&1);
+    let work: f64 = if one_thread { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
     // Batches of small primitives stay on one thread: their cost is mostly
     // per primitive (set-up, which every band repeats), and measured on
     // two cores they drew slower on two threads than on one.
     let small_jobs = work < SMALL_JOB_PIXELS * jobs.len() as f64 && thread_threshold() > 0.0;
-    if n <= 1 || work < thread_threshold() || small_jobs || y1 - y0 < 2 * n as i32 {
+    // The thread count is asked for only once a batch could use it.
+    let n = if one_thread || work < thread_threshold() || small_jobs { 1 } else { thread_count() };
+    if n <= 1 || y1 - y0 < 2 * n as i32 {
         return rasterize_jobs(jobs, fb, fs, textures, tri_rect, rect, all, stipple);
     }
     // Bands of the rows the batch may touch, one per thread and of about
