@@ -6,6 +6,9 @@ use std::path::PathBuf;
 
 fn main() {
     println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libOSMesa.so.8");
+    // As for libsoftgl.so (see its build script): the entry-point table
+    // binds at link time, not by a symbol lookup per entry at load.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,-Bsymbolic-functions");
     println!("cargo:rerun-if-changed=build.rs");
     // OUT_DIR is target/<profile>/build/<pkg>-<hash>/out.
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR"));

@@ -197,3 +197,23 @@ pub fn set_current(ctx: Option<SharedContext>) {
 pub fn current() -> Option<SharedContext> {
     CURRENT.with(|c| c.borrow().clone())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The unwinder the library links (see the build script) must carry a
+    /// panic to the boundary, which records it and leaves the context usable.
+    #[test]
+    fn a_panicking_command_is_recorded_as_out_of_memory_and_the_context_lives_on() {
+        let mut c = Context::new(ContextConfig { format: GL_RGBA, depth_bits: 0, stencil_bits: 0, accum_bits: 0 });
+        let hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let r: u32 = c.execute(false, |_| -> GlResult<u32> { panic!("a bug") });
+        std::panic::set_hook(hook);
+        assert_eq!(r, 0);
+        assert_eq!(c.take_error(), GL_OUT_OF_MEMORY);
+        assert_eq!(c.execute(false, |_| Ok(7u32)), 7);
+        assert_eq!(c.take_error(), GL_NO_ERROR);
+    }
+}

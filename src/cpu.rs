@@ -24,9 +24,33 @@ pub fn wide() -> bool {
     })
 }
 
+/// AVX2 usable: the CPU has AVX and AVX2 and the system saves the YMM
+/// registers (XCR0 bits 1 and 2). Asked with two `cpuid`s, not the full
+/// feature census `is_x86_feature_detected!` takes on first use: under a
+/// hypervisor each `cpuid` traps, about 10 µs here, which a process that
+/// draws one frame pays at its first span. Every CPU with AVX has leaf 7
+/// (AVX implies XSAVE, whose leaf 0xD is above it), so the maximum leaf
+/// need not be asked.
 #[cfg(target_arch = "x86_64")]
 fn has_avx2() -> bool {
-    std::is_x86_feature_detected!("avx2")
+    use std::arch::x86_64::{__cpuid, __cpuid_count};
+    const OSXSAVE: u32 = 1 << 27;
+    const AVX: u32 = 1 << 28;
+    const AVX2: u32 = 1 << 5;
+    let leaf1 = __cpuid(1);
+    if leaf1.ecx & OSXSAVE == 0 || leaf1.ecx & AVX == 0 {
+        return false;
+    }
+    // SAFETY: OSXSAVE says the system enabled XGETBV.
+    let xcr0 = unsafe { xcr0() };
+    xcr0 & 0b110 == 0b110 && __cpuid_count(7, 0).ebx & AVX2 != 0
+}
+
+/// Extended control register 0: which register states the system saves.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "xsave")]
+unsafe fn xcr0() -> u64 {
+    std::arch::x86_64::_xgetbv(0)
 }
 
 #[cfg(not(target_arch = "x86_64"))]
@@ -86,4 +110,13 @@ pub fn prefetch<T>(p: *const T) {
     }
     #[cfg(not(target_arch = "x86_64"))]
     let _ = p;
+}
+
+#[cfg(test)]
+mod tests {
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_detection_agrees_with_the_standard_library() {
+        assert_eq!(super::has_avx2(), std::is_x86_feature_detected!("avx2"));
+    }
 }
