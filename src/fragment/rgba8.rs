@@ -230,39 +230,6 @@ pub fn store_run(fb: &mut Framebuffer, color: [f64; 4], x: i32, y: i32, len: usi
     }
 }
 
-/// Factor `f` for channel `c` over a span (table 4.2), chosen once.
-/// Inlined, so that it is compiled with the instruction set of its
-/// caller's version.
-#[inline(always)]
-fn factor_span(f: GLenum, c: usize, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MAX]; 4], out: &mut [u32; SPAN_MAX], len: usize) {
-    let o = &mut out[..len];
-    #[inline(always)]
-    fn map(o: &mut [u32], v: &[u32], g: impl Fn(u32) -> u32) {
-        for (o, &v) in o.iter_mut().zip(v) {
-            *o = g(v);
-        }
-    }
-    match f {
-        GL_ZERO => o.fill(0),
-        GL_ONE => o.fill(255),
-        GL_SRC_COLOR => o.copy_from_slice(&s[c][..len]),
-        GL_ONE_MINUS_SRC_COLOR => map(o, &s[c][..len], |v| 255 - v),
-        GL_DST_COLOR => o.copy_from_slice(&d[c][..len]),
-        GL_ONE_MINUS_DST_COLOR => map(o, &d[c][..len], |v| 255 - v),
-        GL_SRC_ALPHA => o.copy_from_slice(&s[3][..len]),
-        GL_ONE_MINUS_SRC_ALPHA => map(o, &s[3][..len], |v| 255 - v),
-        GL_DST_ALPHA => o.copy_from_slice(&d[3][..len]),
-        GL_ONE_MINUS_DST_ALPHA => map(o, &d[3][..len], |v| 255 - v),
-        GL_SRC_ALPHA_SATURATE if c == 3 => o.fill(255),
-        GL_SRC_ALPHA_SATURATE => {
-            for ((o, &sa), &da) in o.iter_mut().zip(&s[3][..len]).zip(&d[3][..len]) {
-                *o = sa.min(255 - da);
-            }
-        }
-        _ => o.fill(0),
-    }
-}
-
 crate::cpu::multiversioned! {
     /// The blend of a span, channel by channel: the integer form of the
     /// module's contract, `(s·fs ± d·fd + 127) / 255` clamped.
@@ -284,23 +251,72 @@ crate::cpu::multiversioned! {
                     }
                 }
                 _ => {
-                    factor_span(fs, c, s, d, sf, len);
-                    factor_span(fd, c, s, d, df, len);
-                    let sign: i32 = match eq {
-                        GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT => -1,
-                        _ => 1,
-                    };
-                    let reverse = eq == GL_FUNC_REVERSE_SUBTRACT;
-                    // Zipped slices of one length: no bounds checks, so the
-                    // loop vectorises.
-                    for (((o, (&s, &fs)), &d), &fd) in oc.iter_mut().zip(sc.iter().zip(&sf[..len])).zip(dc).zip(&df[..len]) {
-                        let ps = (s * fs) as i32;
-                        let pd = (d * fd) as i32;
-                        let num = if reverse { pd - ps } else { ps + sign * pd };
-                        *o = round255(num) as u32;
+                    let fsl = factor_lane(fs, c, s, d, sf, len);
+                    let fdl = factor_lane(fd, c, s, d, df, len);
+                    // One loop per equation: the choice is not made again
+                    // for every eight lanes.
+                    match eq {
+                        GL_FUNC_SUBTRACT => combine(oc, sc, fsl, dc, fdl, |ps, pd| ps - pd),
+                        GL_FUNC_REVERSE_SUBTRACT => combine(oc, sc, fsl, dc, fdl, |ps, pd| pd - ps),
+                        _ => combine(oc, sc, fsl, dc, fdl, |ps, pd| ps + pd),
                     }
                 }
             }
+        }
+    }
+}
+
+/// `round255(op(s·fs, d·fd))` lane by lane: the blend equation `op` on the
+/// two weighted terms, rounded and clamped.
+#[inline(always)]
+fn combine(o: &mut [u32], s: &[u32], fs: &[u32], d: &[u32], fd: &[u32], op: impl Fn(i32, i32) -> i32) {
+    // Zipped slices of one length: no bounds checks, so the loop vectorises.
+    for (((o, (&s, &fs)), &d), &fd) in o.iter_mut().zip(s.iter().zip(fs)).zip(d).zip(fd) {
+        *o = round255(op((s * fs) as i32, (d * fd) as i32)) as u32;
+    }
+}
+
+/// Factor `f` for channel `c` over a span (table 4.2): the lane of `s` or
+/// `d` it equals, or the lane computed into `out`.
+/// Inlined, so that it is compiled with the instruction set of its
+/// caller's version.
+#[inline(always)]
+fn factor_lane<'a>(f: GLenum, c: usize, s: &'a [[u32; SPAN_MAX]; 4], d: &'a [[u32; SPAN_MAX]; 4], out: &'a mut [u32; SPAN_MAX], len: usize) -> &'a [u32] {
+    #[inline(always)]
+    fn map<'a>(o: &'a mut [u32], v: &[u32], g: impl Fn(u32) -> u32) -> &'a [u32] {
+        for (o, &v) in o.iter_mut().zip(v) {
+            *o = g(v);
+        }
+        o
+    }
+    let o = &mut out[..len];
+    match f {
+        GL_SRC_COLOR => &s[c][..len],
+        GL_DST_COLOR => &d[c][..len],
+        GL_SRC_ALPHA => &s[3][..len],
+        GL_DST_ALPHA => &d[3][..len],
+        GL_ONE_MINUS_SRC_COLOR => map(o, &s[c][..len], |v| 255 - v),
+        GL_ONE_MINUS_DST_COLOR => map(o, &d[c][..len], |v| 255 - v),
+        GL_ONE_MINUS_SRC_ALPHA => map(o, &s[3][..len], |v| 255 - v),
+        GL_ONE_MINUS_DST_ALPHA => map(o, &d[3][..len], |v| 255 - v),
+        GL_ONE => {
+            o.fill(255);
+            o
+        }
+        GL_SRC_ALPHA_SATURATE if c == 3 => {
+            o.fill(255);
+            o
+        }
+        GL_SRC_ALPHA_SATURATE => {
+            for ((o, &sa), &da) in o.iter_mut().zip(&s[3][..len]).zip(&d[3][..len]) {
+                *o = sa.min(255 - da);
+            }
+            o
+        }
+        // GL_ZERO, and nothing else reaches here.
+        _ => {
+            o.fill(0);
+            o
         }
     }
 }
