@@ -84,6 +84,9 @@ pub struct TextureSetup<'a> {
     pub units: Vec<ActiveUnit<'a>>,
     /// Every unit has a specialised sampler: spans take the lane-by-lane path.
     pub all_fast: bool,
+    /// The combiners divide by the level count exactly ([`env::Rescale`]),
+    /// as the reference mode does; else they multiply by its reciprocal.
+    pub exact_rescale: bool,
 }
 
 impl<'a> TextureSetup<'a> {
@@ -92,11 +95,14 @@ impl<'a> TextureSetup<'a> {
     /// §3.8.15). Specialised samplers are used where they apply, except
     /// under `SOFTGL_GENERIC=1`. λ is evaluated as `lod_eval` says (from
     /// `GL_PERSPECTIVE_CORRECTION_HINT`, [`LodEvaluation::from_hint`]), or
-    /// exactly per fragment in the reference mode ([`super::reference`]).
+    /// exactly per fragment in the reference mode ([`super::reference`]),
+    /// which also has the combiners divide exactly ([`env::Rescale`]).
     pub fn new(state: &'a TextureState, lod_eval: LodEvaluation) -> Self {
         // The reference mode takes the exact λ whatever the hint.
         let lod_eval = if super::reference() { LodEvaluation::PerFragment } else { lod_eval };
-        Self::with_fast_paths(state, lod_eval, !super::force_generic())
+        let mut setup = Self::with_fast_paths(state, lod_eval, !super::force_generic());
+        setup.exact_rescale = super::reference();
+        setup
     }
 
     /// [`Self::new`], with the specialised samplers only when `fast`.
@@ -126,7 +132,7 @@ impl<'a> TextureSetup<'a> {
             a.blends = (0..MAX_TEXTURE_UNITS).all(|n| !a.combiner.reads_texture(n) || applying.contains(&n));
         }
         let all_fast = !units.is_empty() && units.iter().all(|a| a.fast.is_some());
-        TextureSetup { units, all_fast }
+        TextureSetup { units, all_fast, exact_rescale: false }
     }
 
     pub fn is_active(&self) -> bool {
@@ -187,13 +193,14 @@ impl<'a> TextureSetup<'a> {
         // Unit results alternate between the two result buffers; the first
         // unit's previous colour is the primary colour itself.
         let Scratch { results, textures, args, .. } = w;
+        let rescale = env::Rescale::new(s, self.exact_rescale);
         let mut last: Option<usize> = None;
         for a in self.units.iter().filter(|a| a.blends) {
             let k = last.map_or(0, |l| 1 - l);
             let (lo, hi) = results.split_at_mut(1);
             let (out, other) = if k == 0 { (&mut lo[0], &hi[0]) } else { (&mut hi[0], &lo[0]) };
             let previous = if last.is_some() { other } else { &*primary };
-            let inputs = env_span::SpanInputs { primary, previous, textures, s, len };
+            let inputs = env_span::SpanInputs { primary, previous, textures, s, rescale, len };
             env_span::evaluate_span(&a.combiner, &inputs, out, args);
             last = Some(k);
         }
@@ -218,7 +225,7 @@ impl<'a> TextureSetup<'a> {
             if !a.blends {
                 continue;
             }
-            let inputs = CombineInputs { primary, previous, textures: &textures, s };
+            let inputs = CombineInputs { primary, previous, textures: &textures, s, rescale: env::Rescale::new(s, self.exact_rescale) };
             previous = env::evaluate(&a.combiner, &inputs);
         }
         previous

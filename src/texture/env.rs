@@ -12,9 +12,12 @@
 //! 3.23), so one combine evaluation serves every mode. Arithmetic is in
 //! units of the colour buffer's levels (`S` = 255 for 8-bit buffers, see
 //! [`crate::vertex::derived::Derived::color_scale`]): with 8-bit inputs the
-//! operands are exact integers, every formula rounds at most once, and
-//! halfway results (`ADD_SIGNED` of 64 and 64 is 0.5 level) come out as real
-//! arithmetic gives them.
+//! operands are exact integers and halfway results (`ADD_SIGNED` of 64 and
+//! 64 is 0.5 level) come out as real arithmetic gives them. The products
+//! come back to units of `S` through [`Rescale`]: a division, rounded once,
+//! in the reference mode; by default a multiplication by `1/S`, which is
+//! several times faster and within two ulps of it, and gives the same
+//! 8-bit colours wherever the inputs are levels (see [`Rescale`]).
 
 use super::BaseFormat;
 use crate::ffi::enums::*;
@@ -365,6 +368,41 @@ pub(crate) fn to_levels(c: f64, s: f64) -> f64 {
     }
 }
 
+/// How MODULATE, INTERPOLATE and DOT3 bring their products back to units
+/// of `s` (table 3.24 in normalised units has no such step).
+///
+/// `Multiply` by the rounded `1/s` differs from the once-rounded quotient
+/// by at most two ulps (2⁻⁵² relative). Where the operands are levels (8-bit
+/// texels, constants, colours), every such result is an integer over `s` (an
+/// odd 255 for 8-bit buffers) or, after a second unit, over `s²`, so it lies
+/// at least `1/(2s²)` from any halfway point between levels, where the
+/// final rounding could notice: both forms give the same 8-bit colour. The
+/// bench's error column, against the reference mode's `Divide`, measures
+/// it for the other inputs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Rescale {
+    /// `x / s`, rounded once (the reference mode).
+    Divide,
+    /// `x · r` with `r` the rounded `1/s`.
+    Multiply(f64),
+}
+
+impl Rescale {
+    /// `Divide` when `exact`, else `Multiply(1/s)`.
+    pub fn new(s: f64, exact: bool) -> Rescale {
+        if exact { Rescale::Divide } else { Rescale::Multiply(1.0 / s) }
+    }
+
+    /// `x` in units of `s`: `x / s` or `x · (1/s)`.
+    #[inline(always)]
+    pub fn of(self, x: f64, s: f64) -> f64 {
+        match self {
+            Rescale::Divide => x / s,
+            Rescale::Multiply(r) => x * r,
+        }
+    }
+}
+
 /// The inputs of one evaluation, all in units of `s` (one colour level is
 /// 1/s of full intensity).
 pub struct CombineInputs<'a> {
@@ -373,6 +411,7 @@ pub struct CombineInputs<'a> {
     /// Texture source colours of every unit (for crossbar sources).
     pub textures: &'a [[f64; 4]; MAX_TEXTURE_UNITS],
     pub s: f64,
+    pub rescale: Rescale,
 }
 
 /// The combiner's constant colour in units of `s` levels.
@@ -406,13 +445,13 @@ fn operand(v: [f64; 4], op: Operand, channel: usize, s: f64) -> f64 {
 
 /// `f(a0, a1, a2)` in units of `s` (table 3.24), before scale and clamp.
 #[inline]
-fn apply(f: Func, a: [f64; 3], s: f64) -> f64 {
+fn apply(f: Func, a: [f64; 3], s: f64, rescale: Rescale) -> f64 {
     match f {
         Func::Replace => a[0],
-        Func::Modulate => a[0] * a[1] / s,
+        Func::Modulate => rescale.of(a[0] * a[1], s),
         Func::Add => a[0] + a[1],
         Func::AddSigned => a[0] + a[1] - s / 2.0,
-        Func::Interpolate => (a[0] * a[2] + a[1] * (s - a[2])) / s,
+        Func::Interpolate => rescale.of(a[0] * a[2] + a[1] * (s - a[2]), s),
         Func::Subtract => a[0] - a[1],
         // Dot products are evaluated across channels by `evaluate`; the
         // alpha combiner never holds one (`TexEnv::set` refuses it).
@@ -434,7 +473,7 @@ pub fn evaluate(k: &Combiner, inp: &CombineInputs) -> [f64; 4] {
             let a1 = operand(srgb[1], k.op_rgb[1], c, s);
             sum += (2.0 * a0 - s) * (2.0 * a1 - s);
         }
-        let d = sum / s;
+        let d = inp.rescale.of(sum, s);
         out[..3].fill(d);
         if k.dot3_alpha {
             out[3] = d;
@@ -442,13 +481,13 @@ pub fn evaluate(k: &Combiner, inp: &CombineInputs) -> [f64; 4] {
     } else {
         for (c, o) in out.iter_mut().enumerate().take(3) {
             let a = [operand(srgb[0], k.op_rgb[0], c, s), operand(srgb[1], k.op_rgb[1], c, s), operand(srgb[2], k.op_rgb[2], c, s)];
-            *o = apply(k.rgb, a, s);
+            *o = apply(k.rgb, a, s, inp.rescale);
         }
     }
     if !k.dot3_alpha {
         let salpha = [fetch(k.src_alpha[0], k, inp), fetch(k.src_alpha[1], k, inp), fetch(k.src_alpha[2], k, inp)];
         let a = [operand(salpha[0], k.op_alpha[0], 3, s), operand(salpha[1], k.op_alpha[1], 3, s), operand(salpha[2], k.op_alpha[2], 3, s)];
-        out[3] = apply(k.alpha, a, s);
+        out[3] = apply(k.alpha, a, s, inp.rescale);
     }
     // EXT dot3 results are never scaled (EXT_texture_env_dot3); everything
     // else, ARB dot3 included, by RGB_SCALE and ALPHA_SCALE (§3.8.13).
@@ -494,7 +533,71 @@ impl crate::context::Context {
 
 #[cfg(test)]
 mod tests {
-    use super::to_levels;
+    use super::{to_levels, Rescale};
+
+    /// An 8-bit colour from a value in levels, as the fragment stage converts
+    /// it: `⌊clamp(v, 0, 255) + ½⌋`.
+    fn to_8_bits(v: f64) -> i64 {
+        (v.clamp(0.0, 255.0) + 0.5).floor() as i64
+    }
+
+    /// `⌊clamp(n / d, 0, 255) + ½⌋` in integers: the real-number result.
+    fn exact_8_bits(n: i64, d: i64) -> i64 {
+        if n <= 0 {
+            return 0;
+        }
+        ((2 * n + d) / (2 * d)).min(255)
+    }
+
+    /// [`Rescale`]'s claim: with levels as operands, the product by 1/255
+    /// converts to the 8 bits that real arithmetic gives, as the division
+    /// does, for every MODULATE and INTERPOLATE of levels, every DOT3 sum,
+    /// each under RGB_SCALE 1, 2 and 4, and for a MODULATE of the result of
+    /// a first MODULATE.
+    #[test]
+    fn rescaled_products_of_levels_convert_to_the_real_results_8_bits() {
+        let s = 255.0;
+        let (divide, multiply) = (Rescale::new(s, true), Rescale::new(s, false));
+        assert_eq!(divide, Rescale::Divide);
+        let check = |n: i64, scale: i64| {
+            let want = exact_8_bits(n * scale, 255);
+            for r in [divide, multiply] {
+                assert_eq!(to_8_bits(r.of(n as f64, s) * scale as f64), want, "{n}/255 × {scale} by {r:?}");
+            }
+        };
+        // MODULATE: x·y; INTERPOLATE: x·z + y·(255 − z), every numerator of
+        // which is some x·z + y·(255 − z) ≤ 255², reached by the products
+        // below and their sums with one more level product.
+        for n in 0..=255 * 255 {
+            for scale in [1, 2, 4] {
+                check(n, scale);
+            }
+        }
+        for z in 0..=255i64 {
+            for x in (0..=255i64).step_by(5) {
+                for y in 0..=255i64 {
+                    check(x * z + y * (255 - z), 1);
+                }
+            }
+        }
+        // DOT3: Σ(2a − 255)(2b − 255) over three channels, odd, in
+        // [−3·255², 3·255²].
+        for n in (-3 * 255 * 255..=3 * 255 * 255).step_by(2) {
+            for scale in [1, 2, 4] {
+                check(n, scale);
+            }
+        }
+        // A second unit: the first MODULATE's result times a level.
+        for n in (0..=255 * 255).step_by(7) {
+            for y in 0..=255i64 {
+                let want = exact_8_bits(n * y, 255 * 255);
+                for r in [divide, multiply] {
+                    let first = r.of(n as f64, s);
+                    assert_eq!(to_8_bits(r.of(first * y as f64, s)), want, "({n}/255)·{y}/255 by {r:?}");
+                }
+            }
+        }
+    }
 
     /// The `⌊x + ½⌋` form `to_levels` replaces.
     fn by_floor(c: f32, s: f64) -> f64 {

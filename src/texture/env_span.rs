@@ -16,7 +16,7 @@
 //!   element-wise, so the compiler may vectorise them.
 //! * Never panics and allocates nothing.
 
-use super::env::{self, Combiner, Func, Operand, Source};
+use super::env::{self, Combiner, Func, Operand, Rescale, Source};
 use super::BaseFormat;
 use crate::fragment::SPAN_MAX;
 use crate::state::transform::MAX_TEXTURE_UNITS;
@@ -32,6 +32,7 @@ pub struct SpanInputs<'a> {
     pub previous: &'a Lanes,
     pub textures: &'a [Lanes; MAX_TEXTURE_UNITS],
     pub s: f64,
+    pub rescale: Rescale,
     pub len: usize,
 }
 
@@ -146,39 +147,49 @@ fn arity(f: Func) -> usize {
 crate::cpu::multiversioned! {
     /// `f(a0, a1, a2)` of table 3.24 over a lane, as `env`'s `apply` computes
     /// it; `a` holds the lanes [`arguments`] gave (as many as the function reads).
-    fn apply_lane(f: Func, a: [&[f64]; 3], s: f64, len: usize, out: &mut [f64]) {
-        let o = &mut out[..len.min(SPAN_MAX)];
-        let [a0, a1, a2] = a;
-        match f {
-            Func::Replace | Func::Dot3 | Func::Dot3Ext => {
-                for (o, &x) in o.iter_mut().zip(a0) {
-                    *o = x;
-                }
+    fn apply_lane(f: Func, a: [&[f64]; 3], s: f64, rescale: Rescale, len: usize, out: &mut [f64]) {
+        // One copy of the loops per rescaling, so that neither tests it per lane.
+        match rescale {
+            Rescale::Divide => apply_lane_by(f, a, s, len, out, |x| x / s),
+            Rescale::Multiply(r) => apply_lane_by(f, a, s, len, out, |x| x * r),
+        }
+    }
+}
+
+/// [`apply_lane`] with the rescaling `by` ([`Rescale::of`]).
+#[inline(always)]
+fn apply_lane_by(f: Func, a: [&[f64]; 3], s: f64, len: usize, out: &mut [f64], by: impl Fn(f64) -> f64) {
+    let o = &mut out[..len.min(SPAN_MAX)];
+    let [a0, a1, a2] = a;
+    match f {
+        Func::Replace | Func::Dot3 | Func::Dot3Ext => {
+            for (o, &x) in o.iter_mut().zip(a0) {
+                *o = x;
             }
-            Func::Modulate => {
-                for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                    *o = x * y / s;
-                }
+        }
+        Func::Modulate => {
+            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                *o = by(x * y);
             }
-            Func::Add => {
-                for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                    *o = x + y;
-                }
+        }
+        Func::Add => {
+            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                *o = x + y;
             }
-            Func::AddSigned => {
-                for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                    *o = x + y - s / 2.0;
-                }
+        }
+        Func::AddSigned => {
+            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                *o = x + y - s / 2.0;
             }
-            Func::Interpolate => {
-                for (((o, &x), &y), &z) in o.iter_mut().zip(a0).zip(a1).zip(a2) {
-                    *o = (x * z + y * (s - z)) / s;
-                }
+        }
+        Func::Interpolate => {
+            for (((o, &x), &y), &z) in o.iter_mut().zip(a0).zip(a1).zip(a2) {
+                *o = by(x * z + y * (s - z));
             }
-            Func::Subtract => {
-                for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                    *o = x - y;
-                }
+        }
+        Func::Subtract => {
+            for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
+                *o = x - y;
             }
         }
     }
@@ -200,8 +211,14 @@ crate::cpu::multiversioned! {
                     *sum += (2.0 * x - s) * (2.0 * y - s);
                 }
             }
+            // The rescaling as a division or a product by 1/s, each a
+            // loop of its own.
+            match inp.rescale {
+                Rescale::Divide => sum[..len].iter_mut().for_each(|v| *v /= s),
+                Rescale::Multiply(r) => sum[..len].iter_mut().for_each(|v| *v *= r),
+            }
             for i in 0..len {
-                let d = sum[i] / s;
+                let d = sum[i];
                 out[0][i] = d;
                 out[1][i] = d;
                 out[2][i] = d;
@@ -212,12 +229,12 @@ crate::cpu::multiversioned! {
         } else {
             for c in 0..3 {
                 let a = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, args);
-                apply_lane(k.rgb, a, s, len, &mut out[c]);
+                apply_lane(k.rgb, a, s, inp.rescale, len, &mut out[c]);
             }
         }
         if !k.dot3_alpha {
             let a = arguments(k.alpha, &k.src_alpha, &k.op_alpha, 3, k, inp, args);
-            apply_lane(k.alpha, a, s, len, &mut out[3]);
+            apply_lane(k.alpha, a, s, inp.rescale, len, &mut out[3]);
         }
         // EXT dot3 results are never scaled; everything else by RGB_SCALE and
         // ALPHA_SCALE (§3.8.13), as `env::evaluate` does.
