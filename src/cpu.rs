@@ -62,6 +62,9 @@ fn has_avx2() -> bool {
 /// and (on x86-64) with AVX2, and that runs the AVX2 copy when [`wide`]
 /// says so. The body is inlined into both copies, with whatever it calls
 /// that is itself inlined; const generic parameters are passed through.
+/// In the body, the constant `WIDE` says which copy it is (true in the
+/// AVX2 one), for helpers whose best exact form differs between the two,
+/// such as [`crate::numeric::floor_on`].
 ///
 /// ```ignore
 /// multiversioned! {
@@ -78,12 +81,12 @@ macro_rules! multiversioned {
         $(#[$meta])*
         $vis fn $name $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
             #[inline(always)]
-            fn body $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? $body
+            fn body<const WIDE: bool $($(, const $g: $gt)*)?> ($($arg: $ty),*) $(-> $ret)? $body
 
             #[cfg(target_arch = "x86_64")]
             #[target_feature(enable = "avx2")]
             unsafe fn avx2 $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
-                body $(::<$($g),*>)? ($($arg),*)
+                body::<true $($(, $g)*)?> ($($arg),*)
             }
 
             #[cfg(target_arch = "x86_64")]
@@ -91,7 +94,7 @@ macro_rules! multiversioned {
                 // SAFETY: `wide` found AVX2 on this CPU.
                 return unsafe { avx2 $(::<$($g),*>)? ($($arg),*) };
             }
-            body $(::<$($g),*>)? ($($arg),*)
+            body::<false $($(, $g)*)?> ($($arg),*)
         }
     };
 }

@@ -23,6 +23,20 @@ pub fn floor(x: f64) -> f64 {
     f.copysign(x)
 }
 
+/// [`floor`] where the caller may be the AVX2 copy of a multiversioned
+/// loop (`WIDE`, see [`crate::cpu::multiversioned`]): there `f64::floor`
+/// is one SSE4.1 round instruction, which vectorises; in the baseline copy
+/// it would be a libm call per element, so the branch-free form serves.
+/// Both are exact, so the copies agree bit for bit.
+#[inline(always)]
+pub fn floor_on<const WIDE: bool>(x: f64) -> f64 {
+    if WIDE {
+        x.floor()
+    } else {
+        floor(x)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::floor;

@@ -256,11 +256,13 @@ impl Wrap {
 /// −1 < s < 0 does `s + 1` round, within 2⁻⁵³. CLAMP_TO_EDGE and
 /// CLAMP_TO_BORDER, and MIRRORED_REPEAT's final clamp to the edge, act on
 /// texel indices ([`fix_index`]), which is the same thing exactly.
+/// `WIDE`: the caller is an AVX2 loop ([`crate::numeric::floor_on`]).
 #[inline(always)]
-fn wrap_coord(w: Wrap, s: f64) -> f64 {
+fn wrap_coord<const WIDE: bool>(w: Wrap, s: f64) -> f64 {
+    let floor = crate::numeric::floor_on::<WIDE>;
     match w {
         Wrap::Repeat => {
-            let f = s - crate::numeric::floor(s);
+            let f = s - floor(s);
             // ±∞ − ±∞ is NaN: no fraction to keep.
             if f.is_nan() {
                 0.0
@@ -269,8 +271,8 @@ fn wrap_coord(w: Wrap, s: f64) -> f64 {
             }
         }
         Wrap::MirroredRepeat => {
-            let fl = crate::numeric::floor(s);
-            let m = if crate::numeric::floor(fl * 0.5) == fl * 0.5 { s - fl } else { (fl + 1.0) - s };
+            let fl = floor(s);
+            let m = if floor(fl * 0.5) == fl * 0.5 { s - fl } else { (fl + 1.0) - s };
             if m.is_nan() {
                 0.0
             } else {
@@ -329,25 +331,27 @@ fn repeat_index(i: i32, n: i32) -> i32 {
 /// exact for ±∞ and 10³⁰. REPEAT and MIRRORED_REPEAT need no bound: their
 /// s' lies in [0, 1] (a difference of a value and a floor below it by less
 /// than one, rounded, or 0 for NaN), so u is already in `[0, N]`.
+/// `WIDE` as for [`crate::numeric::floor_on`].
 #[inline(always)]
-pub(super) fn scaled(w: Wrap, s: f64, n: i32) -> f64 {
+pub(super) fn scaled<const WIDE: bool>(w: Wrap, s: f64, n: i32) -> f64 {
     match w {
-        Wrap::Repeat | Wrap::MirroredRepeat => wrap_coord(w, s) * n as f64,
-        _ => (wrap_coord(w, s) * n as f64).clamp(-2.0, n as f64 + 2.0),
+        Wrap::Repeat | Wrap::MirroredRepeat => wrap_coord::<WIDE>(w, s) * n as f64,
+        _ => (wrap_coord::<WIDE>(w, s) * n as f64).clamp(-2.0, n as f64 + 2.0),
     }
 }
 
 /// NEAREST on one axis (§3.8.8): `i = ⌊u⌋`, wrapped.
+/// `WIDE` as for [`crate::numeric::floor_on`].
 #[inline(always)]
-pub(super) fn nearest_index(w: Wrap, s: f64, n: i32) -> i32 {
-    fix_index(w, crate::numeric::floor(scaled(w, s, n)) as i32, n, false)
+pub(super) fn nearest_index<const WIDE: bool>(w: Wrap, s: f64, n: i32) -> i32 {
+    fix_index(w, crate::numeric::floor_on::<WIDE>(scaled::<WIDE>(w, s, n)) as i32, n, false)
 }
 
 /// LINEAR on one axis (§3.8.8): `i₀ = ⌊u − ½⌋`, `i₁ = i₀ + 1`, each
 /// wrapped, and `α = frac(u − ½)`, the weight of `i₁`.
 #[inline(always)]
 pub(super) fn linear_taps(w: Wrap, s: f64, n: i32) -> ([i32; 2], f64) {
-    let x = scaled(w, s, n) - 0.5;
+    let x = scaled::<false>(w, s, n) - 0.5;
     let f = crate::numeric::floor(x);
     let i0 = f as i32;
     ([fix_index(w, i0, n, true), fix_index(w, i0 + 1, n, true)], x - f)
@@ -416,7 +420,7 @@ fn filter(img: &Image, p: &SamplerParams, st: [f64; 3], linear: bool, cmp: Optio
             wt[a] = [1.0 - alpha, alpha];
             taps[a] = 2;
         } else {
-            idx[a][0] = nearest_index(w, st[a], n[a]);
+            idx[a][0] = nearest_index::<false>(w, st[a], n[a]);
         }
     }
     let mut acc = [0.0f64; 4];

@@ -159,10 +159,10 @@ crate::cpu::multiversioned! {
         let magnified = || lambda.iter().all(|&l| !(l > smp.c));
         let one_bilinear = smp.mag_linear && (smp.params.min_filter == GL_LINEAR || magnified());
         if one_bilinear {
-            level_span::<WS, WT>(&smp.levels[smp.base], true, st, live, out);
+            level_span::<WS, WT, WIDE>(&smp.levels[smp.base], true, st, live, out);
             return;
         }
-        mip_span::<WS, WT>(smp, st, lambda, live, out);
+        mip_span::<WS, WT, WIDE>(smp, st, lambda, live, out);
     }
 }
 
@@ -173,9 +173,9 @@ crate::cpu::multiversioned! {
 /// `mod N`; the other modes clamp. (The property tests below compare every
 /// result with the generic sampler's.)
 #[inline(always)]
-fn linear_taps_lane<const W: u8>(s: f64, n: i32) -> ([i32; 2], f64) {
-    let x = sample::scaled(wrap_of(W), s, n) - 0.5;
-    let f = crate::numeric::floor(x);
+fn linear_taps_lane<const W: u8, const WIDE: bool>(s: f64, n: i32) -> ([i32; 2], f64) {
+    let x = sample::scaled::<WIDE>(wrap_of(W), s, n) - 0.5;
+    let f = crate::numeric::floor_on::<WIDE>(x);
     // f lies in [−3, N + 2] (the scaled coordinate is in [−2, N + 2] and
     // never NaN); the bounds, written as comparisons, make that local (a
     // NaN becomes the lower one) and change no value that can occur.
@@ -198,18 +198,18 @@ fn linear_taps_lane<const W: u8>(s: f64, n: i32) -> ([i32; 2], f64) {
 /// ([`taps`]; vectorised), then the weighted sums. Lanes with `live` false
 /// get opaque black.
 #[inline(always)]
-fn level_span<const WS: u8, const WT: u8>(lv: &Level<'_>, linear: bool, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
+fn level_span<const WS: u8, const WT: u8, const WIDE: bool>(lv: &Level<'_>, linear: bool, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
     // The filter as a constant in each copy of the loops, so that both vectorise.
     if linear {
-        level_span_of::<WS, WT, true>(lv, st, live, out)
+        level_span_of::<WS, WT, true, WIDE>(lv, st, live, out)
     } else {
-        level_span_of::<WS, WT, false>(lv, st, live, out)
+        level_span_of::<WS, WT, false, WIDE>(lv, st, live, out)
     }
 }
 
 /// [`level_span`] for one filter (`LINEAR` or NEAREST).
 #[inline(always)]
-fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool>(lv: &Level<'_>, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
+fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool>(lv: &Level<'_>, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
     let n = st.len().min(live.len()).min(out.len()).min(SPAN_MAX);
     if lv.texels.is_empty() {
         // Not an accepted level (every one has texels); nothing to read.
@@ -221,7 +221,7 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool>(lv: &Level<'_>,
     let mut weight = [[0.0f64; SPAN_MAX]; 4];
     for k in 0..n {
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
-        let (i, w) = taps::<WS, WT>(lv, [nan0(st[k][0]), nan0(st[k][1])], LINEAR);
+        let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(st[k][0]), nan0(st[k][1])], LINEAR);
         for tap in 0..4 {
             // The clamp changes no index (the wrap keeps them in the image);
             // it lets the sums below read without a bounds check.
@@ -258,17 +258,17 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool>(lv: &Level<'_>,
 /// adding `0 · t = +0` to a sum of non-negative products leaves it as it
 /// is (stored texels are finite and non-negative).
 #[inline(always)]
-fn taps<const WS: u8, const WT: u8>(lv: &Level<'_>, st: [f64; 2], linear: bool) -> ([i32; 4], [f64; 4]) {
+fn taps<const WS: u8, const WT: u8, const WIDE: bool>(lv: &Level<'_>, st: [f64; 2], linear: bool) -> ([i32; 4], [f64; 4]) {
     // Indices are below w · h ≤ (2¹² + 2)², so the i32 products are exact.
     if linear {
-        let ([i0, i1], a) = linear_taps_lane::<WS>(st[0], lv.width);
-        let ([j0, j1], b) = linear_taps_lane::<WT>(st[1], lv.height);
+        let ([i0, i1], a) = linear_taps_lane::<WS, WIDE>(st[0], lv.width);
+        let ([j0, j1], b) = linear_taps_lane::<WT, WIDE>(st[1], lv.height);
         let (r0, r1) = (j0.wrapping_mul(lv.width), j1.wrapping_mul(lv.width));
         let index = [r0.wrapping_add(i0), r0.wrapping_add(i1), r1.wrapping_add(i0), r1.wrapping_add(i1)];
         (index, [(1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b])
     } else {
-        let i = sample::nearest_index(wrap_of(WS), st[0], lv.width);
-        let j = sample::nearest_index(wrap_of(WT), st[1], lv.height);
+        let i = sample::nearest_index::<WIDE>(wrap_of(WS), st[0], lv.width);
+        let j = sample::nearest_index::<WIDE>(wrap_of(WT), st[1], lv.height);
         let t = j.wrapping_mul(lv.width).wrapping_add(i);
         ([t; 4], [1.0, 0.0, 0.0, 0.0])
     }
@@ -293,7 +293,7 @@ struct Choice {
 /// (§3.8.8), as `sample` computes them. Lanes with `live` false get opaque
 /// black (they join the run they are in, so as not to break it).
 #[inline(always)]
-fn mip_span<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
+fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
     let n = st.len().min(lambda.len()).min(live.len()).min(out.len()).min(SPAN_MAX);
     let mut choice = [Choice::default(); SPAN_MAX];
     let mut frac = [0.0f64; SPAN_MAX];
@@ -339,9 +339,9 @@ fn mip_span<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], la
         let end = (k + 1..n).find(|&e| choice[e] != c).unwrap_or(n);
         let level = |d: usize| smp.levels[c.levels[d] as usize];
         let (st, live, frac) = (&st[k..end], &live[k..end], &frac[k..end]);
-        level_span::<WS, WT>(&level(0), c.linear, st, live, &mut out[k..end]);
+        level_span::<WS, WT, WIDE>(&level(0), c.linear, st, live, &mut out[k..end]);
         if c.two {
-            level_span::<WS, WT>(&level(1), c.linear, st, live, &mut second[k..end]);
+            level_span::<WS, WT, WIDE>(&level(1), c.linear, st, live, &mut second[k..end]);
             for (((t, t2), &f), &on) in out[k..end].iter_mut().zip(&second[k..end]).zip(frac).zip(live) {
                 if on {
                     for ch in 0..4 {
