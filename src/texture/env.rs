@@ -358,9 +358,25 @@ pub fn texture_source(texel: [f64; 4], base: BaseFormat, s: f64) -> [f64; 4] {
 /// the `⌊x + ½⌋` form.
 #[inline(always)]
 pub(crate) fn to_levels(c: f64, s: f64) -> f64 {
+    to_levels_on::<false>(c, s)
+}
+
+/// [`to_levels`] where the caller may be the AVX2 copy of a multiversioned
+/// loop (`WIDE`): there the nearest integer is SSE4.1's one round
+/// instruction (`round_ties_even`, which vectorises), in the baseline copy
+/// the `x + c − c` form. They differ only where |x| ≥ 2⁵¹ or x is not
+/// finite, and there the result is x either way, and in the sign of a
+/// zero, which the `+ 0.0` mends (checked below).
+#[inline(always)]
+pub(crate) fn to_levels_on<const WIDE: bool>(c: f64, s: f64) -> f64 {
     let x = c * s;
-    let big = 4_503_599_627_370_496.0f64.copysign(x);
-    let k = (x + big) - big;
+    let k = if WIDE {
+        // `+ 0.0`: a zero is +0 as `x + c − c` gives it.
+        x.round_ties_even() + 0.0
+    } else {
+        let big = 4_503_599_627_370_496.0f64.copysign(x);
+        (x + big) - big
+    };
     if s > 1.0 && (x - k).abs() < 1e-3 {
         k
     } else {
@@ -533,7 +549,7 @@ impl crate::context::Context {
 
 #[cfg(test)]
 mod tests {
-    use super::{to_levels, Rescale};
+    use super::{to_levels, to_levels_on, Rescale};
 
     /// An 8-bit colour from a value in levels, as the fragment stage converts
     /// it: `⌊clamp(v, 0, 255) + ½⌋`.
@@ -625,6 +641,8 @@ mod tests {
         for s in [1.0, 3.0, 15.0, 255.0, 1023.0, 65535.0, 16_777_215.0, 2f64.powi(40), 2f64.powi(60)] {
             for &c in &v {
                 let (a, b) = (to_levels(c as f64, s), by_floor(c, s));
+                let wide = to_levels_on::<true>(c as f64, s);
+                assert!(wide.to_bits() == a.to_bits() || (a.is_nan() && wide.is_nan()), "{c:e} at {s}: {wide:e} vs {a:e}");
                 assert!(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()), "{c:e} at {s}: {a:e} vs {b:e}");
             }
         }

@@ -45,7 +45,7 @@ crate::cpu::multiversioned! {
         let texels = &texels[..n];
         let [r, g, b, a] = out;
         let (r, g, b, a) = (&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]);
-        let level = |c: f64| env::to_levels(c, s);
+        let level = |c: f64| env::to_levels_on::<WIDE>(c, s);
         match base {
             BaseFormat::Rgba | BaseFormat::Rgb => {
                 for (i, t) in texels.iter().enumerate() {
