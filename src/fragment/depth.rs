@@ -39,8 +39,18 @@ crate::cpu::multiversioned! {
 
 #[inline(always)]
 fn run(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
+    // The conversion's width decided once per span, not per lane.
+    if conv.narrow() {
+        run_as::<true>(write, conv, z, stored, live, pass)
+    } else {
+        run_as::<false>(write, conv, z, stored, live, pass)
+    }
+}
+
+#[inline(always)]
+fn run_as<const NARROW: bool>(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
     for ((&zi, s), l) in z.iter().zip(stored.iter_mut()).zip(live.iter_mut()) {
-        let v = conv.convert(zi);
+        let v = conv.convert_as::<NARROW>(zi);
         // `&`, not `&&`: both sides are cheap and read anyway, and without
         // the short circuit the loop vectorises.
         let p = *l & pass(v, *s);

@@ -72,6 +72,23 @@ impl DepthConversion {
     /// gives), the window z as a stored depth.
     #[inline]
     pub fn convert(&self, z: f64) -> u32 {
+        if self.narrow() {
+            self.convert_as::<true>(z)
+        } else {
+            self.convert_as::<false>(z)
+        }
+    }
+
+    /// Whether stored depths fit 31 bits: [`Self::convert_as`]'s `NARROW`.
+    #[inline]
+    pub fn narrow(&self) -> bool {
+        self.max < 2_147_483_648.0
+    }
+
+    /// [`Self::convert`] with [`Self::narrow`] given, so that a span loop
+    /// is split on it rather than testing it per lane.
+    #[inline(always)]
+    pub fn convert_as<const NARROW: bool>(&self, z: f64) -> u32 {
         // The clamp as comparisons (a NaN fails `z > 0`): no NaN checks in
         // span loops.
         let z = if z > 0.0 { z } else { 0.0 };
@@ -79,9 +96,8 @@ impl DepthConversion {
         let v = z * self.max + 0.5;
         // v lies in [0.5, max + 0.5], so its truncation is ⌊v⌋. Below 32
         // bits it fits i32, whose conversion from f64 vectorises (the u32
-        // one has no vector instruction before AVX-512); the test is the
-        // same for a whole span, so loops are split on it.
-        if self.max < 2_147_483_648.0 {
+        // one has no vector instruction before AVX-512).
+        if NARROW {
             // SAFETY: v < 2³¹.
             unsafe { v.to_int_unchecked::<i32>() as u32 }
         } else {
