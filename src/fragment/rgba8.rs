@@ -184,7 +184,7 @@ crate::cpu::multiversioned! {
                         *d = (w >> shift[c]) & 0xFF;
                     }
                 }
-                blend_span(b, src, dst, len, factors, blended);
+                blend_span(b, src, span.is_constant4(slot::COLOR), dst, len, factors, blended);
                 blended
             }
             _ => src,
@@ -234,7 +234,9 @@ crate::cpu::multiversioned! {
     /// The blend of a span, channel by channel: the integer form of the
     /// module's contract, `(s·fs ± d·fd + 127) / 255` clamped.
     /// `factors` is working memory; the result goes to `out`.
-    fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], d: &[[u32; SPAN_MAX]; 4], len: usize, factors: &mut [[u32; SPAN_MAX]; 2], out: &mut [[u32; SPAN_MAX]; 4]) {
+    /// `s_constant`: every lane of `s` holds the same colour (a flat or
+    /// one-colour primitive), so factors of the source alone are constants.
+    fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], s_constant: bool, d: &[[u32; SPAN_MAX]; 4], len: usize, factors: &mut [[u32; SPAN_MAX]; 2], out: &mut [[u32; SPAN_MAX]; 4]) {
         let [sf, df] = factors;
         for c in 0..4 {
             let (fs, fd, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.equation_rgb) } else { (b.src_alpha, b.dst_alpha, b.equation_alpha) };
@@ -248,6 +250,17 @@ crate::cpu::multiversioned! {
                 GL_MAX => {
                     for ((o, &s), &d) in oc.iter_mut().zip(sc).zip(dc) {
                         *o = s.max(d);
+                    }
+                }
+                _ if s_constant && of_source_alone(fs) && of_source_alone(fd) && len > 0 => {
+                    // The source term and the destination factor are the
+                    // same at every lane: one product per lane is left.
+                    let ps = (s[c][0] * factor_lane(fs, c, s, d, sf, 1)[0]) as i32;
+                    let fdc = factor_lane(fd, c, s, d, df, 1)[0];
+                    match eq {
+                        GL_FUNC_SUBTRACT => combine_constant(oc, ps, dc, fdc, |ps, pd| ps - pd),
+                        GL_FUNC_REVERSE_SUBTRACT => combine_constant(oc, ps, dc, fdc, |ps, pd| pd - ps),
+                        _ => combine_constant(oc, ps, dc, fdc, |ps, pd| ps + pd),
                     }
                 }
                 _ => {
@@ -274,6 +287,20 @@ fn combine(o: &mut [u32], s: &[u32], fs: &[u32], d: &[u32], fd: &[u32], op: impl
     for (((o, (&s, &fs)), &d), &fd) in o.iter_mut().zip(s.iter().zip(fs)).zip(d).zip(fd) {
         *o = round255(op((s * fs) as i32, (d * fd) as i32)) as u32;
     }
+}
+
+/// [`combine`] with the source term `ps = s·fs` and the destination
+/// factor `fd` the same at every lane.
+#[inline(always)]
+fn combine_constant(o: &mut [u32], ps: i32, d: &[u32], fd: u32, op: impl Fn(i32, i32) -> i32) {
+    for (o, &d) in o.iter_mut().zip(d) {
+        *o = round255(op(ps, (d * fd) as i32)) as u32;
+    }
+}
+
+/// Whether factor `f` (table 4.2) depends on the source colour alone.
+fn of_source_alone(f: GLenum) -> bool {
+    matches!(f, GL_ZERO | GL_ONE | GL_SRC_COLOR | GL_ONE_MINUS_SRC_COLOR | GL_SRC_ALPHA | GL_ONE_MINUS_SRC_ALPHA)
 }
 
 /// Factor `f` for channel `c` over a span (table 4.2): the lane of `s` or
