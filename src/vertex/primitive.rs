@@ -619,21 +619,24 @@ fn thread_threshold() -> f64 {
     })
 }
 
-/// The thread count, once asked for: finding the cores' number reads the
-/// process's cgroup files, a dozen system calls that a process drawing only
-/// small batches never needs to make.
-static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+/// `SOFTGL_THREADS=N` as set (read once; `None` when unset or not a
+/// positive number).
+fn requested_threads() -> Option<usize> {
+    static N: std::sync::OnceLock<Option<usize>> = std::sync::OnceLock::new();
+    *N.get_or_init(|| std::env::var("SOFTGL_THREADS").ok().and_then(|v| v.parse::<usize>().ok()).filter(|&n| n >= 1))
+}
 
-/// `SOFTGL_THREADS=N` (default: every core).
+/// `SOFTGL_THREADS=N` (default: every core). Counting the cores reads the
+/// process's cgroup files, a dozen system calls, so it is done only once a
+/// batch could use a second thread ([`one_thread`] answers before that).
 fn thread_count() -> usize {
-    *THREADS.get_or_init(|| {
-        std::env::var("SOFTGL_THREADS")
-            .ok()
-            .and_then(|v| v.parse::<usize>().ok())
-            .filter(|&n| n >= 1)
-            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-            .min(64)
-    })
+    static N: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *N.get_or_init(|| requested_threads().unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())).min(64))
+}
+
+/// Known to be one thread without counting cores: `SOFTGL_THREADS=1`.
+fn one_thread() -> bool {
+    requested_threads() == Some(1)
 }
 
 /// A job's bounding box `(x0, x1, y0, y1)` in window coordinates (a cost
@@ -829,7 +832,7 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
     let (y0, y1) = (rect.y0.max(0), rect.y1.min(fb.height));
     // A textured fragment costs several untextured ones.
     let weight = 1.0 + TEXTURED_PIXEL_WEIGHT * textures.units.len() as f64;
-    let one_thread = THREADS.get() == Some(&1);
+    let one_thread = one_thread();
     let work: f64 = if one_thread { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
     // Batches of small primitives stay on one thread: their cost is mostly
     // per primitive (set-up, which every band repeats), and measured on
