@@ -221,11 +221,12 @@ impl<'a> TextureSetup<'a> {
             textures[a.unit] = env::texture_source(texel, a.base, s);
         }
         let mut previous = primary;
+        let rescale = env::Rescale::new(s, self.exact_rescale);
         for a in &self.units {
             if !a.blends {
                 continue;
             }
-            let inputs = CombineInputs { primary, previous, textures: &textures, s, rescale: env::Rescale::new(s, self.exact_rescale) };
+            let inputs = CombineInputs { primary, previous, textures: &textures, s, rescale };
             previous = env::evaluate(&a.combiner, &inputs);
         }
         previous

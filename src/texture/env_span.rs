@@ -150,8 +150,8 @@ crate::cpu::multiversioned! {
     fn apply_lane(f: Func, a: [&[f64]; 3], s: f64, rescale: Rescale, len: usize, out: &mut [f64]) {
         // One copy of the loops per rescaling, so that neither tests it per lane.
         match rescale {
-            Rescale::Divide => apply_lane_by(f, a, s, len, out, |x| x / s),
-            Rescale::Multiply(r) => apply_lane_by(f, a, s, len, out, |x| x * r),
+            Rescale::Divide => apply_lane_by(f, a, s, len, out, |x| Rescale::Divide.of(x, s)),
+            Rescale::Multiply(r) => apply_lane_by(f, a, s, len, out, |x| Rescale::Multiply(r).of(x, s)),
         }
     }
 }
@@ -214,8 +214,8 @@ crate::cpu::multiversioned! {
             // The rescaling as a division or a product by 1/s, each a
             // loop of its own.
             match inp.rescale {
-                Rescale::Divide => sum[..len].iter_mut().for_each(|v| *v /= s),
-                Rescale::Multiply(r) => sum[..len].iter_mut().for_each(|v| *v *= r),
+                Rescale::Divide => sum[..len].iter_mut().for_each(|v| *v = Rescale::Divide.of(*v, s)),
+                Rescale::Multiply(r) => sum[..len].iter_mut().for_each(|v| *v = Rescale::Multiply(r).of(*v, s)),
             }
             for i in 0..len {
                 let d = sum[i];

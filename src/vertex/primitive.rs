@@ -630,13 +630,16 @@ fn requested_threads() -> Option<usize> {
 /// process's cgroup files, a dozen system calls, so it is done only once a
 /// batch could use a second thread ([`one_thread`] answers before that).
 fn thread_count() -> usize {
-    static N: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    *N.get_or_init(|| requested_threads().unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())).min(64))
+    *THREAD_COUNT.get_or_init(|| requested_threads().unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())).min(64))
 }
 
-/// Known to be one thread without counting cores: `SOFTGL_THREADS=1`.
+/// [`thread_count`], once something has asked for it.
+static THREAD_COUNT: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+
+/// Known to be one thread without counting cores: `SOFTGL_THREADS=1`, or
+/// a count already taken that came to one.
 fn one_thread() -> bool {
-    requested_threads() == Some(1)
+    requested_threads() == Some(1) || THREAD_COUNT.get() == Some(&1)
 }
 
 /// A job's bounding box `(x0, x1, y0, y1)` in window coordinates (a cost
