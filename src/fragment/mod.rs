@@ -93,8 +93,9 @@ impl Span {
         self.inv_w_grad = [0.0; 2];
     }
 
-    /// Starts a span of a primitive with attribute planes: the caller then
-    /// sets `inv_w_grad` and the gradient of every slot the fragment stage
+    /// Starts a span of a primitive with attribute planes, keeping
+    /// `inv_w_grad` and the gradients: the primitive's rasterizer sets
+    /// them (once for all its spans) for every slot the fragment stage
     /// consumes (the others are never read, and are left as they were).
     #[inline]
     pub fn begin_planar(&mut self, x: i32, y: i32, len: usize) {

@@ -107,6 +107,8 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
     let TriangleScratch { setup, l1, l2 } = scratch;
     setup.init(v, mask, &e, inv_area);
     let setup = &*setup;
+    // The gradients are the triangle's: written once, kept by every span.
+    setup.write_gradients(sink.scratch());
     // Nothing varies and z is not read: every fragment has the values of
     // the first, so a sink that can may take whole rows at once.
     let mut runs = !setup.weighted && stipple.is_none();
@@ -182,6 +184,8 @@ impl TriangleScratch {
                 slots: [0; slot::COUNT],
                 base: [[0.0; 3]; slot::COUNT],
                 count: 0,
+                varying: 0,
+                constant: 0,
                 depth: false,
                 weighted: false,
                 grad: [[0.0; 2]; slot::COUNT],
@@ -197,6 +201,9 @@ impl TriangleScratch {
 /// at vertex 0 and its differences to vertices 1 and 2. Only the entries of
 /// the consumed slots are meaningful (`slots[..count]`, `base[..count]`,
 /// `grad[s]` for those slots); the rest are left from earlier triangles.
+/// The slots that vary over the triangle come first (`..varying`), the
+/// constant ones after them, so a span loops over each kind without
+/// testing which it is.
 struct Interpolation {
     z0: f64,
     dz: [f64; 2],
@@ -205,6 +212,10 @@ struct Interpolation {
     slots: [usize; slot::COUNT],
     base: [[f64; 3]; slot::COUNT],
     count: usize,
+    /// How many of the consumed slots vary (they are `slots[..varying]`).
+    varying: usize,
+    /// Bit `s` set: consumed slot `s` is the same at all three vertices.
+    constant: u64,
     /// The fragment stage reads window z.
     depth: bool,
     /// Some value varies over the triangle with the barycentric weights
@@ -233,19 +244,45 @@ impl Interpolation {
         it.q = q;
         it.perspective = !(q[0] == q[1] && q[1] == q[2]);
         it.count = 0;
+        it.varying = 0;
+        it.constant = 0;
         it.depth = mask.depth;
         it.inv_w_grad = plane_grad(q);
         for (k, s) in mask.iter().enumerate() {
-            let (Some(slot), Some(base)) = (it.slots.get_mut(it.count), it.base.get_mut(it.count)) else { break };
+            if it.count >= slot::COUNT {
+                break;
+            }
             let a = [0, 1, 2].map(|i| v[i].attrs.get(k).copied().unwrap_or(0.0));
             let a0 = a[0];
-            *slot = s;
-            *base = [a0, a[1] - a0, a[2] - a0];
+            let entry = [a0, a[1] - a0, a[2] - a0];
             it.grad[s] = plane_grad([0, 1, 2].map(|i| a[i] * q[i]));
+            if entry[1] == 0.0 && entry[2] == 0.0 {
+                it.constant |= 1 << s;
+            } else {
+                // A varying slot goes before the constant ones: the first
+                // constant one moves to the end.
+                it.slots[it.count] = it.slots[it.varying];
+                it.base[it.count] = it.base[it.varying];
+                it.count += 1;
+                it.slots[it.varying] = s;
+                it.base[it.varying] = entry;
+                it.varying += 1;
+                continue;
+            }
+            it.slots[it.count] = s;
+            it.base[it.count] = entry;
             it.count += 1;
         }
-        let varies = it.base[..it.count].iter().any(|&[_, d1, d2]| !(d1 == 0.0 && d2 == 0.0));
-        it.weighted = it.depth || it.perspective || varies;
+        it.weighted = it.depth || it.perspective || it.varying > 0;
+    }
+
+    /// Writes the triangle's gradients (of attribute/w per consumed slot,
+    /// and of 1/w) into `span`, where they stay for all its spans.
+    fn write_gradients(&self, span: &mut Span) {
+        for &s in &self.slots[..self.count] {
+            span.grad[s] = self.grad[s];
+        }
+        span.inv_w_grad = self.inv_w_grad;
     }
 }
 
@@ -301,11 +338,6 @@ crate::cpu::multiversioned! {
                 *z = it.z0 + a * it.dz[0] + b * it.dz[1];
             }
         }
-        for k in 0..it.count {
-            let s = it.slots[k];
-            span.grad[s] = it.grad[s];
-        }
-        span.inv_w_grad = it.inv_w_grad;
         // Perspective-correct weights (§3.5.1, equation 3.4).
         if it.perspective {
             for i in 0..len {
@@ -322,24 +354,21 @@ crate::cpu::multiversioned! {
             span.inv_w[0] = it.q[0];
             span.inv_w_compact = true;
         }
-        let (m1, m2) = (&*l1, &*l2);
-        for k in 0..it.count {
-            let [a0, d1, d2] = it.base[k];
-            let s = it.slots[k];
-            let out = &mut span.attrs[s][..len];
-            if d1 == 0.0 && d2 == 0.0 {
-                // What the formula gives for a constant (weights are ≥ 0),
-                // written once: the sink expands it for readers that need
-                // every fragment.
-                out[0] = a0 + 0.0;
-                span.constant |= 1 << s;
-                span.compact |= 1 << s;
-            } else {
-                for (i, o) in out.iter_mut().enumerate() {
-                    *o = a0 + m1[i] * d1 + m2[i] * d2;
-                }
+        let (m1, m2) = (&l1[..len], &l2[..len]);
+        for (&s, &[a0, d1, d2]) in it.slots[..it.varying].iter().zip(&it.base[..it.varying]) {
+            for ((o, &b1), &b2) in span.attrs[s][..len].iter_mut().zip(m1).zip(m2) {
+                *o = a0 + b1 * d1 + b2 * d2;
             }
         }
+        // A constant slot: what the formula gives for it (weights are
+        // ≥ 0), written once; the sink expands it for readers that need
+        // every fragment. Written again for every span, since a stage
+        // after the rasterizer may replace a colour in place.
+        for (&s, base) in it.slots[it.varying..it.count].iter().zip(&it.base[it.varying..it.count]) {
+            span.attrs[s][0] = base[0] + 0.0;
+        }
+        span.constant |= it.constant;
+        span.compact |= it.constant;
     }
 }
 
