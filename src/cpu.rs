@@ -17,11 +17,28 @@
 /// `0` (read once).
 #[inline]
 pub fn wide() -> bool {
-    static WIDE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *WIDE.get_or_init(|| {
-        let allowed = std::env::var_os("SOFTGL_SIMD").is_none_or(|v| v != "0");
-        allowed && has_avx2()
-    })
+    // 0: not yet known; 1: baseline; 2: AVX2. Asked at every span of
+    // every hot loop, so the known answer is one relaxed load (deciding
+    // twice, on two threads at once, gives the same answer).
+    use std::sync::atomic::{AtomicU8, Ordering::Relaxed};
+    static WIDE: AtomicU8 = AtomicU8::new(0);
+    match WIDE.load(Relaxed) {
+        0 => {
+            let wide = decide_wide();
+            WIDE.store(if wide { 2 } else { 1 }, Relaxed);
+            wide
+        }
+        known => known == 2,
+    }
+}
+
+/// [`wide`]'s answer, worked out once: kept out of line so that the
+/// dispatchers it is inlined into stay a load and a jump.
+#[cold]
+#[inline(never)]
+fn decide_wide() -> bool {
+    let allowed = std::env::var_os("SOFTGL_SIMD").is_none_or(|v| v != "0");
+    allowed && has_avx2()
 }
 
 /// AVX2 usable: the CPU has AVX and AVX2 and the system saves the YMM
@@ -62,6 +79,9 @@ fn has_avx2() -> bool {
 /// and (on x86-64) with AVX2, and that runs the AVX2 copy when [`wide`]
 /// says so. The body is inlined into both copies, with whatever it calls
 /// that is itself inlined; const generic parameters are passed through.
+/// The function itself is only the choice, inlined where it is called:
+/// the loops it serves run per span, and a dispatcher with a copy of the
+/// body in it cost a full prologue and epilogue per call.
 /// In the body, the constant `WIDE` says which copy it is (true in the
 /// AVX2 one), for helpers whose best exact form differs between the two,
 /// such as [`crate::numeric::floor_on`].
@@ -79,14 +99,21 @@ macro_rules! multiversioned {
         $vis:vis fn $name:ident $(<$(const $g:ident: $gt:ty),* $(,)?>)? ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? $body:block
     ) => {
         $(#[$meta])*
+        #[inline]
         $vis fn $name $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
             #[inline(always)]
             fn body<const WIDE: bool $($(, const $g: $gt)*)?> ($($arg: $ty),*) $(-> $ret)? $body
 
             #[cfg(target_arch = "x86_64")]
             #[target_feature(enable = "avx2")]
+            #[inline(never)]
             unsafe fn avx2 $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
                 body::<true $($(, $g)*)?> ($($arg),*)
+            }
+
+            #[inline(never)]
+            fn baseline $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
+                body::<false $($(, $g)*)?> ($($arg),*)
             }
 
             #[cfg(target_arch = "x86_64")]
@@ -94,7 +121,7 @@ macro_rules! multiversioned {
                 // SAFETY: `wide` found AVX2 on this CPU.
                 return unsafe { avx2 $(::<$($g),*>)? ($($arg),*) };
             }
-            body::<false $($(, $g)*)?> ($($arg),*)
+            baseline $(::<$($g),*>)? ($($arg),*)
         }
     };
 }
