@@ -52,8 +52,15 @@ impl Plane {
         let terms = [0, 1, 2, 3].map(|i| p[i] * c[i]);
         let sum = ((terms[0] + terms[1]) + terms[2]) + terms[3];
         let size = terms.iter().map(|t| t.abs()).sum::<f64>();
-        sum > size * (1.0 / (1u64 << 50) as f64) && size.is_finite()
+        certainly_positive(sum, size)
     }
+}
+
+/// [`Plane::surely_inside`]'s decision from a computed sum of products and
+/// the sum of their magnitudes.
+#[inline(always)]
+fn certainly_positive(sum: f64, size: f64) -> bool {
+    sum > size * (1.0 / (1u64 << 50) as f64) && size.is_finite()
 }
 
 /// The planes a primitive is clipped against.
@@ -65,6 +72,8 @@ pub struct ClipPlanes {
     /// Near, far, the exact view volume's sides, then the user clip planes:
     /// for lines and points.
     pub exact: Vec<Plane>,
+    /// The guard band's `g_x`, `g_y`: the x and y planes of `polygon`.
+    guard: [f64; 2],
 }
 
 impl ClipPlanes {
@@ -99,7 +108,29 @@ impl ClipPlanes {
         ];
         polygon.extend_from_slice(user);
         exact.extend_from_slice(user);
-        ClipPlanes { polygon, exact }
+        ClipPlanes { polygon, exact, guard: [gx, gy] }
+    }
+
+    /// [`surely_inside_all`] of `polygon`, with its first six planes in
+    /// closed form. Each of them has two nonzero coefficients, and with
+    /// finite clip coordinates the other two products are zeros, which
+    /// change neither sum, so the closed forms decide as the dot products
+    /// do. A coordinate that is not finite makes every plane's magnitude
+    /// infinite or NaN, so the answer is then false either way.
+    pub fn surely_inside_polygon(&self, v: &Vertex) -> bool {
+        let [x, y, z, w] = v.clip;
+        if !(x.is_finite() & y.is_finite() & z.is_finite() & w.is_finite()) {
+            return false;
+        }
+        let [gx, gy] = self.guard;
+        let (gxw, gyw) = (gx * w, gy * w);
+        let standard = certainly_positive(z + w, z.abs() + w.abs())
+            & certainly_positive(-z + w, z.abs() + w.abs())
+            & certainly_positive(x + gxw, x.abs() + gxw.abs())
+            & certainly_positive(-x + gxw, x.abs() + gxw.abs())
+            & certainly_positive(y + gyw, y.abs() + gyw.abs())
+            & certainly_positive(-y + gyw, y.abs() + gyw.abs());
+        standard && surely_inside_all(v, self.polygon.get(6..).unwrap_or(&[]))
     }
 }
 
@@ -194,4 +225,63 @@ pub fn clip_line(a: &Vertex, b: &Vertex, planes: &[Plane]) -> Option<(Vertex, Ve
         }
     }
     Some((a, b))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::clear::PixelRect;
+    use proptest::prelude::*;
+
+    /// A clip coordinate: ordinary values, zeros of both signs, values at
+    /// the extremes of `f64`, infinities and NaN.
+    fn coordinate() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            4 => -4.0f64..4.0,
+            2 => -1e6f64..1e6,
+            1 => Just(0.0),
+            1 => Just(-0.0),
+            1 => Just(1.0),
+            1 => Just(f64::MAX),
+            1 => Just(-1e300),
+            1 => Just(f64::INFINITY),
+            1 => Just(f64::NEG_INFINITY),
+            1 => Just(f64::NAN),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(4000))]
+        #[test]
+        fn closed_form_polygon_test_decides_as_the_plane_dot_products(
+            clip in proptest::array::uniform4(coordinate()),
+            // Equal coordinates put a vertex exactly on a plane; the
+            // others put it a few ulps inside, where the decision turns on
+            // the magnitudes.
+            tie in 0usize..9,
+            ulps in 1u32..16,
+            side in prop_oneof![Just(1.0f64), Just(-1.0)],
+            scale in proptest::array::uniform2(prop_oneof![Just(0.25f64), 0.5f64..4096.0, Just(1e7)]),
+            offset in proptest::array::uniform2(-1e6f64..1e6),
+            user in proptest::collection::vec(proptest::array::uniform4(-2.0f64..2.0), 0..3),
+        ) {
+            let vp = ViewportMap { scale: [scale[0], scale[1], 0.5], offset: [offset[0], offset[1], 0.5], rect: PixelRect { x0: 0, y0: 0, x1: 1, y1: 1 } };
+            let user: Vec<Plane> = user.into_iter().map(Plane).collect();
+            let planes = ClipPlanes::new(&vp, &user);
+            let [gx, gy] = planes.guard;
+            let mut clip = clip;
+            let near = 1.0 - ulps as f64 * f64::EPSILON;
+            match tie {
+                0 => clip[2] = clip[3],
+                1 => clip[2] = -clip[3],
+                2 => clip[0] = -clip[3],
+                3 => clip[2] = side * clip[3] * near,
+                4 => clip[0] = side * gx * clip[3] * near,
+                5 => clip[1] = side * gy * clip[3] * near,
+                _ => {}
+            }
+            let v = Vertex { clip, attrs: [0.0; slot::COUNT], edge: true, inside: None };
+            prop_assert_eq!(planes.surely_inside_polygon(&v), surely_inside_all(&v, &planes.polygon));
+        }
+    }
 }

@@ -167,7 +167,7 @@ impl ColorBuffer {
 
     /// Where pixel `(x, y)` is in memory, for a prefetch (`None` outside
     /// the buffer or its band).
-    pub fn pixel_ptr(&self, x: i32, y: i32) -> Option<*const u8> {
+    fn pixel_ptr(&self, x: i32, y: i32) -> Option<*const u8> {
         let (b0, b1) = self.band;
         if !(b0..b1).contains(&y) || !(0..self.width).contains(&x) {
             return None;
@@ -175,6 +175,18 @@ impl ColorBuffer {
         let bpp = self.bytes_per_pixel();
         let at = (self.memory_row(y) * self.row_length as usize + x as usize) * bpp;
         self.mem.as_slice().get(at).map(|b| b as *const u8)
+    }
+
+    /// Pixels `x0..=x1` of rows `y0..=y1` clipped to the buffer's band and
+    /// width, for a prefetch (`None` if nothing is left).
+    pub fn row_walk(&self, x0: i32, x1: i32, y0: i32, y1: i32) -> Option<super::RowWalk> {
+        let (ya, yb) = (y0.max(self.band.0), y1.min(self.band.1 - 1));
+        let (xa, xb) = (x0.max(0), x1.min(self.width - 1));
+        if ya > yb || xa > xb {
+            return None;
+        }
+        let step = self.stride() as isize;
+        Some(super::RowWalk { left: self.pixel_ptr(xa, ya)?, right: self.pixel_ptr(xb, ya)?, step: if self.y_up { step } else { -step }, rows: yb - ya + 1 })
     }
 
     /// The bytes of window row `y`, pixels `0..width`.

@@ -47,11 +47,24 @@ impl DepthBuffer {
 
     /// Where the depth of `(x, y)` is in memory, for a prefetch (`None`
     /// outside the buffer or its band).
-    pub fn pixel_ptr(&self, x: i32, y: i32) -> Option<*const u32> {
+    fn pixel_ptr(&self, x: i32, y: i32) -> Option<*const u8> {
         if y < self.y0 || !(0..self.width).contains(&x) {
             return None;
         }
-        self.data.get(self.index(x, y)).map(|d| d as *const u32)
+        self.data.get(self.index(x, y)).map(|d| (d as *const u32).cast())
+    }
+
+    /// Depths `x0..=x1` of rows `y0..=y1` clipped to the buffer (or its
+    /// band) and width, for a prefetch (`None` if nothing is left).
+    pub fn row_walk(&self, x0: i32, x1: i32, y0: i32, y1: i32) -> Option<super::RowWalk> {
+        let rows = (self.data.len() / self.width.max(1) as usize) as i32;
+        let (ya, yb) = (y0.max(self.y0), y1.min(self.y0 + rows - 1));
+        let (xa, xb) = (x0.max(0), x1.min(self.width - 1));
+        if ya > yb || xa > xb {
+            return None;
+        }
+        let step = self.width as isize * std::mem::size_of::<u32>() as isize;
+        Some(super::RowWalk { left: self.pixel_ptr(xa, ya)?, right: self.pixel_ptr(xb, ya)?, step, rows: yb - ya + 1 })
     }
 
     pub fn row_mut(&mut self, y: i32) -> &mut [u32] {

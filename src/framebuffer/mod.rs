@@ -34,21 +34,41 @@ pub struct Framebuffer {
     pub height: i32,
 }
 
+/// The memory of a rectangle of a buffer, for a prefetch: the addresses
+/// of its left and right pixels in its first row, the signed byte step
+/// from one row to the next, and how many rows (all inside the buffer).
+pub struct RowWalk {
+    pub left: *const u8,
+    pub right: *const u8,
+    pub step: isize,
+    pub rows: i32,
+}
+
+impl RowWalk {
+    fn prefetch(&self) {
+        let (mut a, mut b) = (self.left, self.right);
+        for _ in 0..self.rows {
+            crate::cpu::prefetch(a);
+            crate::cpu::prefetch(b);
+            // Wrapping: never dereferenced, and the last step may leave the
+            // buffer.
+            a = a.wrapping_offset(self.step);
+            b = b.wrapping_offset(self.step);
+        }
+    }
+}
+
 impl Framebuffer {
     /// Prefetches the colour and depth memory of rows `y0..=y1` (at most
     /// [`PREFETCH_ROWS`] of them) from pixel `x0` to `x1`, where a small
     /// primitive is about to be drawn: its rows are a row pitch apart, so
-    /// without the hint each is a cache miss waited for in turn.
+    /// without the hint each is a cache miss waited for in turn. The
+    /// rectangle is clipped to each buffer once, then walked row by row.
     pub fn prefetch(&self, x0: i32, x1: i32, y0: i32, y1: i32) {
-        for y in y0..=y1.min(y0.saturating_add(PREFETCH_ROWS - 1)) {
-            for x in [x0, x1] {
-                if let Some(p) = self.depth.as_ref().and_then(|d| d.pixel_ptr(x, y)) {
-                    crate::cpu::prefetch(p);
-                }
-                if let Some(p) = self.color.as_ref().and_then(|c| c.pixel_ptr(x, y)) {
-                    crate::cpu::prefetch(p);
-                }
-            }
+        let y1 = y1.min(y0.saturating_add(PREFETCH_ROWS - 1));
+        let walks = [self.depth.as_ref().and_then(|d| d.row_walk(x0, x1, y0, y1)), self.color.as_ref().and_then(|c| c.row_walk(x0, x1, y0, y1))];
+        for w in walks.into_iter().flatten() {
+            w.prefetch();
         }
     }
 

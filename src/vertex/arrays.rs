@@ -154,7 +154,7 @@ impl Context {
             let Some(p) = load_element(&mut cur, mem, i) else { return false };
             out.push(transform_vertex(derived, p, &cur, &state.lighting));
             if let (true, Some(v)) = (may_repeat, out.last_mut()) {
-                v.inside = Some(crate::clip::surely_inside_all(v, &planes));
+                v.inside = Some(planes.surely_inside_polygon(v));
             }
             if let (Some(slot), Some(v)) = (cache.get_mut(i % size), out.last()) {
                 *slot = Some((i, *v));

@@ -44,8 +44,8 @@ pub struct Vertex {
     pub attrs: [f64; slot::COUNT],
     /// The edge flag (§2.6.2), for polygon modes LINE and POINT.
     pub edge: bool,
-    /// [`crate::clip::surely_inside_all`] of `clip` against the draw's
-    /// polygon clip planes, where the stage that made the vertex has
+    /// [`crate::clip::ClipPlanes::surely_inside_polygon`] of `clip` (the draw's
+    /// polygon clip planes), where the stage that made the vertex has
     /// computed it (an array draw does, once per vertex, so that a vertex
     /// shared by several triangles is tested once); `None` where not known.
     pub inside: Option<bool>,

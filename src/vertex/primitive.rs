@@ -344,7 +344,7 @@ fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ver
 /// when the triangle does not qualify (the caller then takes
 /// `draw_polygon`).
 fn draw_unclipped_triangle(setup: &DrawSetup, tri: [&Vertex; 3], win: &mut Vec<Position>, jobs: &mut JobList) -> bool {
-    if !setup.unclipped_in_place || !tri.iter().all(|v| v.inside.unwrap_or_else(|| clip::surely_inside_all(v, &setup.planes.polygon))) {
+    if !setup.unclipped_in_place || !tri.iter().all(|v| v.inside.unwrap_or_else(|| setup.planes.surely_inside_polygon(v))) {
         return false;
     }
     if let Some(front) = place_and_face(setup, &tri, win) {
@@ -481,8 +481,8 @@ fn report_primitives(setup: &DrawSetup, color_scale: Option<f64>, polygon_mode: 
 
 /// The polygon clip planes of a draw with this state (those of its
 /// [`DrawSetup`]), for a stage that tests vertices ahead of the draw.
-pub(crate) fn polygon_clip_planes(state: &crate::state::State, derived: &crate::vertex::derived::Derived) -> Vec<clip::Plane> {
-    ClipPlanes::new(&derived.viewport, &user_clip_planes(&state.transform)).polygon
+pub(crate) fn polygon_clip_planes(state: &crate::state::State, derived: &crate::vertex::derived::Derived) -> ClipPlanes {
+    ClipPlanes::new(&derived.viewport, &user_clip_planes(&state.transform))
 }
 
 /// The enabled client clip planes in clip coordinates: a point is inside

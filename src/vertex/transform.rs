@@ -26,7 +26,13 @@ pub fn final_color(c: [f64; 4], scale: Option<f64>) -> [f64; 4] {
     match scale {
         // The sum is positive and finite (below 2³² for any colour
         // buffer), where truncation is the floor: no library call.
-        Some(s) => c.map(|v| ((clamp01(v) * s + 0.5) as u32) as f64),
+        Some(s) => c.map(|v| {
+            let k = clamp01(v) * s + 0.5;
+            // SAFETY: k lies in [0.5, s + 0.5] (clamp01 maps NaN to 0), far
+            // inside i64; without the saturating conversion's range checks
+            // the four channels convert together.
+            unsafe { k.to_int_unchecked::<i64>() as f64 }
+        }),
         None => c.map(clamp01),
     }
 }
