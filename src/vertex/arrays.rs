@@ -10,7 +10,7 @@ use super::assemble::is_primitive_mode;
 use super::immediate::Normalize;
 use super::derived::Derived;
 use super::primitive::{VertexSource, CHUNK_MULTIPLE};
-use super::transform::transform_vertex;
+use super::transform::push_transformed_vertex;
 use super::Vertex;
 use crate::context::Context;
 use crate::ffi::enums::*;
@@ -69,35 +69,57 @@ impl ArrayMemory<'_> {
     }
 }
 
-/// Element `index` of an array: `size` components, the rest from `fill`.
-/// The type is matched once per element, not per component.
-fn fetch(a: &ClientArray, mem: &[u8], index: usize, normalized: bool, fill: [f32; 4]) -> Option<[f32; 4]> {
-    let start = index.checked_mul(a.effective_stride())?;
-    let bytes = mem.get(start..start.checked_add(a.element_size())?)?;
-    let mut out = fill;
-    macro_rules! read {
-        ($t:ty) => {{
-            const N: usize = std::mem::size_of::<$t>();
-            for (o, c) in out.iter_mut().zip(bytes.chunks_exact(N)) {
-                let mut b = [0u8; N];
-                b.copy_from_slice(c);
-                let v = <$t>::from_ne_bytes(b);
-                *o = if normalized { v.normalize() } else { v as f32 };
-            }
-        }};
+/// One enabled array as a draw reads it: its memory and layout resolved
+/// once per draw instead of once per element.
+#[derive(Clone, Copy)]
+struct Fetcher<'a> {
+    kind: ArrayKind,
+    ty: GLenum,
+    components: usize,
+    stride: usize,
+    element_size: usize,
+    bytes: &'a [u8],
+}
+
+impl<'a> Fetcher<'a> {
+    fn new(kind: ArrayKind, a: &ClientArray, bytes: &'a [u8]) -> Self {
+        Fetcher { kind, ty: a.ty, components: a.size.clamp(0, 4) as usize, stride: a.effective_stride(), element_size: a.element_size(), bytes }
     }
-    match a.ty {
-        GL_BYTE => read!(i8),
-        GL_UNSIGNED_BYTE => read!(u8),
-        GL_SHORT => read!(i16),
-        GL_UNSIGNED_SHORT => read!(u16),
-        GL_INT => read!(i32),
-        GL_UNSIGNED_INT => read!(u32),
-        GL_FLOAT => read!(f32),
-        GL_DOUBLE => read!(f64),
-        _ => out[..(a.size as usize).min(4)].fill(0.0),
+
+    /// The fetchers of every enabled array of `mem`.
+    fn of(mem: &'a ArrayMemory) -> impl Iterator<Item = Fetcher<'a>> + 'a {
+        mem.slices.iter().map(|(kind, a, bytes)| Fetcher::new(*kind, a, bytes.bytes()))
     }
-    Some(out)
+
+    /// Element `index`: `size` components, the rest from `fill`. The type
+    /// is matched once per element, not per component.
+    #[inline]
+    fn get(&self, index: usize, normalized: bool, fill: [f32; 4]) -> Option<[f32; 4]> {
+        let start = index.checked_mul(self.stride)?;
+        let bytes = self.bytes.get(start..start.checked_add(self.element_size)?)?;
+        let mut out = fill;
+        macro_rules! read {
+            ($t:ty) => {{
+                const N: usize = std::mem::size_of::<$t>();
+                for (o, c) in out.iter_mut().zip(bytes.chunks_exact(N)) {
+                    let v = <$t>::from_ne_bytes(c.try_into().unwrap_or([0; N]));
+                    *o = if normalized { v.normalize() } else { v as f32 };
+                }
+            }};
+        }
+        match self.ty {
+            GL_BYTE => read!(i8),
+            GL_UNSIGNED_BYTE => read!(u8),
+            GL_SHORT => read!(i16),
+            GL_UNSIGNED_SHORT => read!(u16),
+            GL_INT => read!(i32),
+            GL_UNSIGNED_INT => read!(u32),
+            GL_FLOAT => read!(f32),
+            GL_DOUBLE => read!(f64),
+            _ => out[..self.components].fill(0.0),
+        }
+        Some(out)
+    }
 }
 
 impl Context {
@@ -111,7 +133,7 @@ impl Context {
     /// `glArrayElement(i)`: inside `glBegin`/`glEnd` adds a vertex; outside,
     /// only the current attributes change.
     pub fn array_element(&mut self, mem: &ArrayMemory, index: usize) -> GlResult {
-        if let Some(p) = load_element(&mut self.state.current, mem, index) {
+        if let Some(p) = load_element(&mut self.state.current, Fetcher::of(mem), index) {
             self.vertex(p)?;
         }
         Ok(())
@@ -137,6 +159,7 @@ impl Context {
         let size = count.next_power_of_two().clamp(1, VERTEX_CACHE);
         let mut cache: Vec<Option<(usize, Vertex)>> = if may_repeat { vec![None; size] } else { Vec::new() };
         let mut cur = self.state.current.clone();
+        let fetchers: Vec<Fetcher> = Fetcher::of(mem).collect();
         // Where elements can repeat, each vertex is tested against the
         // polygon clip planes once, here, rather than by every triangle
         // that shares it.
@@ -151,8 +174,8 @@ impl Context {
                     return true;
                 }
             }
-            let Some(p) = load_element(&mut cur, mem, i) else { return false };
-            out.push(transform_vertex(derived, p, &cur, &state.lighting));
+            let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
+            push_transformed_vertex(out, derived, p, &cur, &state.lighting);
             if let (true, Some(v)) = (may_repeat, out.last_mut()) {
                 v.inside = Some(planes.surely_inside_polygon(v));
             }
@@ -209,45 +232,45 @@ const DRAW_CHUNK: usize = 341 * CHUNK_MULTIPLE;
 /// Sets the current attributes `cur` from element `index` of every enabled
 /// array (what `glArrayElement` does before its `glVertex`, §2.8).
 /// Returns the vertex position if the vertex array is enabled.
-fn load_element(cur: &mut CurrentState, mem: &ArrayMemory, index: usize) -> Option<[f32; 4]> {
+fn load_element<'a>(cur: &mut CurrentState, arrays: impl Iterator<Item = Fetcher<'a>>, index: usize) -> Option<[f32; 4]> {
     let mut position = None;
-    for (kind, a, bytes) in &mem.slices {
-        let bytes = bytes.bytes();
-        match kind {
-            ArrayKind::Vertex => position = fetch(a, bytes, index, false, [0.0, 0.0, 0.0, 1.0]),
+    for f in arrays {
+        let fetch = |normalized: bool, fill: [f32; 4]| f.get(index, normalized, fill);
+        match f.kind {
+            ArrayKind::Vertex => position = fetch(false, [0.0, 0.0, 0.0, 1.0]),
             ArrayKind::Color => {
-                if let Some(c) = fetch(a, bytes, index, true, [0.0, 0.0, 0.0, 1.0]) {
+                if let Some(c) = fetch(true, [0.0, 0.0, 0.0, 1.0]) {
                     cur.color = c;
                 }
             }
             ArrayKind::SecondaryColor => {
-                if let Some(c) = fetch(a, bytes, index, true, [0.0, 0.0, 0.0, 1.0]) {
+                if let Some(c) = fetch(true, [0.0, 0.0, 0.0, 1.0]) {
                     cur.secondary_color = [c[0], c[1], c[2], 1.0];
                 }
             }
             ArrayKind::Normal => {
-                if let Some(n) = fetch(a, bytes, index, true, [0.0; 4]) {
+                if let Some(n) = fetch(true, [0.0; 4]) {
                     cur.normal = [n[0], n[1], n[2]];
                 }
             }
             ArrayKind::FogCoord => {
-                if let Some(f) = fetch(a, bytes, index, false, [0.0; 4]) {
+                if let Some(f) = fetch(false, [0.0; 4]) {
                     cur.fog_coord = f[0];
                 }
             }
             ArrayKind::Index => {
-                if let Some(i) = fetch(a, bytes, index, false, [0.0; 4]) {
+                if let Some(i) = fetch(false, [0.0; 4]) {
                     cur.index = i[0];
                 }
             }
             ArrayKind::EdgeFlag => {
-                if let Some(f) = fetch(a, bytes, index, false, [0.0; 4]) {
+                if let Some(f) = fetch(false, [0.0; 4]) {
                     cur.edge_flag = f[0] != 0.0;
                 }
             }
             ArrayKind::TexCoord(u) => {
-                if let Some(t) = fetch(a, bytes, index, false, [0.0, 0.0, 0.0, 1.0]) {
-                    cur.tex_coords[*u] = t;
+                if let Some(t) = fetch(false, [0.0, 0.0, 0.0, 1.0]) {
+                    cur.tex_coords[u] = t;
                 }
             }
         }
@@ -327,6 +350,10 @@ impl Context {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn fetch(a: &ClientArray, mem: &[u8], index: usize, normalized: bool, fill: [f32; 4]) -> Option<[f32; 4]> {
+        Fetcher::new(ArrayKind::Vertex, a, mem).get(index, normalized, fill)
+    }
 
     /// Every component type, size 1 to 4, packed and with a stride: each
     /// component read from its own bytes, converted as the type says

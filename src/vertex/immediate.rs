@@ -6,7 +6,7 @@
 //! `glBegin`/`glEnd` block to [`super::primitive`].
 
 use super::assemble::{is_primitive_mode, Assembly};
-use super::transform::transform_vertex;
+use super::transform::push_transformed_vertex;
 use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
@@ -88,7 +88,7 @@ impl Context {
     pub fn vertex_with(&mut self, obj: [f32; 4], cur: Option<&CurrentState>) -> GlResult {
         let Some(asm) = self.assembly.as_mut() else { return Ok(()) };
         let cur = cur.unwrap_or(&self.state.current);
-        asm.vertices.push(transform_vertex(&self.derived, obj, cur, &self.state.lighting));
+        push_transformed_vertex(&mut asm.vertices, &self.derived, obj, cur, &self.state.lighting);
         if asm.vertices.len() >= EARLY_DRAW_THRESHOLD && asm.flushable() > 0 {
             // Drawn where they are (the block is taken out for the draw and
             // put back with the vertices of its unfinished primitive).

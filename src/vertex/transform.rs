@@ -49,9 +49,27 @@ fn wide(v: [f32; 4]) -> DVec4 {
 /// matrix, §2.11.4). Every product is formed in `f64` from the stored
 /// `f32` inputs and kept unrounded in the vertex.
 pub fn transform_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &LightingState) -> Vertex {
+    let mut v = Vertex { clip: [0.0; 4], attrs: [0.0; slot::COUNT], edge: true, inside: None };
+    transform_vertex_into(d, obj, cur, lighting, &mut v);
+    v
+}
+
+/// Appends [`transform_vertex`]'s vertex to `out`, built where it is
+/// stored: a vertex is a few hundred bytes, and one returned by value is
+/// copied twice on its way into the vector.
+pub fn push_transformed_vertex(out: &mut Vec<Vertex>, d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &LightingState) {
+    out.push(Vertex { clip: [0.0; 4], attrs: [0.0; slot::COUNT], edge: true, inside: None });
+    if let Some(v) = out.last_mut() {
+        transform_vertex_into(d, obj, cur, lighting, v);
+    }
+}
+
+/// [`transform_vertex`] into `v`, whose every field it writes.
+#[inline]
+fn transform_vertex_into(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &LightingState, v: &mut Vertex) {
     let o = wide(obj);
     let clip = d.mvp * o;
-    let mut attrs = [0.0f64; slot::COUNT];
+    let attrs = &mut v.attrs;
     let mut eye = None;
     let mut eye_and_normal = || *eye.get_or_insert_with(|| (d.modelview * o, texgen::eye_normal(d, cur.normal)));
     let (front, back) = if lighting.enabled {
@@ -86,12 +104,16 @@ pub fn transform_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting
         attrs[slot::TEX + 4 * u..slot::TEX + 4 * u + 4].copy_from_slice(&tc.to_array());
     }
     attrs[slot::FOG] = super::fog::fog_coord_for_vertex(d, o, cur);
-    if d.point_attenuation {
+    attrs[slot::EYE_DISTANCE] = if d.point_attenuation {
         let (e, _) = eye_and_normal();
         let w = if e.w != 0.0 && e.w.is_finite() { e.w } else { 1.0 };
-        attrs[slot::EYE_DISTANCE] = (e.truncate() / w).length();
-    }
-    Vertex { clip: clip.to_array(), attrs, edge: cur.edge_flag, inside: None }
+        (e.truncate() / w).length()
+    } else {
+        0.0
+    };
+    v.clip = clip.to_array();
+    v.edge = cur.edge_flag;
+    v.inside = None;
 }
 
 impl Context {
