@@ -58,3 +58,47 @@ fn run_as<const NARROW: bool>(write: bool, conv: &DepthConversion, z: &[f64], st
         *l = p;
     }
 }
+
+crate::cpu::multiversioned! {
+    /// [`test_span`] for a span whose every fragment is alive and has the
+    /// colour `word`, fused with the colour store: each passing fragment
+    /// writes `word` to its 4-byte pixel of `pixels` in the same pass over
+    /// the span (the 8-bit path's flat depth-tested fill). Returns how many
+    /// passed.
+    pub fn test_span_and_fill(test: &DepthTest, conv: &DepthConversion, z: &[f64], stored: &mut [u32], pixels: &mut [u8], word: u32) -> u32 {
+        let w = test.write;
+        match test.func {
+            GL_NEVER => 0,
+            GL_LESS => fill(w, conv, z, stored, pixels, word, |a, b| a < b),
+            GL_EQUAL => fill(w, conv, z, stored, pixels, word, |a, b| a == b),
+            GL_LEQUAL => fill(w, conv, z, stored, pixels, word, |a, b| a <= b),
+            GL_GREATER => fill(w, conv, z, stored, pixels, word, |a, b| a > b),
+            GL_NOTEQUAL => fill(w, conv, z, stored, pixels, word, |a, b| a != b),
+            GL_GEQUAL => fill(w, conv, z, stored, pixels, word, |a, b| a >= b),
+            _ => fill(w, conv, z, stored, pixels, word, |_, _| true),
+        }
+    }
+}
+
+#[inline(always)]
+fn fill(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], pixels: &mut [u8], word: u32, pass: impl Fn(u32, u32) -> bool) -> u32 {
+    if conv.narrow() {
+        fill_as::<true>(write, conv, z, stored, pixels, word, pass)
+    } else {
+        fill_as::<false>(write, conv, z, stored, pixels, word, pass)
+    }
+}
+
+#[inline(always)]
+fn fill_as<const NARROW: bool>(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], pixels: &mut [u8], word: u32, pass: impl Fn(u32, u32) -> bool) -> u32 {
+    let mut passed = 0;
+    for ((&zi, s), px) in z.iter().zip(stored.iter_mut()).zip(pixels.chunks_exact_mut(4)) {
+        let v = conv.convert_as::<NARROW>(zi);
+        let p = pass(v, *s);
+        *s = if p & write { v } else { *s };
+        let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+        px.copy_from_slice(&(if p { word } else { old }).to_le_bytes());
+        passed += p as u32;
+    }
+    passed
+}

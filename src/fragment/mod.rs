@@ -61,9 +61,10 @@ pub struct Span {
     /// `inv_w` is the same at every fragment and only its fragment 0 is
     /// written (as for `compact`).
     pub inv_w_compact: bool,
-    /// For each interpolated slot, the gradient of attribute/w_c in window
-    /// x and y (constant over a triangle; zero for points and lines), and
-    /// the same for 1/w_c: what texture LOD needs for exact derivatives.
+    /// For each interpolated texture-coordinate slot, the gradient of
+    /// attribute/w_c in window x and y (constant over a triangle; zero for
+    /// points and lines), and the same for 1/w_c: what texture LOD needs
+    /// for exact derivatives (other slots' entries are not kept).
     pub grad: [[f64; 2]; slot::COUNT],
     pub inv_w_grad: [f64; 2],
 }

@@ -136,6 +136,18 @@ crate::cpu::multiversioned! {
             }
         }
 
+        // One colour, depth test and nothing else: the test and the store
+        // in one pass.
+        if DEPTH && uniform && fs.alpha_test.is_none() {
+            if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
+                let word = pack(&shift, [src[0][0], src[1][0], src[2][0], src[3][0]]);
+                let conv = db.to_fixed_fn();
+                let drow = &mut db.row_mut(y)[x0..x0 + len];
+                let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
+                return depth::test_span_and_fill(dt, &conv, &span.z[..len], drow, row, word);
+            }
+        }
+
         // Alpha test, then depth: which fragments survive.
         live[..len].fill(true);
         if let Some((func, reference)) = fs.alpha_test {
@@ -387,6 +399,10 @@ mod tests {
         z: Vec<f64>,
         /// One colour for the whole span, flagged constant as the rasterizer does.
         flat: bool,
+        /// Depth buffer bits (16, 24 or 32), and whether every third stored
+        /// depth equals its fragment's converted z (ties for EQUAL, LEQUAL).
+        depth_bits: u32,
+        ties: bool,
     }
 
     fn case() -> impl Strategy<Value = Case> {
@@ -397,12 +413,19 @@ mod tests {
             proptest::option::of(([0..11usize, 0..10usize, 0..11usize, 0..10usize], [0..5usize, 0..5usize])),
             proptest::option::of((GL_NEVER..=GL_ALWAYS, prop_oneof![(0u32..=255).prop_map(|k| k as f32 / 255.0), -0.5f32..1.5])),
             proptest::collection::vec(any::<u8>(), 4 * n),
-            proptest::collection::vec(0u32..=0xFF_FFFF, n),
+            proptest::collection::vec(any::<u32>(), n),
             proptest::collection::vec([-50f32..300.0, -50f32..300.0, -50f32..300.0, -50f32..300.0], n),
             proptest::collection::vec(-0.1f64..1.1, n),
             any::<bool>(),
+            (prop_oneof![Just(16u32), Just(24), Just(32)], any::<bool>()),
         )
-            .prop_map(|(layout, depth, blend, alpha, dst, depth_values, colors, z, flat)| Case { layout, depth, blend, alpha, dst, depth_values, colors, z, flat })
+            .prop_map(|(layout, depth, blend, alpha, dst, depth_values, colors, z, flat, (depth_bits, ties))| Case { layout, depth, blend, alpha, dst, depth_values, colors, z, flat, depth_bits, ties })
+    }
+
+    /// Window z as a `max`-valued depth: the conversion of §2.11.1, written
+    /// out independently of the buffer's.
+    fn db_conv(max: u32, z: f64) -> u32 {
+        (z.clamp(0.0, 1.0) * max as f64 + 0.5).floor() as u32
     }
 
     /// Runs one span of `case` on `path`; returns the colour and depth bytes.
@@ -411,13 +434,17 @@ mod tests {
         let ext = unsafe { ExternalBuffer::new(mem.as_mut_ptr(), mem.len()) }.unwrap();
         let mut fb = Framebuffer {
             color: ColorBuffer::new(ext, W, 1, LAYOUTS[case.layout], ChannelType::U8),
-            depth: Some(DepthBuffer::new(24, W, 1)),
+            depth: Some(DepthBuffer::new(case.depth_bits, W, 1)),
             stencil: None,
             accum: None,
             width: W,
             height: 1,
         };
-        fb.depth.as_mut().unwrap().data.copy_from_slice(&case.depth_values);
+        let db = fb.depth.as_mut().unwrap();
+        let max = db.max_value();
+        for (i, (d, &v)) in db.data.iter_mut().zip(&case.depth_values).enumerate() {
+            *d = if case.ties && i % 3 == 0 { db_conv(max, case.z[i]) } else { (v as u64 & max as u64) as u32 };
+        }
         let mut state = State::new(W, 1);
         let pf = &mut state.per_fragment;
         if let Some((func, write)) = case.depth {

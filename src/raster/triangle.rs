@@ -221,7 +221,8 @@ struct Interpolation {
     /// Some value varies over the triangle with the barycentric weights
     /// (z when read, 1/w, or a consumed slot): spans need the weights.
     weighted: bool,
-    /// Gradients in window x, y of attribute/w per slot, and of 1/w.
+    /// Gradients in window x, y of attribute/w per texture-coordinate
+    /// slot (what texture LOD reads), and of 1/w.
     grad: [[f64; 2]; slot::COUNT],
     inv_w_grad: [f64; 2],
 }
@@ -255,7 +256,9 @@ impl Interpolation {
             let a = [0, 1, 2].map(|i| v[i].attrs.get(k).copied().unwrap_or(0.0));
             let a0 = a[0];
             let entry = [a0, a[1] - a0, a[2] - a0];
-            it.grad[s] = plane_grad([0, 1, 2].map(|i| a[i] * q[i]));
+            if slot::is_tex(s) {
+                it.grad[s] = plane_grad([0, 1, 2].map(|i| a[i] * q[i]));
+            }
             if entry[1] == 0.0 && entry[2] == 0.0 {
                 it.constant |= 1 << s;
             } else {
@@ -276,10 +279,11 @@ impl Interpolation {
         it.weighted = it.depth || it.perspective || it.varying > 0;
     }
 
-    /// Writes the triangle's gradients (of attribute/w per consumed slot,
-    /// and of 1/w) into `span`, where they stay for all its spans.
+    /// Writes the triangle's gradients (of attribute/w per consumed
+    /// texture coordinate, and of 1/w) into `span`, where they stay for all
+    /// its spans.
     fn write_gradients(&self, span: &mut Span) {
-        for &s in &self.slots[..self.count] {
+        for &s in self.slots[..self.count].iter().filter(|&&s| slot::is_tex(s)) {
             span.grad[s] = self.grad[s];
         }
         span.inv_w_grad = self.inv_w_grad;

@@ -34,6 +34,12 @@ pub mod slot {
     /// attenuated by it (GL 1.4 §3.3); 0 otherwise.
     pub const EYE_DISTANCE: usize = BACK_SECONDARY + 4;
     pub const COUNT: usize = EYE_DISTANCE + 1;
+
+    /// Whether slot `s` holds a texture coordinate.
+    #[inline]
+    pub fn is_tex(s: usize) -> bool {
+        (TEX..FOG).contains(&s)
+    }
 }
 
 /// A vertex after the per-vertex stage: clip coordinates and attributes,
