@@ -592,8 +592,12 @@ impl JobList {
     }
 }
 
-/// Primitives gathered before they are rasterized together.
-const JOB_BATCH: usize = 4096;
+/// Primitives gathered before they are rasterized together. A batch of
+/// small triangles is about 220 KiB (jobs and packed attributes), which
+/// stays in the cache of the core that rasterizes it; at 4096 it was
+/// about 900 KiB, and two threads drew 100,000 small triangles about 11 %
+/// slower (alternating runs, two cores).
+const JOB_BATCH: usize = 1024;
 
 /// How many jobs ahead of the one being drawn a triangle's memory is
 /// prefetched.
