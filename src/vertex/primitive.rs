@@ -179,7 +179,7 @@ impl Context {
         } else {
             &fs
         };
-        let mut jobs = JobList::new(fs.attr_mask);
+        let mut jobs = JobList::new(fs.attr_mask, pixel_weight(&textures));
         let fb = &mut self.framebuffer;
         let r = &state.rasterization;
         let stipple = r.polygon_stipple.then_some(&r.polygon_stipple_pattern);
@@ -227,7 +227,7 @@ impl Context {
                             }
                         }
                     }
-                    if jobs.len() >= JOB_BATCH {
+                    if jobs.is_full() {
                         batches.submit(jobs, false);
                     }
                 });
@@ -399,7 +399,7 @@ fn emit_polygon<V: Borrow<Vertex>>(setup: &DrawSetup, poly: &[V], front: bool, w
             let mut previous = jobs.pack(win[1], v(1), back);
             for (k, w) in win.iter().enumerate().skip(2) {
                 let next = jobs.pack(*w, v(k), back);
-                jobs.jobs.push(Job::Triangle([first, previous, next]));
+                jobs.push_triangle([first, previous, next]);
                 previous = next;
             }
         }
@@ -553,10 +553,16 @@ struct JobList {
     /// (`[0]`) and for a back face under two-sided lighting (`[1]`),
     /// resolved once per batch ([`source_slot`]).
     sources: [[usize; slot::COUNT]; 2],
+    /// The bounding-box areas of its triangles, summed (a cost estimate:
+    /// it decides only where a batch ends).
+    triangle_area: f64,
+    /// What a pixel of the draw costs in untextured pixels
+    /// ([`pixel_weight`]).
+    pixel_weight: f64,
 }
 
 impl JobList {
-    fn new(mask: AttrMask) -> Self {
+    fn new(mask: AttrMask, pixel_weight: f64) -> Self {
         let mut sources = [[0; slot::COUNT]; 2];
         let mut width = 0;
         for (k, s) in mask.iter().enumerate().take(slot::COUNT) {
@@ -564,7 +570,28 @@ impl JobList {
             sources[1][k] = source_slot(s, true);
             width = k + 1;
         }
-        JobList { jobs: Vec::with_capacity(JOB_BATCH), attrs: Vec::with_capacity(JOB_BATCH * 3 * width), mask, width, sources }
+        JobList { jobs: Vec::with_capacity(JOB_BATCH), attrs: Vec::with_capacity(JOB_BATCH * 3 * width), mask, width, sources, triangle_area: 0.0, pixel_weight }
+    }
+
+    fn push_triangle(&mut self, t: [Packed; 3]) {
+        // The bounding box, as `render`'s estimate takes it.
+        let (x0, x1) = (t[0].x.min(t[1].x).min(t[2].x), t[0].x.max(t[1].x).max(t[2].x));
+        let (y0, y1) = (t[0].y.min(t[1].y).min(t[2].y), t[0].y.max(t[1].y).max(t[2].y));
+        let area = (x1 - x0) * (y1 - y0);
+        if area.is_finite() {
+            self.triangle_area += area;
+        }
+        self.jobs.push(Job::Triangle(t));
+    }
+
+    /// Whether the batch is complete: at [`JOB_BATCH`] jobs, or at
+    /// [`SMALL_JOB_BATCH`] when its primitives are small (the triangles'
+    /// weighted bounding boxes under [`SMALL_JOB_PIXELS`] a job on
+    /// average, points and lines counting as nothing: a batch that
+    /// [`render`] keeps on one thread).
+    fn is_full(&self) -> bool {
+        let n = self.jobs.len();
+        n >= JOB_BATCH || (n >= SMALL_JOB_BATCH && self.pixel_weight * self.triangle_area < SMALL_JOB_PIXELS * n as f64)
     }
 
     /// Stores the consumed attributes of `v` (of a back face under two-sided
@@ -589,15 +616,21 @@ impl JobList {
     fn clear(&mut self) {
         self.jobs.clear();
         self.attrs.clear();
+        self.triangle_area = 0.0;
     }
 }
 
-/// Primitives gathered before they are rasterized together. A batch of
-/// small triangles is about 220 KiB (jobs and packed attributes), which
-/// stays in the cache of the core that rasterizes it; at 4096 it was
-/// about 900 KiB, and two threads drew 100,000 small triangles about 11 %
-/// slower (alternating runs, two cores).
-const JOB_BATCH: usize = 1024;
+/// Primitives gathered before they are rasterized together.
+const JOB_BATCH: usize = 4096;
+
+/// The batch of small triangles ([`JobList::is_full`]): about 220 KiB of
+/// jobs and packed attributes, which stays in the cache of the core that
+/// rasterizes it. At [`JOB_BATCH`] such a batch was about 900 KiB, and two
+/// threads drew 100,000 small triangles about 11 % slower; batches that
+/// are split into bands keep the larger size, since each split costs
+/// threads and a band estimate (with 1,024 for them too, two threads drew
+/// the same triangles at 4096², 160–800 pixels each, 35 % slower).
+const SMALL_JOB_BATCH: usize = 1024;
 
 /// How many jobs ahead of the one being drawn a triangle's memory is
 /// prefetched.
@@ -787,7 +820,7 @@ impl<'scope, 'env> Batches<'scope, 'env> {
             self.start_worker();
         }
         if let Some(w) = &self.worker {
-            let next = w.emptied.try_recv().unwrap_or_else(|_| JobList::new(jobs.mask));
+            let next = w.emptied.try_recv().unwrap_or_else(|_| JobList::new(jobs.mask, jobs.pixel_weight));
             // A worker that panicked takes no more batches, and the draw
             // ends without them (its join then gives no samples).
             let _ = w.batches.send(std::mem::replace(jobs, next));
@@ -829,6 +862,12 @@ impl<'scope, 'env> Batches<'scope, 'env> {
     }
 }
 
+/// What a pixel costs in untextured pixels, for the cost estimates: a
+/// textured fragment costs several untextured ones.
+fn pixel_weight(textures: &TextureSetup) -> f64 {
+    1.0 + TEXTURED_PIXEL_WEIGHT * textures.units.len() as f64
+}
+
 /// Rasterizes a batch of jobs, on several threads when it is large enough:
 /// each thread owns a band of framebuffer rows and draws every job clipped
 /// to it, in submission order, so the result is the same for any number of
@@ -837,8 +876,7 @@ impl<'scope, 'env> Batches<'scope, 'env> {
 fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
     let (y0, y1) = (rect.y0.max(0), rect.y1.min(fb.height));
-    // A textured fragment costs several untextured ones.
-    let weight = 1.0 + TEXTURED_PIXEL_WEIGHT * textures.units.len() as f64;
+    let weight = pixel_weight(textures);
     let one_thread = one_thread();
     let work: f64 = if one_thread { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
     // Batches of small primitives stay on one thread: their cost is mostly
