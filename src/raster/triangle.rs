@@ -200,7 +200,8 @@ impl TriangleScratch {
 /// Per-triangle interpolation setup: for each consumed attribute, its value
 /// at vertex 0 and its differences to vertices 1 and 2. Only the entries of
 /// the consumed slots are meaningful (`slots[..count]`, `base[..count]`,
-/// `grad[s]` for those slots); the rest are left from earlier triangles.
+/// `grad[s]` for those of them that are texture coordinates); the rest are
+/// left from earlier triangles.
 /// The slots that vary over the triangle come first (`..varying`), the
 /// constant ones after them, so a span loops over each kind without
 /// testing which it is.

@@ -573,8 +573,10 @@ impl JobList {
         JobList { jobs: Vec::with_capacity(JOB_BATCH), attrs: Vec::with_capacity(JOB_BATCH * 3 * width), mask, width, sources, triangle_area: 0.0, pixel_weight }
     }
 
+    /// Adds a triangle's job, counting its bounding box (unclipped, where
+    /// `render` clips it to the draw's rectangle: only the end of the batch
+    /// depends on this one) towards the batch's estimate.
     fn push_triangle(&mut self, t: [Packed; 3]) {
-        // The bounding box, as `render`'s estimate takes it.
         let (x0, x1) = (t[0].x.min(t[1].x).min(t[2].x), t[0].x.max(t[1].x).max(t[2].x));
         let (y0, y1) = (t[0].y.min(t[1].y).min(t[2].y), t[0].y.max(t[1].y).max(t[2].y));
         let area = (x1 - x0) * (y1 - y0);
