@@ -49,16 +49,24 @@ fn wide(v: [f32; 4]) -> DVec4 {
 /// matrix, §2.11.4). Every product is formed in `f64` from the stored
 /// `f32` inputs and kept unrounded in the vertex.
 pub fn transform_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &LightingState) -> Vertex {
-    let mut v = Vertex { clip: [0.0; 4], attrs: [0.0; slot::COUNT], edge: true, inside: None };
+    let mut v = unwritten();
     transform_vertex_into(d, obj, cur, lighting, &mut v);
     v
+}
+
+/// The vertex [`transform_vertex_into`] starts from (it writes every
+/// field): zeros, which are stored as a fill rather than copied from a
+/// constant.
+#[inline(always)]
+fn unwritten() -> Vertex {
+    Vertex { clip: [0.0; 4], attrs: [0.0; slot::COUNT], edge: true, inside: None }
 }
 
 /// Appends [`transform_vertex`]'s vertex to `out`, built where it is
 /// stored: a vertex is a few hundred bytes, and one returned by value is
 /// copied twice on its way into the vector.
 pub fn push_transformed_vertex(out: &mut Vec<Vertex>, d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &LightingState) {
-    out.push(Vertex { clip: [0.0; 4], attrs: [0.0; slot::COUNT], edge: true, inside: None });
+    out.push(unwritten());
     if let Some(v) = out.last_mut() {
         transform_vertex_into(d, obj, cur, lighting, v);
     }
