@@ -64,6 +64,8 @@ pub struct Context {
     pub derived: crate::vertex::derived::Derived,
     /// Set once by `OSMesaDestroyContext`; every later call is a no-op.
     pub destroyed: bool,
+    /// How draws share the framebuffer's rows between two threads.
+    pub band_balance: crate::vertex::primitive::BandBalance,
 }
 
 impl Context {
@@ -77,6 +79,7 @@ impl Context {
             error: GL_NO_ERROR,
             derived: Default::default(),
             destroyed: false,
+            band_balance: Default::default(),
         }
     }
 

@@ -22,6 +22,27 @@ pub use stencil::StencilBuffer;
 /// Rows [`Framebuffer::prefetch`] asks for at most.
 pub const PREFETCH_ROWS: i32 = 32;
 
+/// Rows of a framebuffer split by [`Framebuffer::split_bands`]: a
+/// framebuffer of its own for drawing, that cannot outlive the borrow of
+/// the one it was cut from.
+pub struct Band<'a> {
+    fb: Framebuffer,
+    _split: std::marker::PhantomData<&'a mut Framebuffer>,
+}
+
+impl std::ops::Deref for Band<'_> {
+    type Target = Framebuffer;
+    fn deref(&self) -> &Framebuffer {
+        &self.fb
+    }
+}
+
+impl std::ops::DerefMut for Band<'_> {
+    fn deref_mut(&mut self) -> &mut Framebuffer {
+        &mut self.fb
+    }
+}
+
 /// The drawable of a context: what `OSMesaMakeCurrent` binds.
 #[derive(Debug, Default)]
 pub struct Framebuffer {
@@ -72,57 +93,72 @@ impl Framebuffer {
         }
     }
 
-    /// Runs `f` on `n` row bands of the framebuffer, each a `Framebuffer`
-    /// holding only its rows (bands are `[b0, b1)`, ascending, covering the
-    /// height). Returns false, having run nothing, if the bands cannot be
-    /// made. The bands alias this framebuffer's memory: `f` must not keep
-    /// them beyond the call (they are dropped when it returns).
-    pub fn with_bands(&mut self, bands: &[(i32, i32)], f: impl FnOnce(&mut [Framebuffer])) -> bool {
+    /// Runs `f` on row bands of the framebuffer ([`Self::split_bands`]).
+    /// Returns false, having run nothing, if the bands cannot be made.
+    pub fn with_bands(&mut self, bands: &[(i32, i32)], f: impl FnOnce(&mut [Band<'_>])) -> bool {
+        match self.split_bands(bands) {
+            Ok(mut parts) => {
+                f(&mut parts);
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
+    /// The framebuffer cut into row bands, each a `Framebuffer` holding only
+    /// its rows (bands are `[b0, b1)`, ascending, covering the height), or
+    /// the framebuffer given back if the bands cannot be made. The bands
+    /// alias its memory, which stays mutably borrowed while any of them
+    /// lives, so each may go to a thread of its own.
+    pub fn split_bands<'a>(&'a mut self, bands: &[(i32, i32)]) -> Result<Vec<Band<'a>>, &'a mut Framebuffer> {
+        // SAFETY: the views live only inside the bands, which borrow `self`.
+        match unsafe { self.band_views(bands) } {
+            Some(views) => Ok(views.into_iter().map(|fb| Band { fb, _split: std::marker::PhantomData }).collect()),
+            None => Err(self),
+        }
+    }
+
+    /// The views of [`Self::split_bands`].
+    ///
+    /// # Safety
+    /// The views alias this framebuffer's memory: the caller must not use
+    /// it, or let it be dropped, while they live.
+    unsafe fn band_views(&mut self, bands: &[(i32, i32)]) -> Option<Vec<Framebuffer>> {
         let (w, h) = (self.width, self.height);
         if bands.is_empty() || bands.iter().any(|&(a, b)| a < 0 || b > h || a >= b) {
-            return false;
+            return None;
         }
         let rows = |b: &(i32, i32)| (b.0 as usize * w as usize, b.1 as usize * w as usize);
         let ranges: Vec<(usize, usize)> = bands.iter().map(rows).collect();
-        // SAFETY: `self` is mutably borrowed for the whole call and not used
-        // until the views are dropped at its end.
+        // SAFETY: the ranges are disjoint rows; the caller keeps the views
+        // from outliving the borrow.
         let color = match self.color.as_mut() {
-            Some(c) => match unsafe { c.band_views(bands) } {
-                Some(v) => v.into_iter().map(Some).collect(),
-                None => return false,
-            },
+            Some(c) => unsafe { c.band_views(bands) }?.into_iter().map(Some).collect(),
             None => bands.iter().map(|_| None).collect::<Vec<_>>(),
         };
         let depth: Vec<Option<DepthBuffer>> = match self.depth.as_mut() {
-            Some(d) => match unsafe { crate::ffi::boundary::ExternalSlice::split(&mut d.data, &ranges) } {
-                Some(v) => v
-                    .into_iter()
-                    .zip(bands)
-                    .map(|(view, b)| Some(DepthBuffer { bits: d.bits, width: w, height: h, data: storage::Storage::View(view), y0: b.0 }))
-                    .collect(),
-                None => return false,
-            },
+            Some(d) => unsafe { crate::ffi::boundary::ExternalSlice::split(&mut d.data, &ranges) }?
+                .into_iter()
+                .zip(bands)
+                .map(|(view, b)| Some(DepthBuffer { bits: d.bits, width: w, height: h, data: storage::Storage::View(view), y0: b.0 }))
+                .collect(),
             None => bands.iter().map(|_| None).collect(),
         };
         let stencil: Vec<Option<StencilBuffer>> = match self.stencil.as_mut() {
-            Some(s) => match unsafe { crate::ffi::boundary::ExternalSlice::split(&mut s.data, &ranges) } {
-                Some(v) => v
-                    .into_iter()
-                    .zip(bands)
-                    .map(|(view, b)| Some(StencilBuffer { width: w, height: h, data: storage::Storage::View(view), y0: b.0 }))
-                    .collect(),
-                None => return false,
-            },
+            Some(s) => unsafe { crate::ffi::boundary::ExternalSlice::split(&mut s.data, &ranges) }?
+                .into_iter()
+                .zip(bands)
+                .map(|(view, b)| Some(StencilBuffer { width: w, height: h, data: storage::Storage::View(view), y0: b.0 }))
+                .collect(),
             None => bands.iter().map(|_| None).collect(),
         };
-        let mut fbs: Vec<Framebuffer> = color
+        let parts = color
             .into_iter()
             .zip(depth)
             .zip(stencil)
             .map(|((color, depth), stencil)| Framebuffer { color, depth, stencil, accum: None, width: w, height: h })
             .collect();
-        f(&mut fbs);
-        true
+        Some(parts)
     }
 
     /// Bits per colour channel, for `glGet(GL_RED_BITS)` and friends.

@@ -18,6 +18,7 @@ use crate::feedback::{FeedbackVertex, Reported};
 use crate::fragment::texturing::TextureSetup;
 use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentSink as _, FragmentPipeline, FragmentState};
+use crate::framebuffer::Band;
 use crate::framebuffer::clear::PixelRect;
 use crate::raster::{self, AttrMask, Corner, WindowVertex};
 use crate::state::rasterization::RasterizationState;
@@ -184,8 +185,9 @@ impl Context {
         let r = &state.rasterization;
         let stipple = r.polygon_stipple.then_some(&r.polygon_stipple_pattern);
         let target = RenderTarget { fs, textures: &textures, tri_rect: setup.tri_rect, rect: setup.rect, stipple };
-        let samples = std::thread::scope(|scope| {
-            let mut batches = Batches::new(scope, fb, target);
+        let balance = self.band_balance;
+        let (samples, times) = std::thread::scope(|scope| {
+            let mut batches = Batches::new(scope, fb, target, balance);
             // The stipple counter runs on along a strip or loop and restarts
             // for each independent segment (§3.4.2).
             let mut stipple_count = 0u32;
@@ -245,6 +247,9 @@ impl Context {
             batches.submit(&mut jobs, true);
             batches.finish()
         });
+        if let Some(t) = times {
+            self.band_balance.update(t);
+        }
         self.state.queries.count(samples);
     }
 }
@@ -758,16 +763,30 @@ fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: 
     let mut sink = FragmentPipeline::new(fb, fs, textures);
     let mut scratch = raster::triangle::TriangleScratch::new();
     let c = |p: &Packed| list.corner(p);
+    // The bounding boxes of the jobs from this one to the one prefetched,
+    // each computed once, by job index modulo the ring's size.
+    let mut bounds = [(0.0, 0.0, 0.0, 0.0); BOUNDS_RING];
+    for (k, job) in list.jobs.iter().enumerate().take(PREFETCH_AHEAD) {
+        bounds[k % BOUNDS_RING] = job_bounds(job);
+    }
     for (k, job) in list.jobs.iter().enumerate() {
         // The memory of the primitive a few jobs on is fetched while this
         // one is drawn (small primitives are otherwise bound by cache misses).
         if let Some(next) = list.jobs.get(k + PREFETCH_AHEAD) {
-            let (x0, x1, y0, y1) = job_bounds(next);
+            let b = job_bounds(next);
+            bounds[(k + PREFETCH_AHEAD) % BOUNDS_RING] = b;
+            let (x0, x1, y0, y1) = b;
             let r = if matches!(next, Job::Triangle(_)) { &tri_rect } else { &rect };
             let clamp = |v: f64, lo: i32, hi: i32| (v as i32).clamp(lo, hi - 1);
-            if r.x0 < r.x1 && r.y0 < r.y1 {
+            if r.x0 < r.x1 && r.y0 < r.y1 && !rows_miss(b, r) {
                 sink.expect(clamp(x0, r.x0, r.x1), clamp(x1, r.x0, r.x1), clamp(y0, r.y0, r.y1), clamp(y1, r.y0, r.y1));
             }
+        }
+        // A triangle whose vertices all lie above or below the band's rows
+        // covers no pixel of it: skipped before its set-up (the other
+        // bands of a batch hold it).
+        if matches!(job, Job::Triangle(_)) && rows_miss(bounds[k % BOUNDS_RING], &tri_rect) {
+            continue;
         }
         match job {
             Job::Point(v, size) => raster::point::rasterize(&c(v), *size, rect, &fs.attr_mask, &mut sink),
@@ -776,6 +795,18 @@ fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: 
         }
     }
     sink.samples_passed
+}
+
+/// Entries of [`rasterize_jobs`]'s ring of bounding boxes: a power of two
+/// above [`PREFETCH_AHEAD`].
+const BOUNDS_RING: usize = 8;
+
+/// Whether a triangle with bounding box `b` ([`job_bounds`], of its
+/// unsnapped window positions) surely covers no pixel centre of `r`'s
+/// rows: a pixel row lies a whole pixel beyond it, more than snapping to
+/// the subpixel grid moves a vertex. NaN bounds never miss.
+fn rows_miss(b: (f64, f64, f64, f64), r: &PixelRect) -> bool {
+    b.3 < r.y0 as f64 - 1.0 || b.2 > r.y1 as f64 + 1.0
 }
 
 /// What a draw's batches are rasterized with.
@@ -788,31 +819,110 @@ struct RenderTarget<'a> {
     stipple: Option<&'a [u32; 32]>,
 }
 
+impl RenderTarget<'_> {
+    /// Draws a batch into the whole of `fb` ([`render`]).
+    fn render(&self, jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer) -> u64 {
+        render(jobs, fb, self.fs, self.textures, self.tri_rect, self.rect, self.stipple)
+    }
+
+    /// Draws a batch into the rows `band` of `fb`, on this thread.
+    fn rasterize(&self, jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, band: PixelRect) -> u64 {
+        rasterize_jobs(jobs, fb, self.fs, self.textures, self.tri_rect, self.rect, band, self.stipple)
+    }
+}
+
+/// How a context's draws share the framebuffer's rows between the calling
+/// thread and the rasterizing thread of [`Batches`] on two threads: the
+/// calling thread's share of the rows the draw may touch. It is kept across
+/// draws and moved after each shared one towards the share at which both
+/// threads would have finished together, by the times measured. It
+/// changes no pixel (each band draws every job, in order), only how long
+/// the threads take.
+#[derive(Clone, Copy, Debug)]
+pub struct BandBalance {
+    share: f64,
+}
+
+impl Default for BandBalance {
+    fn default() -> Self {
+        // The calling thread also transforms, clips and packs the batches.
+        BandBalance { share: 0.3 }
+    }
+}
+
+/// The times of a shared draw ([`BandBalance::update`]), in seconds.
+#[derive(Clone, Copy, Debug)]
+struct SharedTimes {
+    /// The calling thread producing batches.
+    produce: f64,
+    /// The calling thread drawing its band.
+    own: f64,
+    /// The rasterizing thread drawing its band.
+    other: f64,
+}
+
+impl BandBalance {
+    /// The share at which, with each band's measured cost per unit of
+    /// share, the calling thread's producing and drawing would take as
+    /// long as the other thread's drawing; half-way there, against noise.
+    fn update(&mut self, t: SharedTimes) {
+        let f = self.share;
+        let (a, b) = (t.own / f, t.other / (1.0 - f));
+        let goal = (b - t.produce) / (a + b);
+        if goal.is_finite() {
+            self.share = (0.5 * f + 0.5 * goal).clamp(0.02, 0.9);
+        }
+    }
+}
+
 /// A draw's batches on their way to the framebuffer. The first batch of a
 /// draw is rasterized as it fills; from the second on, when more than one
-/// thread may run, a rasterizing thread takes the framebuffer and the
-/// batches in order, so that the calling thread produces, transforms and
-/// clips the next ones meanwhile. Each batch is rasterized exactly as
-/// without the thread ([`render`]), in the same order, so the bytes are the
-/// same. Emptied batches come back for reuse.
+/// thread may run, a rasterizing thread takes the batches in order, so that
+/// the calling thread produces, transforms and clips the next ones
+/// meanwhile. On two threads the framebuffer's rows are cut in two bands
+/// ([`BandBalance`]): the rasterizing thread draws every batch into one,
+/// the calling thread into the other once it has handed the batch on. On
+/// more, the rasterizing thread takes the whole framebuffer and splits
+/// each large batch over the other threads itself ([`render`]). Each band
+/// sees every job in the same order as without threads, so the bytes are
+/// the same. Emptied batches come back for reuse.
 struct Batches<'scope, 'env> {
     scope: &'scope std::thread::Scope<'scope, 'env>,
     fb: Option<&'env mut crate::framebuffer::Framebuffer>,
     target: RenderTarget<'env>,
     worker: Option<Worker<'scope>>,
+    /// On two threads, the calling thread's band and its rows.
+    own: Option<(Band<'env>, PixelRect)>,
+    share: f64,
+    /// Emptied batches the calling thread drew last.
+    spare: Vec<JobList>,
     submitted: usize,
     samples: u64,
+    /// Since the rasterizing thread started; the calling thread's time
+    /// spent drawing its band, and waiting to hand a batch on.
+    started: std::time::Instant,
+    own_time: std::time::Duration,
+    waited: std::time::Duration,
 }
 
 struct Worker<'scope> {
-    batches: std::sync::mpsc::SyncSender<JobList>,
+    batches: std::sync::mpsc::SyncSender<std::sync::Arc<JobList>>,
     emptied: std::sync::mpsc::Receiver<JobList>,
-    done: std::thread::ScopedJoinHandle<'scope, u64>,
+    /// The samples that passed and the time spent drawing.
+    done: std::thread::ScopedJoinHandle<'scope, (u64, std::time::Duration)>,
+}
+
+/// What the rasterizing thread draws into.
+enum WorkerTarget<'env> {
+    Whole(&'env mut crate::framebuffer::Framebuffer),
+    Band(Band<'env>, PixelRect),
 }
 
 impl<'scope, 'env> Batches<'scope, 'env> {
-    fn new(scope: &'scope std::thread::Scope<'scope, 'env>, fb: &'env mut crate::framebuffer::Framebuffer, target: RenderTarget<'env>) -> Self {
-        Batches { scope, fb: Some(fb), target, worker: None, submitted: 0, samples: 0 }
+    fn new(scope: &'scope std::thread::Scope<'scope, 'env>, fb: &'env mut crate::framebuffer::Framebuffer, target: RenderTarget<'env>, balance: BandBalance) -> Self {
+        let now = std::time::Instant::now();
+        let zero = std::time::Duration::ZERO;
+        Batches { scope, fb: Some(fb), target, worker: None, own: None, share: balance.share, spare: Vec::new(), submitted: 0, samples: 0, started: now, own_time: zero, waited: zero }
     }
 
     /// Hands on the jobs gathered so far (`last`: the draw's final batch),
@@ -823,45 +933,88 @@ impl<'scope, 'env> Batches<'scope, 'env> {
             self.start_worker();
         }
         if let Some(w) = &self.worker {
-            let next = w.emptied.try_recv().unwrap_or_else(|_| JobList::new(jobs.mask, jobs.pixel_weight));
-            // A worker that panicked takes no more batches, and the draw
+            let next = self.spare.pop().or_else(|| w.emptied.try_recv().ok()).unwrap_or_else(|| JobList::new(jobs.mask, jobs.pixel_weight));
+            let batch = std::sync::Arc::new(std::mem::replace(jobs, next));
+            let t = std::time::Instant::now();
+            // A worker that panicked takes no more batches, and its band
             // ends without them (its join then gives no samples).
-            let _ = w.batches.send(std::mem::replace(jobs, next));
+            let _ = w.batches.send(std::sync::Arc::clone(&batch));
+            self.waited += t.elapsed();
+            if let Some((band, rows)) = &mut self.own {
+                let t = std::time::Instant::now();
+                self.samples += self.target.rasterize(&batch, band, *rows);
+                self.own_time += t.elapsed();
+            }
+            if let Ok(mut emptied) = std::sync::Arc::try_unwrap(batch) {
+                emptied.clear();
+                self.spare.push(emptied);
+            }
             return;
         }
         if let Some(fb) = self.fb.as_deref_mut() {
-            let t = self.target;
-            self.samples += render(jobs, fb, t.fs, t.textures, t.tri_rect, t.rect, t.stipple);
+            self.samples += self.target.render(jobs, fb);
         }
         jobs.clear();
     }
 
+    /// Starts the rasterizing thread.
     fn start_worker(&mut self) {
         let Some(fb) = self.fb.take() else { return };
-        let (batches, inbox) = std::sync::mpsc::sync_channel::<JobList>(1);
-        let (give_back, emptied) = std::sync::mpsc::channel::<JobList>();
         let t = self.target;
-        let done = self.scope.spawn(move || {
-            let mut samples = 0u64;
-            for mut batch in inbox {
-                samples += render(&batch, fb, t.fs, t.textures, t.tri_rect, t.rect, t.stipple);
-                batch.clear();
-                let _ = give_back.send(batch);
+        let (y0, y1) = (t.rect.y0.max(0), t.rect.y1.min(fb.height));
+        let rows = |b0: i32, b1: i32| PixelRect { x0: i32::MIN, y0: b0, x1: i32::MAX, y1: b1 };
+        let target = if thread_count() == 2 && y1 - y0 >= 2 {
+            // At least one row on each side.
+            let cut = y0 + ((self.share * (y1 - y0) as f64).round() as i32).clamp(1, y1 - y0 - 1);
+            let height = fb.height;
+            match fb.split_bands(&[(0, cut), (cut, height)]).map(<[Band; 2]>::try_from) {
+                Ok(Ok([mine, theirs])) => {
+                    self.own = Some((mine, rows(0, cut)));
+                    WorkerTarget::Band(theirs, rows(cut, height))
+                }
+                // Not reached: `split_bands` makes one band per band asked for.
+                Ok(Err(_)) => return,
+                Err(fb) => WorkerTarget::Whole(fb),
             }
-            samples
+        } else {
+            WorkerTarget::Whole(fb)
+        };
+        let (batches, inbox) = std::sync::mpsc::sync_channel::<std::sync::Arc<JobList>>(2);
+        let (give_back, emptied) = std::sync::mpsc::channel::<JobList>();
+        let done = self.scope.spawn(move || {
+            let (mut samples, mut busy) = (0u64, std::time::Duration::ZERO);
+            let mut target = target;
+            for batch in inbox {
+                let start = std::time::Instant::now();
+                samples += match &mut target {
+                    WorkerTarget::Whole(fb) => t.render(&batch, fb),
+                    WorkerTarget::Band(band, rows) => t.rasterize(&batch, band, *rows),
+                };
+                busy += start.elapsed();
+                if let Ok(mut emptied) = std::sync::Arc::try_unwrap(batch) {
+                    emptied.clear();
+                    let _ = give_back.send(emptied);
+                }
+            }
+            (samples, busy)
         });
+        self.started = std::time::Instant::now();
         self.worker = Some(Worker { batches, emptied, done });
     }
 
-    /// Waits for every batch to be drawn; the samples that passed.
-    fn finish(self) -> u64 {
-        match self.worker {
-            Some(w) => {
-                drop(w.batches);
-                self.samples + w.done.join().unwrap_or(0)
-            }
-            None => self.samples,
-        }
+    /// Waits for every batch to be drawn; the samples that passed, and on
+    /// two threads the times that balance the bands.
+    fn finish(self) -> (u64, Option<SharedTimes>) {
+        let Some(w) = self.worker else { return (self.samples, None) };
+        drop(w.batches);
+        let total = self.started.elapsed();
+        let (samples, busy) = w.done.join().unwrap_or((0, std::time::Duration::ZERO));
+        let times = self.own.is_some().then(|| SharedTimes {
+            produce: total.saturating_sub(self.own_time + self.waited).as_secs_f64(),
+            own: self.own_time.as_secs_f64(),
+            other: busy.as_secs_f64(),
+        });
+        (self.samples + samples, times)
     }
 }
 
