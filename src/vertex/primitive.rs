@@ -649,6 +649,13 @@ const PREFETCH_AHEAD: usize = 4;
 /// times what the rest of a fragment does).
 const TEXTURED_PIXEL_WEIGHT: f64 = 3.0;
 
+/// Bands a batch drawn on threads is cut into, per thread ([`render`]).
+const BANDS_PER_THREAD: usize = 4;
+
+/// Rows a band of [`render`] has at least (fewer bands when the batch
+/// reaches fewer rows).
+const MIN_BAND_ROWS: i32 = 16;
+
 /// Pixels of work per primitive below which a batch is drawn on one
 /// thread (unless `SOFTGL_THREAD_MIN_PIXELS=0` asks for threads always).
 const SMALL_JOB_PIXELS: f64 = 256.0;
@@ -1025,8 +1032,9 @@ fn pixel_weight(textures: &TextureSetup) -> f64 {
 }
 
 /// Rasterizes a batch of jobs, on several threads when it is large enough:
-/// each thread owns a band of framebuffer rows and draws every job clipped
-/// to it, in submission order, so the result is the same for any number of
+/// the rows are cut into bands ([`BANDS_PER_THREAD`] per thread), each
+/// drawn by one thread, whichever takes it, with every job clipped to it,
+/// in submission order, so the result is the same for any number of
 /// threads (each pixel sees the same fragments in the same order).
 /// Returns the samples that passed (for occlusion queries).
 fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
@@ -1041,41 +1049,54 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
     let small_jobs = work < SMALL_JOB_PIXELS * jobs.len() as f64 && thread_threshold() > 0.0;
     // The thread count is asked for only once a batch could use it.
     let n = if one_thread || work < thread_threshold() || small_jobs { 1 } else { thread_count() };
-    if n <= 1 || y1 - y0 < 2 * n as i32 {
+    // More bands than threads, taken in turn by whichever thread is free,
+    // so that a thread slowed down (by the machine, or by costlier pixels
+    // than the estimate knew) holds up the others by one band at most.
+    let chunks = (n * BANDS_PER_THREAD).min(((y1 - y0) / MIN_BAND_ROWS).max(0) as usize);
+    if n <= 1 || chunks < n {
         return rasterize_jobs(jobs, fb, fs, textures, tri_rect, rect, all, stipple);
     }
-    // Bands of the rows the batch may touch, one per thread and of about
-    // equal work; the rest of the framebuffer stays in bands of their own
-    // that nothing draws to.
+    // Bands of the rows the batch may touch, of about equal work; the rest
+    // of the framebuffer stays in bands of their own that nothing draws to.
     let mut bands: Vec<(i32, i32)> = Vec::new();
     if y0 > 0 {
         bands.push((0, y0));
     }
     let first_work_band = bands.len();
-    bands.extend(balanced_bands(&jobs.jobs, &rect, y0, y1, n));
+    bands.extend(balanced_bands(&jobs.jobs, &rect, y0, y1, chunks));
     if y1 < fb.height {
         bands.push((y1, fb.height));
     }
     let mut samples = 0u64;
     let done = fb.with_bands(&bands, |parts| {
-        let band_of = |k: usize| {
-            let (b0, b1) = bands[k];
-            PixelRect { x0: i32::MIN, y0: b0, x1: i32::MAX, y1: b1 }
+        // Each band is claimed once (the counter) and then locked by the
+        // one thread that claimed it, so the lock is never waited for.
+        let work: Vec<(PixelRect, std::sync::Mutex<&mut Band>)> = parts
+            .iter_mut()
+            .enumerate()
+            .skip(first_work_band)
+            .take(chunks)
+            .map(|(k, part)| {
+                let (b0, b1) = bands[k];
+                (PixelRect { x0: i32::MIN, y0: b0, x1: i32::MAX, y1: b1 }, std::sync::Mutex::new(part))
+            })
+            .collect();
+        let next = std::sync::atomic::AtomicUsize::new(0);
+        let draw = || {
+            let mut samples = 0u64;
+            while let Some((band, part)) = work.get(next.fetch_add(1, std::sync::atomic::Ordering::Relaxed)) {
+                // A band whose thread panicked is left as it is; the panic
+                // boundary above the draw reports it.
+                if let Ok(mut part) = part.lock() {
+                    samples += rasterize_jobs(jobs, &mut part, fs, textures, tri_rect, rect, *band, stipple);
+                }
+            }
+            samples
         };
         std::thread::scope(|scope| {
-            let mut work = parts.iter_mut().enumerate().skip(first_work_band).take(n);
-            // The calling thread draws the first band itself; the others
-            // get a thread each.
-            let own = work.next();
-            let handles: Vec<_> = work
-                .map(|(k, part)| {
-                    let band = band_of(k);
-                    scope.spawn(move || rasterize_jobs(jobs, part, fs, textures, tri_rect, rect, band, stipple))
-                })
-                .collect();
-            let mine = own.map_or(0, |(k, part)| rasterize_jobs(jobs, part, fs, textures, tri_rect, rect, band_of(k), stipple));
-            // A worker that panicked drew nothing more; the panic boundary
-            // above the draw reports it.
+            // The calling thread draws too; the others get a thread each.
+            let handles: Vec<_> = (1..n).map(|_| scope.spawn(draw)).collect();
+            let mine = draw();
             samples = mine + handles.into_iter().map(|h| h.join().unwrap_or(0)).sum::<u64>();
         });
     });
