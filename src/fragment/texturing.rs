@@ -179,7 +179,14 @@ impl<'a> TextureSetup<'a> {
             let Some(smp) = &a.fast else { continue };
             let base = slot::TEX + 4 * a.unit;
             if a.lod_free {
-                divided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &span.attrs[base + 3][..len], &mut w.st[..len]);
+                // q = 1 at every fragment (it is constant over the
+                // triangle, so exactly its vertices' value): s/q = s.
+                let q_is_one = span.constant & (1 << (base + 3)) != 0 && span.attrs[base + 3][0] == 1.0;
+                if q_is_one {
+                    undivided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &mut w.st[..len]);
+                } else {
+                    divided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &span.attrs[base + 3][..len], &mut w.st[..len]);
+                }
                 w.lambda[..len].fill(0.0);
             } else {
                 coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, smp, span, &mut w.st[..len], &mut w.lambda[..len]);
@@ -240,6 +247,14 @@ crate::cpu::multiversioned! {
         for (((o, &s), &t), &q) in st.iter_mut().zip(s).zip(t).zip(q) {
             *o = if q != 0.0 { [s / q, t / q] } else { [s, t] };
         }
+    }
+}
+
+/// `(s, t)` lane by lane: [`divided_coords`] where every q is 1 (x / 1 = x
+/// for every `f64`).
+fn undivided_coords(s: &[f64], t: &[f64], st: &mut [[f64; 2]]) {
+    for ((o, &s), &t) in st.iter_mut().zip(s).zip(t) {
+        *o = [s, t];
     }
 }
 
@@ -425,6 +440,9 @@ mod tests {
         /// The span's window position (its parity places the quads).
         origin: (i32, i32),
         lod_eval: LodEvaluation,
+        /// Per unit: q as interpolated (0), or constant over the span and
+        /// marked so, at 1 (1) or at 2 (2).
+        constant_q: Vec<u8>,
     }
 
     fn case() -> impl Strategy<Value = Case> {
@@ -443,8 +461,9 @@ mod tests {
             proptest::collection::vec(-0.05f64..0.05, 2 * 16),
             proptest::collection::vec(proptest::bool::weighted(0.2), SPAN_MAX),
             ((0i32..4, 0i32..4), any::<bool>()),
+            proptest::collection::vec(0u8..3, MAX_TEXTURE_UNITS),
         )
-            .prop_map(|(units, len, colors, flat, inv_w, grads, dead, (origin, quad))| Case {
+            .prop_map(|(units, len, colors, flat, inv_w, grads, dead, (origin, quad), constant_q)| Case {
                 units,
                 len,
                 colors,
@@ -454,6 +473,7 @@ mod tests {
                 dead,
                 origin,
                 lod_eval: if quad { LodEvaluation::PerQuad } else { LodEvaluation::PerFragment },
+                constant_q,
             })
     }
 
@@ -503,6 +523,13 @@ mod tests {
         }
         for k in 0..16 {
             sp.grad[slot::TEX + k] = [c.grads[2 * k], c.grads[2 * k + 1]];
+        }
+        for (u, &kind) in c.constant_q.iter().enumerate().take(4) {
+            if kind > 0 {
+                let q = slot::TEX + 4 * u + 3;
+                sp.attrs[q][..c.len].fill(kind as f64);
+                sp.constant |= 1 << q;
+            }
         }
         sp
     }
@@ -582,7 +609,7 @@ mod tests {
         };
         fb.depth.as_mut().unwrap().data.fill(0x80_0000);
         let mut state = crate::state::State::new(W as i32, 1);
-        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![], origin: (0, 0), lod_eval: LodEvaluation::PerQuad };
+        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![], origin: (0, 0), lod_eval: LodEvaluation::PerQuad, constant_q: vec![] };
         state.texture = texture_state(&tc);
         let pf = &mut state.per_fragment;
         pf.depth_test = true;

@@ -217,15 +217,18 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
         return;
     }
     let last = (lv.texels.len() - 1).min(i32::MAX as usize) as i32;
-    let mut index = [[0i32; SPAN_MAX]; 4];
-    let mut weight = [[0.0f64; SPAN_MAX]; 4];
+    // Written for the first n fragments, then read for those only: left
+    // uninitialised, so that no span clears three kilobytes first.
+    let mut index = [[std::mem::MaybeUninit::<i32>::uninit(); SPAN_MAX]; 4];
+    let mut weight = [[std::mem::MaybeUninit::<f64>::uninit(); SPAN_MAX]; 4];
     for k in 0..n {
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
         let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(st[k][0]), nan0(st[k][1])], LINEAR);
         for tap in 0..4 {
             // The clamp changes no index (the wrap keeps them in the image);
             // it lets the sums below read without a bounds check.
-            (index[tap][k], weight[tap][k]) = (i[tap].max(0).min(last), w[tap]);
+            index[tap][k].write(i[tap].max(0).min(last));
+            weight[tap][k].write(w[tap]);
         }
     }
     for k in 0..n {
@@ -238,10 +241,12 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
         }
         let mut acc = [0.0f64; 4];
         for tap in 0..4 {
-            // SAFETY: index[tap][k] lies in 0 ..= last < texels.len().
-            let t = unsafe { *lv.texels.get_unchecked(index[tap][k] as usize) };
+            // SAFETY: k < n, so both were written above; the index lies in
+            // 0 ..= last < texels.len().
+            let (i, w) = unsafe { (index[tap][k].assume_init(), weight[tap][k].assume_init()) };
+            let t = unsafe { *lv.texels.get_unchecked(i as usize) };
             for ch in 0..4 {
-                acc[ch] += weight[tap][k] * t[ch] as f64;
+                acc[ch] += w * t[ch] as f64;
             }
         }
         out[k] = acc;
