@@ -82,8 +82,9 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
     }
     // Canonical rotation: the lowest (then leftmost) vertex first.
     let first = (0..3).min_by_key(|&i| (p[i].y, p[i].x)).unwrap_or(0);
-    p.rotate_left(first);
-    v.rotate_left(first);
+    // Written out: `rotate_left` on three elements is a call to memcpy.
+    let turn = [first, (first + 1) % 3, (first + 2) % 3];
+    let (p, v) = (turn.map(|i| p[i]), turn.map(|i| v[i]));
 
     // Bounding box of pixel centres, clipped to the rectangle.
     let min_x = p.iter().map(|q| q.x).min().unwrap_or(0);

@@ -9,7 +9,7 @@
 use super::assemble::is_primitive_mode;
 use super::immediate::Normalize;
 use super::derived::Derived;
-use super::primitive::{VertexSource, CHUNK_MULTIPLE};
+use super::primitive::{NoChunks, VertexSource, CHUNK_MULTIPLE};
 use super::transform::push_transformed_vertex;
 use super::Vertex;
 use crate::context::Context;
@@ -155,32 +155,46 @@ impl Context {
         // (the attributes without arrays stay as they are), so a vertex
         // shared by several primitives is transformed and lit once while
         // it stays in this small direct-mapped cache (when indices can
-        // repeat: a range of elements has each once).
+        // repeat: a range of elements has each once). The primitives then
+        // read each chunk's vertices by position (`order`) from a store
+        // holding each of them once, so a vertex met again is not copied.
         let size = count.next_power_of_two().clamp(1, VERTEX_CACHE);
-        let mut cache: Vec<Option<(usize, Vertex)>> = if may_repeat { vec![None; size] } else { Vec::new() };
+        let mut cache: Vec<Option<Cached>> = if may_repeat { vec![None; size] } else { Vec::new() };
         let mut cur = self.state.current.clone();
         let fetchers: Vec<Fetcher> = Fetcher::of(mem).collect();
         // Where elements can repeat, each vertex is tested against the
         // polygon clip planes once, here, rather than by every triangle
         // that shares it.
         let planes = super::primitive::polygon_clip_planes(&self.state, &self.derived);
-        // Appends element i's vertex to `out` (false: it does not load).
-        // Built where it is stored, not returned through temporaries: a
-        // vertex is a few hundred bytes.
-        let mut element = move |derived: &Derived, state: &State, i: usize, out: &mut Vec<Vertex>| -> bool {
-            if let Some(Some((index, v))) = cache.get(i % size) {
-                if *index == i {
-                    out.push(*v);
+        // Adds element i to a chunk (`chunk` numbers it): its vertex to
+        // `store` unless the store has it already, and where indices can
+        // repeat its position to `order` (else the store is the order).
+        // False: it does not load. Built where it is stored, not returned
+        // through temporaries: a vertex is a few hundred bytes.
+        let mut element = move |derived: &Derived, state: &State, i: usize, chunk: u32, store: &mut Vec<Vertex>, order: &mut Vec<u32>| -> bool {
+            if !may_repeat {
+                let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
+                push_transformed_vertex(store, derived, p, &cur, &state.lighting);
+                return true;
+            }
+            if let Some(Some(c)) = cache.get_mut(i % size) {
+                if c.index == i {
+                    if c.chunk != chunk {
+                        (c.chunk, c.at) = (chunk, store.len() as u32);
+                        store.push(c.vertex);
+                    }
+                    order.push(c.at);
                     return true;
                 }
             }
             let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
-            push_transformed_vertex(out, derived, p, &cur, &state.lighting);
-            if let (true, Some(v)) = (may_repeat, out.last_mut()) {
-                v.inside = Some(planes.surely_inside_polygon(v));
-            }
-            if let (Some(slot), Some(v)) = (cache.get_mut(i % size), out.last()) {
-                *slot = Some((i, *v));
+            push_transformed_vertex(store, derived, p, &cur, &state.lighting);
+            let at = store.len() as u32 - 1;
+            let Some(v) = store.last_mut() else { return false };
+            v.inside = Some(planes.surely_inside_polygon(v));
+            order.push(at);
+            if let Some(slot) = cache.get_mut(i % size) {
+                *slot = Some(Cached { index: i, vertex: *v, chunk, at });
             }
             true
         };
@@ -191,38 +205,58 @@ impl Context {
             // memory is checked for the largest index, so every element
             // loads; one that did not would end the draw there.)
             let mut more = true;
+            let mut chunk = 0u32;
             self.draw_from(
                 mode,
-                VertexSource::Chunks(|derived: &Derived, state: &State, out: &mut Vec<Vertex>| {
+                VertexSource::Chunks(|derived: &Derived, state: &State, store: &mut Vec<Vertex>, order: &mut Vec<u32>| {
+                    chunk = chunk.wrapping_add(1);
                     for i in indices.by_ref().take(DRAW_CHUNK) {
-                        if !element(derived, state, i, out) {
+                        if !element(derived, state, i, chunk, store, order) {
                             more = false;
                             break;
                         }
                     }
-                    let produced = more && !out.is_empty();
+                    let produced = more && !store.is_empty();
                     // A cut-short chunk is dropped whole (it may end inside
                     // a primitive).
                     if !more {
-                        out.clear();
+                        store.clear();
+                        order.clear();
                     }
                     produced
                 }),
             );
             return Ok(());
         }
-        let mut vertices: Vec<Vertex> = Vec::new();
-        vertices.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
+        let (mut store, mut order): (Vec<Vertex>, Vec<u32>) = (Vec::new(), Vec::new());
+        store.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
+        if may_repeat {
+            order.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
+        }
         for i in indices {
             // An index past the checked memory: drop the whole draw rather
             // than read outside the client's arrays.
-            if !element(&self.derived, &self.state, i, &mut vertices) {
+            if !element(&self.derived, &self.state, i, 0, &mut store, &mut order) {
                 return Ok(());
             }
         }
-        self.draw(mode, &vertices);
+        if may_repeat {
+            self.draw_from(mode, VertexSource::<NoChunks>::Ordered(&store, &order));
+        } else {
+            self.draw(mode, &store);
+        }
         Ok(())
     }
+}
+
+/// A vertex in `draw_indexed`'s cache: element `index`'s, and its position
+/// `at` in the store of chunk `chunk` (the last chunk that used it).
+#[derive(Clone, Copy)]
+struct Cached {
+    index: usize,
+    vertex: Vertex,
+    chunk: u32,
+    at: u32,
 }
 
 /// Vertices per chunk of a large array draw of independent primitives

@@ -114,16 +114,52 @@ fn flatten(vs: &mut [Vertex], provoking: &Vertex) {
     }
 }
 
-/// Where a draw's vertices come from: all at once, or chunk by chunk.
-pub enum VertexSource<'v, F: FnMut(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>) -> bool> {
+/// Where a draw's vertices come from: all at once, by position from a
+/// store, or chunk by chunk.
+pub enum VertexSource<'v, F: FnMut(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>, &mut Vec<u32>) -> bool> {
     /// Every vertex of the draw.
     All(&'v [Vertex]),
-    /// A producer that fills the (emptied) vector with the next chunk and
-    /// returns false when there is none. Only for modes whose primitives
-    /// are independent (points, lines, triangles, quads), with chunks of a
-    /// multiple of [`CHUNK_MULTIPLE`] vertices but the last: the primitives
-    /// are then the same as from all the vertices at once.
+    /// The draw's vertices are `store[order[i]]`.
+    Ordered(&'v [Vertex], &'v [u32]),
+    /// A producer that fills the (emptied) store and order with the next
+    /// chunk, as [`Self::Ordered`] has them or, leaving the order empty, as
+    /// [`Self::All`] does, and returns false when there is none. Only for
+    /// modes whose primitives are independent (points, lines, triangles,
+    /// quads), with chunks of a multiple of [`CHUNK_MULTIPLE`] vertices but
+    /// the last: the primitives are then the same as from all the vertices
+    /// at once.
     Chunks(F),
+}
+
+/// The producer type of a [`VertexSource`] that has none.
+pub type NoChunks = fn(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>, &mut Vec<u32>) -> bool;
+
+/// A draw's (or chunk's) vertices in order: the store itself, or the store
+/// at the positions of `order`.
+#[derive(Clone, Copy)]
+struct Sequence<'a> {
+    store: &'a [Vertex],
+    order: Option<&'a [u32]>,
+}
+
+impl<'a> Sequence<'a> {
+    /// `store[order[i]]`, or `store` itself where `order` is empty.
+    fn new(store: &'a [Vertex], order: &'a [u32]) -> Self {
+        Sequence { store, order: (!order.is_empty()).then_some(order) }
+    }
+
+    fn len(&self) -> usize {
+        self.order.map_or(self.store.len(), <[u32]>::len)
+    }
+
+    /// The `i`th vertex (`i` below [`Self::len`]).
+    #[inline]
+    fn at(&self, i: usize) -> &'a Vertex {
+        match self.order {
+            Some(o) => &self.store[o[i] as usize],
+            None => &self.store[i],
+        }
+    }
 }
 
 /// Chunks of independent primitives hold a multiple of this many vertices
@@ -133,7 +169,7 @@ pub const CHUNK_MULTIPLE: usize = 12;
 impl Context {
     /// Draws `vertices` as primitives of `mode`.
     pub fn draw(&mut self, mode: u32, vertices: &[Vertex]) {
-        self.draw_from(mode, VertexSource::All::<fn(&_, &_, &mut Vec<Vertex>) -> bool>(vertices));
+        self.draw_from(mode, VertexSource::<NoChunks>::All(vertices));
     }
 
     /// Draws the vertices of `source` as primitives of `mode`. From chunks,
@@ -141,7 +177,7 @@ impl Context {
     /// the next chunk is produced.
     pub fn draw_from<F>(&mut self, mode: u32, source: VertexSource<'_, F>)
     where
-        F: FnMut(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>) -> bool,
+        F: FnMut(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>, &mut Vec<u32>) -> bool,
     {
         self.validate();
         let depth_step = self.framebuffer.depth.as_ref().map_or(1.0 / 16_777_215.0, |d| 1.0 / d.max_value() as f64);
@@ -150,10 +186,17 @@ impl Context {
             let mut all = Vec::new();
             let vertices: &[Vertex] = match &mut source {
                 VertexSource::All(v) => v,
+                VertexSource::Ordered(store, order) => {
+                    all.extend(order.iter().map(|&o| store[o as usize]));
+                    &all
+                }
                 VertexSource::Chunks(next) => {
-                    let mut chunk = Vec::new();
-                    while next(&self.derived, &self.state, &mut chunk) {
-                        all.append(&mut chunk);
+                    let (mut chunk, mut order) = (Vec::new(), Vec::new());
+                    while next(&self.derived, &self.state, &mut chunk, &mut order) {
+                        let seq = Sequence::new(&chunk, &order);
+                        all.extend((0..seq.len()).map(|i| *seq.at(i)));
+                        chunk.clear();
+                        order.clear();
                     }
                     &all
                 }
@@ -195,35 +238,35 @@ impl Context {
             let mut poly = Vec::with_capacity(16);
             let mut scratch = Vec::with_capacity(16);
             let mut win = Vec::with_capacity(16);
-            let mut primitives = |vertices: &[Vertex], jobs: &mut JobList, batches: &mut Batches| {
+            let mut primitives = |vertices: Sequence, jobs: &mut JobList, batches: &mut Batches| {
                 decompose(mode, vertices.len(), |p| {
                     match p {
-                        Primitive::Point(i) => draw_point(&setup, &vertices[i], jobs),
+                        Primitive::Point(i) => draw_point(&setup, vertices.at(i), jobs),
                         Primitive::Line([a, b]) => {
                             if restart_each_segment {
                                 stipple_count = 0;
                             }
                             if setup.flat {
                                 // Copies with the provoking vertex's colours.
-                                let (mut va, mut vb) = (vertices[a], vertices[b]);
-                                let pv = vertices[b];
+                                let (mut va, mut vb) = (*vertices.at(a), *vertices.at(b));
+                                let pv = *vertices.at(b);
                                 flatten(std::slice::from_mut(&mut va), &pv);
                                 flatten(std::slice::from_mut(&mut vb), &pv);
                                 draw_line(&setup, &va, &vb, jobs, &mut stipple_count);
                             } else {
-                                draw_line(&setup, &vertices[a], &vertices[b], jobs, &mut stipple_count);
+                                draw_line(&setup, vertices.at(a), vertices.at(b), jobs, &mut stipple_count);
                             }
                         }
                         Primitive::Triangle { v, provoking, boundary } => {
-                            if !draw_unclipped_triangle(&setup, v.map(|i| &vertices[i]), &mut win, jobs) {
+                            if !draw_unclipped_triangle(&setup, v.map(|i| vertices.at(i)), &mut win, jobs) {
                                 poly.clear();
                                 for (k, &i) in v.iter().enumerate() {
-                                    let mut vert = vertices[i];
+                                    let mut vert = *vertices.at(i);
                                     vert.edge = vert.edge && boundary[k];
                                     poly.push(vert);
                                 }
                                 if setup.flat {
-                                    flatten(&mut poly, &vertices[provoking]);
+                                    flatten(&mut poly, vertices.at(provoking));
                                 }
                                 draw_polygon(&setup, &mut poly, &mut scratch, &mut win, jobs);
                             }
@@ -235,12 +278,14 @@ impl Context {
                 });
             };
             match source {
-                VertexSource::All(vertices) => primitives(vertices, &mut jobs, &mut batches),
+                VertexSource::All(vertices) => primitives(Sequence::new(vertices, &[]), &mut jobs, &mut batches),
+                VertexSource::Ordered(store, order) => primitives(Sequence::new(store, order), &mut jobs, &mut batches),
                 VertexSource::Chunks(mut next) => {
-                    let mut chunk = Vec::new();
-                    while next(derived, state, &mut chunk) {
-                        primitives(&chunk, &mut jobs, &mut batches);
+                    let (mut chunk, mut order) = (Vec::new(), Vec::new());
+                    while next(derived, state, &mut chunk, &mut order) {
+                        primitives(Sequence::new(&chunk, &order), &mut jobs, &mut batches);
                         chunk.clear();
+                        order.clear();
                     }
                 }
             }
