@@ -196,7 +196,8 @@ crate::cpu::multiversioned! {
                         *d = (w >> shift[c]) & 0xFF;
                     }
                 }
-                blend_span(b, src, span.is_constant4(slot::COLOR), dst, len, factors, blended);
+                let constant = Constancy { color: span.is_constant4(slot::COLOR), alpha: span.is_constant(slot::COLOR + 3) };
+                blend_span(b, src, constant, dst, len, factors, blended);
                 blended
             }
             _ => src,
@@ -248,7 +249,8 @@ crate::cpu::multiversioned! {
     /// `factors` is working memory; the result goes to `out`.
     /// `s_constant`: every lane of `s` holds the same colour (a flat or
     /// one-colour primitive), so factors of the source alone are constants.
-    fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], s_constant: bool, d: &[[u32; SPAN_MAX]; 4], len: usize, factors: &mut [[u32; SPAN_MAX]; 2], out: &mut [[u32; SPAN_MAX]; 4]) {
+    fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], constant: Constancy, d: &[[u32; SPAN_MAX]; 4], len: usize, factors: &mut [[u32; SPAN_MAX]; 2], out: &mut [[u32; SPAN_MAX]; 4]) {
+        let s_constant = constant.color;
         let [sf, df] = factors;
         for c in 0..4 {
             let (fs, fd, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.equation_rgb) } else { (b.src_alpha, b.dst_alpha, b.equation_alpha) };
@@ -273,6 +275,16 @@ crate::cpu::multiversioned! {
                         GL_FUNC_SUBTRACT => combine_constant(oc, ps, dc, fdc, |ps, pd| ps - pd),
                         GL_FUNC_REVERSE_SUBTRACT => combine_constant(oc, ps, dc, fdc, |ps, pd| pd - ps),
                         _ => combine_constant(oc, ps, dc, fdc, |ps, pd| ps + pd),
+                    }
+                }
+                _ if uniform_factor(fs, c, s, constant, len).is_some() && uniform_factor(fd, c, s, constant, len).is_some() => {
+                    // Both factors the same at every lane (a constant source
+                    // alpha, as Gouraud-shaded colours with one alpha have).
+                    let (fsc, fdc) = (uniform_factor(fs, c, s, constant, len).unwrap_or(0), uniform_factor(fd, c, s, constant, len).unwrap_or(0));
+                    match eq {
+                        GL_FUNC_SUBTRACT => combine_uniform(oc, sc, fsc, dc, fdc, |ps, pd| ps - pd),
+                        GL_FUNC_REVERSE_SUBTRACT => combine_uniform(oc, sc, fsc, dc, fdc, |ps, pd| pd - ps),
+                        _ => combine_uniform(oc, sc, fsc, dc, fdc, |ps, pd| ps + pd),
                     }
                 }
                 _ => {
@@ -307,6 +319,44 @@ fn combine(o: &mut [u32], s: &[u32], fs: &[u32], d: &[u32], fd: &[u32], op: impl
 fn combine_constant(o: &mut [u32], ps: i32, d: &[u32], fd: u32, op: impl Fn(i32, i32) -> i32) {
     for (o, &d) in o.iter_mut().zip(d) {
         *o = round255(op(ps, (d * fd) as i32)) as u32;
+    }
+}
+
+/// [`combine`] with both factors the same at every lane.
+#[inline(always)]
+fn combine_uniform(o: &mut [u32], s: &[u32], fs: u32, d: &[u32], fd: u32, op: impl Fn(i32, i32) -> i32) {
+    for ((o, &s), &d) in o.iter_mut().zip(s).zip(d) {
+        *o = round255(op((s * fs) as i32, (d * fd) as i32)) as u32;
+    }
+}
+
+/// Which of a span's source colour channels are the same at every fragment.
+#[derive(Clone, Copy)]
+struct Constancy {
+    /// All four.
+    color: bool,
+    alpha: bool,
+}
+
+/// Factor `f` for channel `c` (table 4.2) where it is the same at every
+/// lane of a span of `len` fragments: ZERO and ONE, and a factor of the
+/// source's alpha (or, for the alpha channel, of its colour) when that is
+/// constant, or of its colour when all of it is. `None` elsewhere.
+#[inline(always)]
+fn uniform_factor(f: GLenum, c: usize, s: &[[u32; SPAN_MAX]; 4], constant: Constancy, len: usize) -> Option<u32> {
+    if len == 0 {
+        return None;
+    }
+    let alpha = constant.alpha || constant.color;
+    let channel = if c == 3 { alpha } else { constant.color };
+    match f {
+        GL_ZERO => Some(0),
+        GL_ONE => Some(255),
+        GL_SRC_ALPHA if alpha => Some(s[3][0]),
+        GL_ONE_MINUS_SRC_ALPHA if alpha => Some(255 - s[3][0]),
+        GL_SRC_COLOR if channel => Some(s[c][0]),
+        GL_ONE_MINUS_SRC_COLOR if channel => Some(255 - s[c][0]),
+        _ => None,
     }
 }
 
@@ -397,8 +447,9 @@ mod tests {
         depth_values: Vec<u32>,
         colors: Vec<[f32; 4]>,
         z: Vec<f64>,
-        /// One colour for the whole span, flagged constant as the rasterizer does.
-        flat: bool,
+        /// One colour for the whole span (1), or one alpha (2), flagged
+        /// constant as the rasterizer does; 0: every fragment its own.
+        flat: u8,
         /// Depth buffer bits (16, 24 or 32), and whether every third stored
         /// depth equals its fragment's converted z (ties for EQUAL, LEQUAL).
         depth_bits: u32,
@@ -416,7 +467,7 @@ mod tests {
             proptest::collection::vec(any::<u32>(), n),
             proptest::collection::vec([-50f32..300.0, -50f32..300.0, -50f32..300.0, -50f32..300.0], n),
             proptest::collection::vec(-0.1f64..1.1, n),
-            any::<bool>(),
+            0u8..3,
             (prop_oneof![Just(16u32), Just(24), Just(32)], any::<bool>()),
         )
             .prop_map(|(layout, depth, blend, alpha, dst, depth_values, colors, z, flat, (depth_bits, ties))| Case { layout, depth, blend, alpha, dst, depth_values, colors, z, flat, depth_bits, ties })
@@ -471,17 +522,25 @@ mod tests {
         // A flat colour comes as the rasterizer gives it: constant and
         // compact (fragment 0 alone written), which the sink expands for
         // the generic path only.
+        let flat_channels = match case.flat {
+            1 => 0..4,
+            2 => 3..4,
+            _ => 0..0,
+        };
         for i in 0..W as usize {
-            if !case.flat || i == 0 {
-                let color = if case.flat { case.colors[0] } else { case.colors[i] };
-                for c in 0..4 {
+            for c in 0..4 {
+                let flat = flat_channels.contains(&c);
+                if !flat || i == 0 {
+                    let color = if flat { case.colors[0] } else { case.colors[i] };
                     span.attrs[crate::vertex::slot::COLOR + c][i] = color[c] as f64;
                 }
             }
             span.z[i] = case.z[i];
         }
-        if case.flat {
-            span.constant = 0xF << crate::vertex::slot::COLOR;
+        for c in flat_channels {
+            span.constant |= 1 << (crate::vertex::slot::COLOR + c);
+        }
+        if case.flat > 0 {
             span.compact = span.constant;
             if generic_path {
                 span.expand_compact();
