@@ -707,12 +707,15 @@ const SMALL_JOB_PIXELS: f64 = 256.0;
 
 /// Pixels of work (bounding boxes, a textured pixel counting
 /// `1 + 3 × units`) below which one thread draws a batch:
-/// `SOFTGL_THREAD_MIN_PIXELS`, by default 65,536 (starting threads costs
-/// tens of microseconds; 0 threads every batch, which the tests use).
+/// `SOFTGL_THREAD_MIN_PIXELS`, by default 262,144, a 512² quad (starting
+/// threads costs tens of microseconds, and on two cores the lecture's
+/// blend examples, quads of under 100,000 pixels, took 5.5 ms a frame on
+/// two threads at 65,536 and 2.4 ms at this default; 0 threads every
+/// batch, which the tests use).
 fn thread_threshold() -> f64 {
     static T: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
     *T.get_or_init(|| {
-        std::env::var("SOFTGL_THREAD_MIN_PIXELS").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(65_536.0)
+        std::env::var("SOFTGL_THREAD_MIN_PIXELS").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(262_144.0)
     })
 }
 
@@ -1078,9 +1081,9 @@ fn pixel_weight(textures: &TextureSetup) -> f64 {
 
 /// Rasterizes a batch of jobs, on several threads when it is large enough:
 /// the rows are cut into bands ([`BANDS_PER_THREAD`] per thread), each
-/// drawn by one thread, whichever takes it, with every job clipped to it,
-/// in submission order, so the result is the same for any number of
-/// threads (each pixel sees the same fragments in the same order).
+/// drawn by one thread (its own first, then any left) with every job
+/// clipped to it, in submission order, so the result is the same for any
+/// number of threads (each pixel sees the same fragments in the same order).
 /// Returns the samples that passed (for occlusion queries).
 fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
@@ -1126,22 +1129,31 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
                 (PixelRect { x0: i32::MIN, y0: b0, x1: i32::MAX, y1: b1 }, std::sync::Mutex::new(part))
             })
             .collect();
-        let next = std::sync::atomic::AtomicUsize::new(0);
-        let draw = || {
+        // Thread t takes the bands of its own consecutive run first (the
+        // calling thread, t = 0, keeps the same rows from draw to draw, and
+        // with them its cache), then those left in the others' runs.
+        let run_start = |t: usize| t * work.len() / n;
+        let next: Vec<std::sync::atomic::AtomicUsize> = (0..n).map(|t| std::sync::atomic::AtomicUsize::new(run_start(t))).collect();
+        let draw = |t: usize| {
             let mut samples = 0u64;
-            while let Some((band, part)) = work.get(next.fetch_add(1, std::sync::atomic::Ordering::Relaxed)) {
-                // A band whose thread panicked is left as it is; the panic
-                // boundary above the draw reports it.
-                if let Ok(mut part) = part.lock() {
-                    samples += rasterize_jobs(jobs, &mut part, fs, textures, tri_rect, rect, *band, stipple);
+            for r in (t..n).chain(0..t) {
+                let end = run_start(r + 1);
+                loop {
+                    let k = next[r].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some((band, part)) = work.get(k).filter(|_| k < end) else { break };
+                    // A band whose thread panicked is left as it is; the
+                    // panic boundary above the draw reports it.
+                    if let Ok(mut part) = part.lock() {
+                        samples += rasterize_jobs(jobs, &mut part, fs, textures, tri_rect, rect, *band, stipple);
+                    }
                 }
             }
             samples
         };
         std::thread::scope(|scope| {
             // The calling thread draws too; the others get a thread each.
-            let handles: Vec<_> = (1..n).map(|_| scope.spawn(draw)).collect();
-            let mine = draw();
+            let handles: Vec<_> = (1..n).map(|t| scope.spawn(move || draw(t))).collect();
+            let mine = draw(0);
             samples = mine + handles.into_iter().map(|h| h.join().unwrap_or(0)).sum::<u64>();
         });
     });
