@@ -247,14 +247,16 @@ crate::cpu::multiversioned! {
     /// The blend of a span, channel by channel: the integer form of the
     /// module's contract, `(s·fs ± d·fd + 127) / 255` clamped.
     /// `factors` is working memory; the result goes to `out`.
-    /// `s_constant`: every lane of `s` holds the same colour (a flat or
-    /// one-colour primitive), so factors of the source alone are constants.
+    /// `constant`: which channels of `s` hold the same value at every lane
+    /// (a flat or one-colour primitive, or one alpha under shaded colours),
+    /// so that factors of those alone are constants.
     fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], constant: Constancy, d: &[[u32; SPAN_MAX]; 4], len: usize, factors: &mut [[u32; SPAN_MAX]; 2], out: &mut [[u32; SPAN_MAX]; 4]) {
         let s_constant = constant.color;
         let [sf, df] = factors;
         for c in 0..4 {
             let (fs, fd, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.equation_rgb) } else { (b.src_alpha, b.dst_alpha, b.equation_alpha) };
             let (sc, dc, oc) = (&s[c][..len], &d[c][..len], &mut out[c][..len]);
+            let uniform = (uniform_factor(fs, c, s, constant, len), uniform_factor(fd, c, s, constant, len));
             match eq {
                 GL_MIN => {
                     for ((o, &s), &d) in oc.iter_mut().zip(sc).zip(dc) {
@@ -277,10 +279,10 @@ crate::cpu::multiversioned! {
                         _ => combine_constant(oc, ps, dc, fdc, |ps, pd| ps + pd),
                     }
                 }
-                _ if uniform_factor(fs, c, s, constant, len).is_some() && uniform_factor(fd, c, s, constant, len).is_some() => {
+                _ if uniform.0.is_some() && uniform.1.is_some() => {
                     // Both factors the same at every lane (a constant source
                     // alpha, as Gouraud-shaded colours with one alpha have).
-                    let (fsc, fdc) = (uniform_factor(fs, c, s, constant, len).unwrap_or(0), uniform_factor(fd, c, s, constant, len).unwrap_or(0));
+                    let (fsc, fdc) = (uniform.0.unwrap_or(0), uniform.1.unwrap_or(0));
                     match eq {
                         GL_FUNC_SUBTRACT => combine_uniform(oc, sc, fsc, dc, fdc, |ps, pd| ps - pd),
                         GL_FUNC_REVERSE_SUBTRACT => combine_uniform(oc, sc, fsc, dc, fdc, |ps, pd| pd - ps),

@@ -24,7 +24,10 @@ pub const PREFETCH_ROWS: i32 = 32;
 
 /// Rows of a framebuffer split by [`Framebuffer::split_bands`]: a
 /// framebuffer of its own for drawing, that cannot outlive the borrow of
-/// the one it was cut from.
+/// the one it was cut from. (Its framebuffer, reached through `DerefMut`,
+/// must not be moved out with `mem::take`, `replace` or `swap`: that value
+/// would alias the split memory with no borrow to hold it. The type does
+/// not prevent it; nothing in the crate does it.)
 pub struct Band<'a> {
     fb: Framebuffer,
     _split: std::marker::PhantomData<&'a mut Framebuffer>,
