@@ -152,6 +152,11 @@ impl<'a> Sequence<'a> {
         self.order.map_or(self.store.len(), <[u32]>::len)
     }
 
+    /// Appends the vertices in order to `out`.
+    fn append_to(&self, out: &mut Vec<Vertex>) {
+        out.extend((0..self.len()).map(|i| *self.at(i)));
+    }
+
     /// The `i`th vertex (`i` below [`Self::len`]).
     #[inline]
     fn at(&self, i: usize) -> &'a Vertex {
@@ -187,14 +192,13 @@ impl Context {
             let vertices: &[Vertex] = match &mut source {
                 VertexSource::All(v) => v,
                 VertexSource::Ordered(store, order) => {
-                    all.extend(order.iter().map(|&o| store[o as usize]));
+                    Sequence::new(store, order).append_to(&mut all);
                     &all
                 }
                 VertexSource::Chunks(next) => {
                     let (mut chunk, mut order) = (Vec::new(), Vec::new());
                     while next(&self.derived, &self.state, &mut chunk, &mut order) {
-                        let seq = Sequence::new(&chunk, &order);
-                        all.extend((0..seq.len()).map(|i| *seq.at(i)));
+                        Sequence::new(&chunk, &order).append_to(&mut all);
                         chunk.clear();
                         order.clear();
                     }
