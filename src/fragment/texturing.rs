@@ -20,7 +20,7 @@
 use crate::state::texture::TextureState;
 use crate::state::transform::MAX_TEXTURE_UNITS;
 use crate::texture::env::{self, CombineInputs, Combiner};
-use crate::texture::env_span::{self, Lanes};
+use crate::texture::env_span::{self, Direct, Lanes};
 use crate::texture::object::TextureObject;
 use crate::texture::lod::{self, CoordDerivatives, LodEvaluation, Plane};
 use crate::texture::sample_fast::Sampler2D;
@@ -87,6 +87,9 @@ pub struct TextureSetup<'a> {
     /// The combiners divide by the level count exactly ([`env::Rescale`]),
     /// as the reference mode does; else they multiply by its reciprocal.
     pub exact_rescale: bool,
+    /// With one unit, whose combiner has a direct form: the specialised
+    /// path evaluates it from the texels straight into the colour.
+    pub direct: Option<Direct>,
 }
 
 impl<'a> TextureSetup<'a> {
@@ -132,7 +135,11 @@ impl<'a> TextureSetup<'a> {
             a.blends = (0..MAX_TEXTURE_UNITS).all(|n| !a.combiner.reads_texture(n) || applying.contains(&n));
         }
         let all_fast = !units.is_empty() && units.iter().all(|a| a.fast.is_some());
-        TextureSetup { units, all_fast, exact_rescale: false }
+        let direct = match units.as_slice() {
+            [a] if a.blends => Direct::new(&a.combiner, a.base, a.unit),
+            _ => None,
+        };
+        TextureSetup { units, all_fast, exact_rescale: false, direct }
     }
 
     pub fn is_active(&self) -> bool {
@@ -192,6 +199,15 @@ impl<'a> TextureSetup<'a> {
                 coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, smp, span, &mut w.st[..len], &mut w.lambda[..len]);
             }
             smp.sample_span(&w.st[..len], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
+            if let Some(d) = &self.direct {
+                // The one unit: its result straight into the colour slots.
+                let rescale = env::Rescale::new(s, self.exact_rescale);
+                if let Some(color) = span.attrs[slot::COLOR..].first_chunk_mut::<4>() {
+                    env_span::direct_span(d, &w.texels[..len], s, rescale, len, color);
+                    span.constant &= !(0xF << slot::COLOR);
+                }
+                return;
+            }
             env_span::texture_source_span(&w.texels[..len], a.base, s, &mut w.textures[a.unit]);
         }
         // The primary colour is read where the span holds it (the four
@@ -443,6 +459,8 @@ mod tests {
         /// Per unit: q as interpolated (0), or constant over the span and
         /// marked so, at 1 (1) or at 2 (2).
         constant_q: Vec<u8>,
+        /// The colour buffer's levels of full intensity (1 for a float buffer).
+        levels: f64,
     }
 
     fn case() -> impl Strategy<Value = Case> {
@@ -461,9 +479,9 @@ mod tests {
             proptest::collection::vec(-0.05f64..0.05, 2 * 16),
             proptest::collection::vec(proptest::bool::weighted(0.2), SPAN_MAX),
             ((0i32..4, 0i32..4), any::<bool>()),
-            proptest::collection::vec(0u8..3, MAX_TEXTURE_UNITS),
+            (proptest::collection::vec(0u8..3, MAX_TEXTURE_UNITS), prop_oneof![6 => Just(255.0), 1 => Just(1.0), 1 => Just(31.0), 1 => Just(65535.0)]),
         )
-            .prop_map(|(units, len, colors, flat, inv_w, grads, dead, (origin, quad), constant_q)| Case {
+            .prop_map(|(units, len, colors, flat, inv_w, grads, dead, (origin, quad), (constant_q, levels))| Case {
                 units,
                 len,
                 colors,
@@ -474,6 +492,7 @@ mod tests {
                 origin,
                 lod_eval: if quad { LodEvaluation::PerQuad } else { LodEvaluation::PerFragment },
                 constant_q,
+                levels,
             })
     }
 
@@ -514,7 +533,7 @@ mod tests {
         sp.begin(c.origin.0, c.origin.1, c.len);
         for i in 0..c.len {
             for k in 0..4 {
-                sp.attrs[slot::COLOR + k][i] = c.colors[i][k] as f64;
+                sp.attrs[slot::COLOR + k][i] = c.colors[i][k] as f64 * c.levels / 255.0;
             }
             for k in 0..16 {
                 sp.attrs[slot::TEX + k][i] = c.coords[i][k] as f64;
@@ -534,33 +553,79 @@ mod tests {
         sp
     }
 
+    /// The specialised span path against the generic one on `c`: the same
+    /// bits in every live fragment's colour; returns whether the span took
+    /// the direct combiner.
+    fn fast_matches_generic(c: &Case) -> Result<bool, TestCaseError> {
+        let st = texture_state(c);
+        let generic = TextureSetup::with_fast_paths(&st, c.lod_eval, false);
+        let fast = TextureSetup::with_fast_paths(&st, c.lod_eval, true);
+        prop_assert!(!generic.all_fast);
+        let any_unit = c.units.iter().any(|u| u.is_some());
+        prop_assert_eq!(fast.all_fast, any_unit, "every generated texture is one the fast sampler takes");
+        let mut scratch = Scratch::new();
+        let (mut a, mut b) = (span(c), span(c));
+        let mut live = [true; SPAN_MAX];
+        for (l, &d) in live.iter_mut().zip(&c.dead) {
+            *l = !d;
+        }
+        generic.apply_to_span(&mut a, c.levels, &mut scratch, &live);
+        fast.apply_to_span(&mut b, c.levels, &mut scratch, &live);
+        let bits = |sp: &Span, k: usize| -> Vec<Option<u64>> {
+            (0..c.len).map(|i| live[i].then(|| sp.attrs[slot::COLOR + k][i].to_bits())).collect()
+        };
+        for k in 0..4 {
+            prop_assert_eq!(bits(&a, k), bits(&b, k), "channel {}", k);
+        }
+        prop_assert_eq!(a.constant, b.constant);
+        Ok(fast.direct.is_some())
+    }
+
+    /// [`case`] with one unit applying a texture (the unit of `index`),
+    /// whose environment is REPLACE, MODULATE, or COMBINE with those
+    /// functions, so that most spans take the direct combiner.
+    fn one_unit_case() -> impl Strategy<Value = Case> {
+        (case(), unit_case(), 0..MAX_TEXTURE_UNITS, [0..2usize, 0..2usize], 0..3usize).prop_map(
+            |(mut c, mut u, index, funcs, mode)| {
+                u.mode = [0, 1, 5][mode];
+                (u.combine.0, u.combine.1) = (funcs[0], funcs[1]);
+                c.units = vec![None; MAX_TEXTURE_UNITS];
+                c.units[index] = Some(u);
+                c
+            },
+        )
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(1500))]
 
         #[test]
         fn fast_texturing_gives_the_generic_paths_bits(c in case()) {
-            let st = texture_state(&c);
-            let generic = TextureSetup::with_fast_paths(&st, c.lod_eval, false);
-            let fast = TextureSetup::with_fast_paths(&st, c.lod_eval, true);
-            prop_assert!(!generic.all_fast);
-            let any_unit = c.units.iter().any(|u| u.is_some());
-            prop_assert_eq!(fast.all_fast, any_unit, "every generated texture is one the fast sampler takes");
-            let mut scratch = Scratch::new();
-            let (mut a, mut b) = (span(&c), span(&c));
-            let mut live = [true; SPAN_MAX];
-            for (l, &d) in live.iter_mut().zip(&c.dead) {
-                *l = !d;
-            }
-            generic.apply_to_span(&mut a, 255.0, &mut scratch, &live);
-            fast.apply_to_span(&mut b, 255.0, &mut scratch, &live);
-            let bits = |sp: &Span, k: usize| -> Vec<Option<u64>> {
-                (0..c.len).map(|i| live[i].then(|| sp.attrs[slot::COLOR + k][i].to_bits())).collect()
-            };
-            for k in 0..4 {
-                prop_assert_eq!(bits(&a, k), bits(&b, k), "channel {}", k);
-            }
-            prop_assert_eq!(a.constant, b.constant);
+            fast_matches_generic(&c)?;
         }
+
+        #[test]
+        fn direct_combiner_gives_the_generic_paths_bits(c in one_unit_case()) {
+            fast_matches_generic(&c)?;
+        }
+    }
+
+    /// [`one_unit_case`] does what it is for: most of a fixed sample of its
+    /// cases take the direct combiner (and match the generic path).
+    #[test]
+    fn one_unit_cases_mostly_take_the_direct_combiner() {
+        use proptest::strategy::ValueTree;
+        use proptest::test_runner::TestRunner;
+        let mut runner = TestRunner::deterministic();
+        let strategy = one_unit_case();
+        let mut direct = 0;
+        for _ in 0..400 {
+            let c = strategy.new_tree(&mut runner).unwrap().current();
+            if fast_matches_generic(&c).unwrap() {
+                direct += 1;
+            }
+        }
+        assert!(direct > 200, "{direct} of 400 cases took the direct combiner");
     }
 
     /// A run of spans over the same pixels through the fragment pipeline,
@@ -609,7 +674,7 @@ mod tests {
         };
         fb.depth.as_mut().unwrap().data.fill(0x80_0000);
         let mut state = crate::state::State::new(W as i32, 1);
-        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![], origin: (0, 0), lod_eval: LodEvaluation::PerQuad, constant_q: vec![] };
+        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![], origin: (0, 0), lod_eval: LodEvaluation::PerQuad, constant_q: vec![], levels: 255.0 };
         state.texture = texture_state(&tc);
         let pf = &mut state.per_fragment;
         pf.depth_test = true;

@@ -369,7 +369,14 @@ pub(crate) fn to_levels(c: f64, s: f64) -> f64 {
 /// zero, which the `+ 0.0` mends (checked below).
 #[inline(always)]
 pub(crate) fn to_levels_on<const WIDE: bool>(c: f64, s: f64) -> f64 {
-    let x = c * s;
+    if s > 1.0 { snap_to_level_on::<WIDE>(c * s) } else { c * s }
+}
+
+/// The level `x` stands for where it lies within 1/1000 of one, else `x`:
+/// [`to_levels_on`] of a colour already multiplied by `s > 1`. Loops over
+/// many values test `s` once and call this.
+#[inline(always)]
+pub(crate) fn snap_to_level_on<const WIDE: bool>(x: f64) -> f64 {
     let k = if WIDE {
         // `+ 0.0`: a zero is +0 as `x + c − c` gives it.
         x.round_ties_even() + 0.0
@@ -377,11 +384,7 @@ pub(crate) fn to_levels_on<const WIDE: bool>(c: f64, s: f64) -> f64 {
         let big = 4_503_599_627_370_496.0f64.copysign(x);
         (x + big) - big
     };
-    if s > 1.0 && (x - k).abs() < 1e-3 {
-        k
-    } else {
-        x
-    }
+    if (x - k).abs() < 1e-3 { k } else { x }
 }
 
 /// How MODULATE, INTERPOLATE and DOT3 bring their products back to units

@@ -247,3 +247,228 @@ crate::cpu::multiversioned! {
         }
     }
 }
+
+/// One channel of a [`Direct`] combiner's result before RGB_SCALE or
+/// ALPHA_SCALE: table 3.24's REPLACE or MODULATE of plain operands (table
+/// 3.25's `SRC_COLOR` or `SRC_ALPHA`) of the unit's own texel and the
+/// primary colour.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Term {
+    /// REPLACE of the texel's component `k` (as a level).
+    Texel(usize),
+    /// REPLACE of the primary colour's component `k`.
+    Primary(usize),
+    /// MODULATE of the texel's component `k` and the primary colour's `l`.
+    Product(usize, usize),
+}
+
+/// A unit's combiner that reads nothing but its own texel and the primary
+/// colour through REPLACE or MODULATE, the first unit to apply a texture
+/// (so that PREVIOUS is the primary colour): the classic REPLACE and
+/// MODULATE modes for every base format, and COMBINE set up the same way.
+/// [`direct_span`] evaluates it straight from the filtered texels into the
+/// colour lanes, without the texture-source and argument lanes that
+/// [`evaluate_span`] goes through.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Direct {
+    terms: [Term; 4],
+    scale: [f64; 4],
+}
+
+impl Direct {
+    /// The direct form of `k` on unit `unit` with a texture of base format
+    /// `base`, when it has one: every argument the functions read is
+    /// `TEXTURE` (this unit's) or `PRIMARY_COLOR`/`PREVIOUS` with a plain
+    /// operand, a texel component it reads is one the base format stores
+    /// (table 3.21), and a product has one argument of each.
+    pub fn new(k: &Combiner, base: BaseFormat, unit: usize) -> Option<Direct> {
+        if k.dot3_alpha || matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
+            return None;
+        }
+        // The stored texel component behind a texture-source component (table 3.21).
+        let stored = |c: usize| -> Option<usize> {
+            match base {
+                BaseFormat::Rgba => Some(c),
+                BaseFormat::Rgb => (c < 3).then_some(c),
+                BaseFormat::Alpha => (c == 3).then_some(3),
+                BaseFormat::Luminance | BaseFormat::DepthComponent => (c < 3).then_some(0),
+                BaseFormat::LuminanceAlpha => Some(if c < 3 { 0 } else { 3 }),
+                BaseFormat::Intensity => Some(0),
+            }
+        };
+        // An argument: Ok(texel component) or Err(primary component).
+        let argument = |src: Source, op: Operand, c: usize| -> Option<Result<usize, usize>> {
+            let component = match op {
+                Operand::Color => c,
+                Operand::Alpha => 3,
+                Operand::OneMinusColor | Operand::OneMinusAlpha => return None,
+            };
+            match src {
+                Source::Texture(n) if n == unit => stored(component).map(Ok),
+                Source::Primary | Source::Previous => Some(Err(component)),
+                _ => None,
+            }
+        };
+        let term = |f: Func, src: &[Source; 3], op: &[Operand; 3], c: usize| -> Option<Term> {
+            match f {
+                Func::Replace => Some(match argument(src[0], op[0], c)? {
+                    Ok(k) => Term::Texel(k),
+                    Err(l) => Term::Primary(l),
+                }),
+                Func::Modulate => match (argument(src[0], op[0], c)?, argument(src[1], op[1], c)?) {
+                    (Ok(k), Err(l)) | (Err(l), Ok(k)) => Some(Term::Product(k, l)),
+                    _ => None,
+                },
+                _ => None,
+            }
+        };
+        let rgb = |c| term(k.rgb, &k.src_rgb, &k.op_rgb, c);
+        Some(Direct {
+            terms: [rgb(0)?, rgb(1)?, rgb(2)?, term(k.alpha, &k.src_alpha, &k.op_alpha, 3)?],
+            scale: [k.scale_rgb, k.scale_rgb, k.scale_rgb, k.scale_alpha],
+        })
+    }
+}
+
+crate::cpu::multiversioned! {
+    /// [`texture_source_span`] and then [`evaluate_span`] of a [`Direct`]
+    /// combiner for the first `len` fragments, with `color` as both the
+    /// primary colour and the result: each element goes through the same
+    /// `f64` operations as there (a product is commutative, bit for bit),
+    /// channel by channel. RGB is written before alpha, the only primary
+    /// component that an RGB term of another channel may read.
+    pub fn direct_span(d: &Direct, texels: &[[f64; 4]], s: f64, rescale: Rescale, len: usize, color: &mut Lanes) {
+        match rescale {
+            Rescale::Divide => direct_span_by::<WIDE>(d, texels, s, len, color, |x| Rescale::Divide.of(x, s)),
+            Rescale::Multiply(r) => direct_span_by::<WIDE>(d, texels, s, len, color, |x| Rescale::Multiply(r).of(x, s)),
+        }
+    }
+}
+
+/// [`direct_span`] with the rescaling `by` ([`Rescale::of`]): in one pass
+/// over the fragments where each channel reads its own components (the
+/// classic modes on RGBA and RGB textures), else channel by channel.
+#[inline(always)]
+fn direct_span_by<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+    use Term::{Primary as P, Product as M, Texel as T};
+    match d.terms {
+        [M(0, 0), M(1, 1), M(2, 2), M(3, 3)] => own_components::<WIDE, PRODUCT, PRODUCT>(d, texels, s, len, color, by),
+        [M(0, 0), M(1, 1), M(2, 2), P(3)] => own_components::<WIDE, PRODUCT, PRIMARY>(d, texels, s, len, color, by),
+        [T(0), T(1), T(2), T(3)] => own_components::<WIDE, TEXEL, TEXEL>(d, texels, s, len, color, by),
+        [T(0), T(1), T(2), P(3)] => own_components::<WIDE, TEXEL, PRIMARY>(d, texels, s, len, color, by),
+        _ => by_channel::<WIDE>(d, texels, s, len, color, by),
+    }
+}
+
+/// The kinds of [`Term`] as const-generic parameters of [`own_components`].
+const TEXEL: u8 = 0;
+const PRIMARY: u8 = 1;
+const PRODUCT: u8 = 2;
+
+/// [`direct_span_by`] where channel c's term reads texel and primary
+/// component c, of kind `RGB` for red, green and blue and `ALPHA` for
+/// alpha: all four channels of a fragment in one iteration, so that the
+/// texels' components load together.
+#[inline(always)]
+fn own_components<const WIDE: bool, const RGB: u8, const ALPHA: u8>(
+    d: &Direct,
+    texels: &[[f64; 4]],
+    s: f64,
+    len: usize,
+    color: &mut Lanes,
+    by: impl Fn(f64) -> f64,
+) {
+    // The test of `s` in `to_levels` taken out of the loop.
+    if s > 1.0 {
+        own_components_of::<WIDE, RGB, ALPHA, true>(d, texels, s, len, color, by)
+    } else {
+        own_components_of::<WIDE, RGB, ALPHA, false>(d, texels, s, len, color, by)
+    }
+}
+
+/// [`own_components`] for `s > 1` (`SNAP`) or not.
+#[inline(always)]
+fn own_components_of<const WIDE: bool, const RGB: u8, const ALPHA: u8, const SNAP: bool>(
+    d: &Direct,
+    texels: &[[f64; 4]],
+    s: f64,
+    len: usize,
+    color: &mut Lanes,
+    by: impl Fn(f64) -> f64,
+) {
+    let n = len.min(texels.len()).min(SPAN_MAX);
+    let level = |c: f64| if SNAP { env::snap_to_level_on::<WIDE>(c * s) } else { c * s };
+    let [r, g, b, a] = color;
+    let lanes = [&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]];
+    let [r, g, b, a] = lanes;
+    for (i, t) in texels[..n].iter().enumerate() {
+        let term = |kind: u8, c: usize, p: f64| {
+            let x = match kind {
+                TEXEL => level(t[c]),
+                PRIMARY => p,
+                _ => by(level(t[c]) * p),
+            };
+            (x * d.scale[c]).max(0.0).min(s)
+        };
+        r[i] = term(RGB, 0, r[i]);
+        g[i] = term(RGB, 1, g[i]);
+        b[i] = term(RGB, 2, b[i]);
+        a[i] = term(ALPHA, 3, a[i]);
+    }
+}
+
+/// [`direct_span_by`] for any terms, channel by channel (RGB before alpha).
+#[inline(always)]
+fn by_channel<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+    let n = len.min(texels.len()).min(SPAN_MAX);
+    let texels = &texels[..n];
+    let level = |c: f64| env::to_levels_on::<WIDE>(c, s);
+    for c in 0..4 {
+        let scale = d.scale[c];
+        let clamp = |x: f64| (x * scale).max(0.0).min(s);
+        match d.terms[c] {
+            Term::Texel(k) => {
+                let k = k.min(3);
+                for (o, t) in color[c][..n].iter_mut().zip(texels) {
+                    *o = clamp(level(t[k]));
+                }
+            }
+            Term::Primary(l) => match primary_lane(color, c, l) {
+                (out, None) => out[..n].iter_mut().for_each(|o| *o = clamp(*o)),
+                (out, Some(p)) => {
+                    for (o, &p) in out[..n].iter_mut().zip(&p[..n]) {
+                        *o = clamp(p);
+                    }
+                }
+            },
+            Term::Product(k, l) => {
+                let k = k.min(3);
+                match primary_lane(color, c, l) {
+                    (out, None) => {
+                        for (o, t) in out[..n].iter_mut().zip(texels) {
+                            *o = clamp(by(level(t[k]) * *o));
+                        }
+                    }
+                    (out, Some(p)) => {
+                        for ((o, &p), t) in out[..n].iter_mut().zip(&p[..n]).zip(texels) {
+                            *o = clamp(by(level(t[k]) * p));
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Channel `c`'s lane to write, and primary component `l`'s lane to read
+/// when it is another one (`None`: the channel reads its own lane), as
+/// slices the compiler knows to be apart.
+#[inline(always)]
+fn primary_lane(color: &mut Lanes, c: usize, l: usize) -> (&mut Lane, Option<&Lane>) {
+    let (c, l) = (c.min(3), l.min(3));
+    if c == l {
+        return (&mut color[c], None);
+    }
+    let (lo, hi) = color.split_at_mut(c.max(l));
+    if c < l { (&mut lo[c], Some(&hi[0])) } else { (&mut hi[0], Some(&lo[l])) }
+}
