@@ -583,12 +583,25 @@ mod tests {
 
     /// [`case`] with one unit applying a texture (the unit of `index`),
     /// whose environment is REPLACE, MODULATE, or COMBINE with those
-    /// functions, so that most spans take the direct combiner.
+    /// functions of mostly plain operands of its own texel and the
+    /// primary colour, so that most spans take the direct combiner.
     fn one_unit_case() -> impl Strategy<Value = Case> {
-        (case(), unit_case(), 0..MAX_TEXTURE_UNITS, [0..2usize, 0..2usize], 0..3usize).prop_map(
-            |(mut c, mut u, index, funcs, mode)| {
+        // Indices into SOURCES (TEXTURE, PRIMARY_COLOR, PREVIOUS, TEXTUREn
+        // as 4 + n, CONSTANT) and OPERANDS (SRC_COLOR, SRC_ALPHA, ONE_MINUS_SRC_COLOR).
+        let source = prop_oneof![3 => Just(0usize), 3 => Just(2usize), 2 => Just(3usize), 2 => Just(4usize), 1 => Just(1usize)];
+        let operand = prop_oneof![6 => Just(0usize), 3 => Just(2usize), 1 => Just(1usize)];
+        let sources = [(); 6].map(|_| source.clone());
+        let operands = [(); 6].map(|_| operand.clone());
+        (case(), unit_case(), 0..MAX_TEXTURE_UNITS, [0..2usize, 0..2usize], 0..3usize, sources, operands).prop_map(
+            |(mut c, mut u, index, funcs, mode, sources, operands)| {
                 u.mode = [0, 1, 5][mode];
                 (u.combine.0, u.combine.1) = (funcs[0], funcs[1]);
+                // The unit's own TEXTUREn; alpha operands are SRC_ALPHA or ONE_MINUS_SRC_ALPHA.
+                u.combine.2 = sources.map(|s| if s == 4 { 4 + index } else { s });
+                u.combine.3 = operands;
+                for k in 3..6 {
+                    u.combine.3[k] = operands[k] / 2;
+                }
                 c.units = vec![None; MAX_TEXTURE_UNITS];
                 c.units[index] = Some(u);
                 c
