@@ -61,7 +61,7 @@ pub struct Scratch {
     /// Two buffers for the units' results, used in turn.
     results: [Lanes; 2],
     /// Computed combiner operands.
-    args: [env_span::Lane; 3],
+    args: [env_span::Lane; 6],
 }
 
 impl Scratch {
@@ -73,7 +73,7 @@ impl Scratch {
             texels: [[0.0; 4]; SPAN_MAX],
             textures: [lanes; MAX_TEXTURE_UNITS],
             results: [lanes; 2],
-            args: [[0.0; SPAN_MAX]; 3],
+            args: [[0.0; SPAN_MAX]; 6],
         })
     }
 }

@@ -125,7 +125,7 @@ fn operand_lane<'a>(src: Source, op: Operand, channel: usize, k: &Combiner, inp:
 
 /// The lanes of a function's arguments (up to three) for one channel.
 #[inline(always)]
-fn arguments<'a>(f: Func, src: &[Source; 3], op: &[Operand; 3], channel: usize, k: &Combiner, inp: &'a SpanInputs, scratch: &'a mut [Lane; 3]) -> [&'a [f64]; 3] {
+fn arguments<'a>(f: Func, src: &[Source; 3], op: &[Operand; 3], channel: usize, k: &Combiner, inp: &'a SpanInputs, scratch: [&'a mut Lane; 3]) -> [&'a [f64]; 3] {
     let [s0, s1, s2] = scratch;
     let n = arity(f);
     let a0 = operand_lane(src[0], op[0], channel, k, inp, s0);
@@ -146,50 +146,53 @@ fn arity(f: Func) -> usize {
 
 crate::cpu::multiversioned! {
     /// `f(a0, a1, a2)` of table 3.24 over a lane, as `env`'s `apply` computes
-    /// it; `a` holds the lanes [`arguments`] gave (as many as the function reads).
-    fn apply_lane(f: Func, a: [&[f64]; 3], s: f64, rescale: Rescale, len: usize, out: &mut [f64]) {
+    /// it, then scaled by `scale` and clamped to `[0, s]` as `evaluate` does;
+    /// `a` holds the lanes [`arguments`] gave (as many as the function reads).
+    fn apply_lane(f: Func, a: [&[f64]; 3], s: f64, rescale: Rescale, scale: f64, len: usize, out: &mut [f64]) {
         // One copy of the loops per rescaling, so that neither tests it per lane.
+        let clamp = |x: f64| (x * scale).max(0.0).min(s);
         match rescale {
-            Rescale::Divide => apply_lane_by(f, a, s, len, out, |x| Rescale::Divide.of(x, s)),
-            Rescale::Multiply(r) => apply_lane_by(f, a, s, len, out, |x| Rescale::Multiply(r).of(x, s)),
+            Rescale::Divide => apply_lane_by(f, a, s, len, out, |x| Rescale::Divide.of(x, s), clamp),
+            Rescale::Multiply(r) => apply_lane_by(f, a, s, len, out, |x| Rescale::Multiply(r).of(x, s), clamp),
         }
     }
 }
 
-/// [`apply_lane`] with the rescaling `by` ([`Rescale::of`]).
+/// [`apply_lane`] with the rescaling `by` ([`Rescale::of`]) and the scale
+/// and clamp `clamp`.
 #[inline(always)]
-fn apply_lane_by(f: Func, a: [&[f64]; 3], s: f64, len: usize, out: &mut [f64], by: impl Fn(f64) -> f64) {
+fn apply_lane_by(f: Func, a: [&[f64]; 3], s: f64, len: usize, out: &mut [f64], by: impl Fn(f64) -> f64, clamp: impl Fn(f64) -> f64) {
     let o = &mut out[..len.min(SPAN_MAX)];
     let [a0, a1, a2] = a;
     match f {
         Func::Replace | Func::Dot3 | Func::Dot3Ext => {
             for (o, &x) in o.iter_mut().zip(a0) {
-                *o = x;
+                *o = clamp(x);
             }
         }
         Func::Modulate => {
             for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                *o = by(x * y);
+                *o = clamp(by(x * y));
             }
         }
         Func::Add => {
             for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                *o = x + y;
+                *o = clamp(x + y);
             }
         }
         Func::AddSigned => {
             for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                *o = x + y - s / 2.0;
+                *o = clamp(x + y - s / 2.0);
             }
         }
         Func::Interpolate => {
             for (((o, &x), &y), &z) in o.iter_mut().zip(a0).zip(a1).zip(a2) {
-                *o = by(x * z + y * (s - z));
+                *o = clamp(by(x * z + y * (s - z)));
             }
         }
         Func::Subtract => {
             for ((o, &x), &y) in o.iter_mut().zip(a0).zip(a1) {
-                *o = x - y;
+                *o = clamp(x - y);
             }
         }
     }
@@ -199,51 +202,55 @@ crate::cpu::multiversioned! {
     /// [`env::evaluate`] for every fragment of the span: the unit's result
     /// lanes in `out`, clamped to `[0, s]`. `args` is working memory for
     /// computed operands (its contents do not matter).
-    pub fn evaluate_span(k: &Combiner, inp: &SpanInputs, out: &mut Lanes, args: &mut [Lane; 3]) {
+    pub fn evaluate_span(k: &Combiner, inp: &SpanInputs, out: &mut Lanes, args: &mut [Lane; 6]) {
         let len = inp.len.min(SPAN_MAX);
         let s = inp.s;
-        if matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
-            // 4·Σ(a0 − ½)(a1 − ½) in units of s: Σ(2a0 − s)(2a1 − s) / s.
-            let mut sum = [0.0f64; SPAN_MAX];
-            for c in 0..3 {
-                let [a0, a1, _] = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, args);
-                for ((sum, &x), &y) in sum[..len].iter_mut().zip(a0).zip(a1) {
-                    *sum += (2.0 * x - s) * (2.0 * y - s);
-                }
-            }
-            // The rescaling as a division or a product by 1/s, each a
-            // loop of its own.
-            match inp.rescale {
-                Rescale::Divide => sum[..len].iter_mut().for_each(|v| *v = Rescale::Divide.of(*v, s)),
-                Rescale::Multiply(r) => sum[..len].iter_mut().for_each(|v| *v = Rescale::Multiply(r).of(*v, s)),
-            }
-            for i in 0..len {
-                let d = sum[i];
-                out[0][i] = d;
-                out[1][i] = d;
-                out[2][i] = d;
-                if k.dot3_alpha {
-                    out[3][i] = d;
-                }
-            }
-        } else {
-            for c in 0..3 {
-                let a = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, args);
-                apply_lane(k.rgb, a, s, inp.rescale, len, &mut out[c]);
-            }
-        }
-        if !k.dot3_alpha {
-            let a = arguments(k.alpha, &k.src_alpha, &k.op_alpha, 3, k, inp, args);
-            apply_lane(k.alpha, a, s, inp.rescale, len, &mut out[3]);
-        }
         // EXT dot3 results are never scaled; everything else by RGB_SCALE and
         // ALPHA_SCALE (§3.8.13), as `env::evaluate` does.
         let (sr, sa) = if k.rgb == Func::Dot3Ext { (1.0, 1.0) } else { (k.scale_rgb, k.scale_alpha) };
-        for (c, lane) in out.iter_mut().enumerate() {
-            let scale = if c < 3 { sr } else { sa };
-            for o in &mut lane[..len] {
-                *o = (*o * scale).max(0.0).min(s);
+        let [x0, x1, x2, y0, y1, y2] = args;
+        if matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
+            // Both arguments of the three channels.
+            let arg = |c: usize, n: usize, scratch| operand_lane(k.src_rgb[n], k.op_rgb[n], c, k, inp, scratch);
+            let a = [arg(0, 0, x0), arg(1, 0, x1), arg(2, 0, x2)];
+            let b = [arg(0, 1, y0), arg(1, 1, y1), arg(2, 1, y2)];
+            let (dot3_alpha, clamp) = (k.dot3_alpha, |x: f64, scale: f64| (x * scale).max(0.0).min(s));
+            // The rescaling as a division or a product by 1/s, each a
+            // loop of its own.
+            match inp.rescale {
+                Rescale::Divide => dot3_lanes(a, b, s, len, out, |x| Rescale::Divide.of(x, s), |d| (clamp(d, sr), dot3_alpha.then(|| clamp(d, sa)))),
+                Rescale::Multiply(r) => dot3_lanes(a, b, s, len, out, |x| Rescale::Multiply(r).of(x, s), |d| (clamp(d, sr), dot3_alpha.then(|| clamp(d, sa)))),
             }
+        } else {
+            for c in 0..3 {
+                let a = arguments(k.rgb, &k.src_rgb, &k.op_rgb, c, k, inp, [&mut *x0, &mut *x1, &mut *x2]);
+                apply_lane(k.rgb, a, s, inp.rescale, sr, len, &mut out[c]);
+            }
+        }
+        if !k.dot3_alpha {
+            let a = arguments(k.alpha, &k.src_alpha, &k.op_alpha, 3, k, inp, [x0, x1, x2]);
+            apply_lane(k.alpha, a, s, inp.rescale, sa, len, &mut out[3]);
+        }
+    }
+}
+
+/// The dot product of [`evaluate_span`] in one pass: for each fragment
+/// 4·Σ(a0 − ½)(a1 − ½) in units of s, Σ(2a0 − s)(2a1 − s) / s summed from
+/// red to blue as `env::evaluate` sums it, rescaled by `by`; `scaled` gives
+/// the RGB result and, for DOT3_RGBA, the alpha one.
+#[inline(always)]
+fn dot3_lanes(a: [&[f64]; 3], b: [&[f64]; 3], s: f64, len: usize, out: &mut Lanes, by: impl Fn(f64) -> f64, scaled: impl Fn(f64) -> (f64, Option<f64>)) {
+    let n = len.min(SPAN_MAX).min(a.iter().chain(&b).map(|l| l.len()).min().unwrap_or(0));
+    let [r, g, bl, al] = out;
+    for i in 0..n {
+        let mut sum = 0.0;
+        for c in 0..3 {
+            sum += (2.0 * a[c][i] - s) * (2.0 * b[c][i] - s);
+        }
+        let (rgb, alpha) = scaled(by(sum));
+        (r[i], g[i], bl[i]) = (rgb, rgb, rgb);
+        if let Some(alpha) = alpha {
+            al[i] = alpha;
         }
     }
 }
