@@ -41,44 +41,53 @@ crate::cpu::multiversioned! {
     /// matched once per span, and only the components it keeps are converted
     /// (the others are constants of table 3.21).
     pub fn texture_source_span(texels: &[[f64; 4]], base: BaseFormat, s: f64, out: &mut Lanes) {
-        let n = texels.len().min(SPAN_MAX);
-        let texels = &texels[..n];
-        let [r, g, b, a] = out;
-        let (r, g, b, a) = (&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]);
-        let level = |c: f64| env::to_levels_on::<WIDE>(c, s);
-        match base {
-            BaseFormat::Rgba | BaseFormat::Rgb => {
-                for (i, t) in texels.iter().enumerate() {
-                    r[i] = level(t[0]);
-                    g[i] = level(t[1]);
-                    b[i] = level(t[2]);
-                }
-                if base == BaseFormat::Rgba {
-                    for (a, t) in a.iter_mut().zip(texels) {
-                        *a = level(t[3]);
-                    }
-                } else {
-                    a.fill(s);
-                }
+        // The test of `s` in `to_levels` taken out of the loops.
+        if s > 1.0 {
+            texture_source_span_of::<WIDE, true>(texels, base, s, out)
+        } else {
+            texture_source_span_of::<WIDE, false>(texels, base, s, out)
+        }
+    }
+}
+
+/// [`texture_source_span`] for `s > 1` (`SNAP`) or not.
+#[inline(always)]
+fn texture_source_span_of<const WIDE: bool, const SNAP: bool>(texels: &[[f64; 4]], base: BaseFormat, s: f64, out: &mut Lanes) {
+    let n = texels.len().min(SPAN_MAX);
+    let texels = &texels[..n];
+    let [r, g, b, a] = out;
+    let (r, g, b, a) = (&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]);
+    let level = |c: f64| if SNAP { env::snap_to_level_on::<WIDE>(c * s) } else { c * s };
+    match base {
+        BaseFormat::Rgba | BaseFormat::Rgb => {
+            // The four components of a texel in one iteration, so that
+            // they load together (for RGB, alpha is then 1).
+            let rgba = base == BaseFormat::Rgba;
+            for (i, t) in texels.iter().enumerate() {
+                r[i] = level(t[0]);
+                g[i] = level(t[1]);
+                b[i] = level(t[2]);
+                let alpha = level(t[3]);
+                a[i] = if rgba { alpha } else { s };
             }
-            BaseFormat::Alpha => {
-                r.fill(0.0);
-                g.fill(0.0);
-                b.fill(0.0);
-                for (a, t) in a.iter_mut().zip(texels) {
-                    *a = level(t[3]);
-                }
+        }
+        BaseFormat::Alpha => {
+            r.fill(0.0);
+            g.fill(0.0);
+            b.fill(0.0);
+            for (a, t) in a.iter_mut().zip(texels) {
+                *a = level(t[3]);
             }
-            BaseFormat::Luminance | BaseFormat::DepthComponent | BaseFormat::LuminanceAlpha | BaseFormat::Intensity => {
-                for (i, t) in texels.iter().enumerate() {
-                    let l = level(t[0]);
-                    (r[i], g[i], b[i]) = (l, l, l);
-                    a[i] = match base {
-                        BaseFormat::LuminanceAlpha => level(t[3]),
-                        BaseFormat::Intensity => l,
-                        _ => s,
-                    };
-                }
+        }
+        BaseFormat::Luminance | BaseFormat::DepthComponent | BaseFormat::LuminanceAlpha | BaseFormat::Intensity => {
+            for (i, t) in texels.iter().enumerate() {
+                let l = level(t[0]);
+                (r[i], g[i], b[i]) = (l, l, l);
+                a[i] = match base {
+                    BaseFormat::LuminanceAlpha => level(t[3]),
+                    BaseFormat::Intensity => l,
+                    _ => s,
+                };
             }
         }
     }
