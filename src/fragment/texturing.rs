@@ -198,7 +198,10 @@ impl<'a> TextureSetup<'a> {
             } else {
                 coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, smp, span, &mut w.st[..len], &mut w.lambda[..len]);
             }
-            smp.sample_span(&w.st[..len], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
+            // The coordinates up to a multiple of four fragments: the
+            // sampler may compute (and never use) taps past the span's end.
+            let padded = len.next_multiple_of(4).min(SPAN_MAX);
+            smp.sample_span(&w.st[..padded], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
             if let Some(d) = &self.direct {
                 // The one unit: its result straight into the colour slots.
                 let rescale = env::Rescale::new(s, self.exact_rescale);

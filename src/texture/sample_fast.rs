@@ -144,6 +144,8 @@ impl<'a> Sampler2D<'a> {
     /// Samples a span: `out[i]` is `sample(tex, [st[i].0, st[i].1, r], lambda[i])`
     /// for any r (a 2D texture without comparison does not read it), for
     /// each fragment with `live[i]`; the others get opaque black unsampled.
+    /// The span is `out.len()` fragments; `st` may be longer, and its
+    /// entries past them, whatever their values, change no result.
     #[inline]
     pub fn sample_span(&self, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
         (self.span)(self, st, lambda, live, out)
@@ -217,11 +219,16 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
         return;
     }
     let last = (lv.texels.len() - 1).min(i32::MAX as usize) as i32;
-    // Written for the first n fragments, then read for those only: left
-    // uninitialised, so that no span clears three kilobytes first.
+    // The taps of coordinates past the span's end, where `st` has them, up
+    // to a multiple of four: computed and never read, so that the
+    // vectorised loop below needs no scalar remainder (any coordinate,
+    // NaN and infinities included, gives indices inside the image).
+    let padded = n.next_multiple_of(4).min(st.len()).min(SPAN_MAX);
+    // Written for the first `padded` fragments, then read for the first n
+    // only: left uninitialised, so that no span clears three kilobytes first.
     let mut index = [[std::mem::MaybeUninit::<i32>::uninit(); SPAN_MAX]; 4];
     let mut weight = [[std::mem::MaybeUninit::<f64>::uninit(); SPAN_MAX]; 4];
-    for k in 0..n {
+    for k in 0..padded {
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
         let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(st[k][0]), nan0(st[k][1])], LINEAR);
         for tap in 0..4 {
@@ -343,7 +350,9 @@ fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, s
         let c = choice[k];
         let end = (k + 1..n).find(|&e| choice[e] != c).unwrap_or(n);
         let level = |d: usize| smp.levels[c.levels[d] as usize];
-        let (st, live, frac) = (&st[k..end], &live[k..end], &frac[k..end]);
+        // The coordinates from the run's start to the span's, which the
+        // taps may read past the run's end ([`level_span_of`]).
+        let (st, live, frac) = (&st[k..], &live[k..end], &frac[k..end]);
         level_span::<WS, WT, WIDE>(&level(0), c.linear, st, live, &mut out[k..end]);
         if c.two {
             level_span::<WS, WT, WIDE>(&level(1), c.linear, st, live, &mut second[k..end]);
@@ -399,6 +408,8 @@ mod tests {
         points: Vec<([f64; 2], f64)>,
         /// Which points are live (the rest must come back opaque black).
         live: Vec<bool>,
+        /// Coordinates past the span's end, which change nothing.
+        tail: Vec<[f64; 2]>,
     }
 
     fn case() -> impl Strategy<Value = Case> {
@@ -412,8 +423,9 @@ mod tests {
             0..3i32,
             prop_oneof![Just(1000), 0..6i32],
             proptest::collection::vec(([coordinate(), coordinate()], lambda(), proptest::bool::weighted(0.8)), 1..64),
+            proptest::collection::vec([coordinate(), coordinate()], 0..4),
         )
-            .prop_map(|(size, seed, fine, min, mag_linear, wrap, base_level, max_level, points)| Case {
+            .prop_map(|(size, seed, fine, min, mag_linear, wrap, base_level, max_level, points, tail)| Case {
                 size,
                 seed,
                 fine,
@@ -424,6 +436,7 @@ mod tests {
                 max_level,
                 live: points.iter().map(|p| p.2).collect(),
                 points: points.into_iter().map(|p| (p.0, p.1)).collect(),
+                tail,
             })
     }
 
@@ -443,7 +456,8 @@ mod tests {
 
         /// Every accepted texture samples to the generic sampler's bits at
         /// every live fragment of a span (whose fragments may read different
-        /// levels), and dead fragments come back opaque black.
+        /// levels), and dead fragments come back opaque black, whatever
+        /// coordinates follow the span's.
         #[test]
         fn fast_sampler_gives_the_generic_samplers_bits(c in case()) {
             let tex = object(&c);
@@ -452,9 +466,9 @@ mod tests {
             let base_exists = tex.image(0, c.base_level as usize).is_some();
             prop_assert_eq!(accepted.is_some(), wraps_ok && base_exists);
             let Some(smp) = accepted else { return Ok(()) };
-            let st: Vec<[f64; 2]> = c.points.iter().map(|p| p.0).collect();
+            let st: Vec<[f64; 2]> = c.points.iter().map(|p| p.0).chain(c.tail.iter().copied()).collect();
             let lambdas: Vec<f64> = c.points.iter().map(|p| p.1).collect();
-            let mut out = vec![[0.0f64; 4]; st.len()];
+            let mut out = vec![[0.0f64; 4]; c.points.len()];
             smp.sample_span(&st, &lambdas, &c.live, &mut out);
             for (k, (st, l)) in c.points.iter().enumerate() {
                 let want = if c.live[k] { sample(&tex, [st[0], st[1], 0.25], *l) } else { [0.0, 0.0, 0.0, 1.0] };
