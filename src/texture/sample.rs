@@ -158,11 +158,19 @@ pub enum Levels {
 ///
 /// An unknown filter enum (which `glTexParameter` refuses) is NEAREST.
 pub fn select_levels(p: &SamplerParams, lambda: f64, base: usize, q: usize) -> Levels {
+    select_levels_for(p.min_filter, lambda, base, q)
+}
+
+/// [`select_levels`] for the minification filter `min_filter`: a loop over
+/// many fragments with one filter passes it as a constant, so that the
+/// choice of formula leaves the loop.
+#[inline(always)]
+pub fn select_levels_for(min_filter: GLenum, lambda: f64, base: usize, q: usize) -> Levels {
     let (b, qf) = (base as f64, q as f64);
-    match p.min_filter {
+    match min_filter {
         GL_LINEAR => Levels::One { level: base, linear: true },
         GL_NEAREST_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_NEAREST => {
-            let linear = p.min_filter == GL_LINEAR_MIPMAP_NEAREST;
+            let linear = min_filter == GL_LINEAR_MIPMAP_NEAREST;
             let level = if lambda <= 0.5 {
                 base
             } else if b + lambda <= qf + 0.5 {
@@ -174,13 +182,17 @@ pub fn select_levels(p: &SamplerParams, lambda: f64, base: usize, q: usize) -> L
             Levels::One { level: level.min(q), linear }
         }
         GL_NEAREST_MIPMAP_LINEAR | GL_LINEAR_MIPMAP_LINEAR => {
-            let linear = p.min_filter == GL_LINEAR_MIPMAP_LINEAR;
+            let linear = min_filter == GL_LINEAR_MIPMAP_LINEAR;
             if b + lambda >= qf || lambda.is_nan() {
                 Levels::One { level: q, linear }
             } else {
                 let fl = crate::numeric::floor(lambda);
-                // λ > c ≥ 0 for minification; a caller passing λ < 0 gets level_base.
-                let d1 = base + (fl.max(0.0) as usize);
+                // λ > c ≥ 0 for minification; a caller passing λ < 0 gets
+                // level_base. Here λ < q − base < MAX_LEVELS, so ⌊λ⌋ is
+                // below it too, and the clamped value converts exactly.
+                let levels = fl.max(0.0).min(MAX_LEVELS as f64);
+                // SAFETY: `levels` is finite, in [0, MAX_LEVELS].
+                let d1 = base + unsafe { levels.to_int_unchecked::<u32>() } as usize;
                 let frac = if fl < 0.0 { 0.0 } else { lambda - fl };
                 Levels::Two { levels: [d1.min(q), (d1 + 1).min(q)], frac, linear }
             }

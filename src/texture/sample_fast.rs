@@ -309,30 +309,16 @@ fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, s
     let n = st.len().min(lambda.len()).min(live.len()).min(out.len()).min(SPAN_MAX);
     let mut choice = [Choice::default(); SPAN_MAX];
     let mut frac = [0.0f64; SPAN_MAX];
-    let level_u8 = |l: usize| l.min(MAX_LEVELS - 1) as u8;
-    let mut previous = None;
-    for k in 0..n {
-        if !live[k] {
-            continue;
-        }
-        let c = if lambda[k] > smp.c {
-            match sample::select_levels(smp.params, lambda[k], smp.base, smp.q) {
-                Levels::One { level, linear } => Choice { levels: [level_u8(level); 2], two: false, linear },
-                Levels::Two { levels: [l1, l2], frac: f, linear } => {
-                    frac[k] = f;
-                    Choice { levels: [level_u8(l1), level_u8(l2)], two: true, linear }
-                }
-            }
-        } else {
-            Choice { levels: [level_u8(smp.base); 2], two: false, linear: smp.mag_linear }
-        };
-        choice[k] = c;
-        // Dead lanes before the first live one take its choice.
-        if previous.is_none() {
-            choice[..k].fill(c);
-        }
-        previous = Some(c);
-    }
+    // The minification filter as a constant in each copy of the loop.
+    let (lambda, live) = (&lambda[..n], &live[..n]);
+    let previous = match smp.params.min_filter {
+        GL_LINEAR_MIPMAP_LINEAR => choices::<GL_LINEAR_MIPMAP_LINEAR>(smp, lambda, live, &mut choice, &mut frac),
+        GL_NEAREST_MIPMAP_LINEAR => choices::<GL_NEAREST_MIPMAP_LINEAR>(smp, lambda, live, &mut choice, &mut frac),
+        GL_LINEAR_MIPMAP_NEAREST => choices::<GL_LINEAR_MIPMAP_NEAREST>(smp, lambda, live, &mut choice, &mut frac),
+        GL_NEAREST_MIPMAP_NEAREST => choices::<GL_NEAREST_MIPMAP_NEAREST>(smp, lambda, live, &mut choice, &mut frac),
+        GL_LINEAR => choices::<GL_LINEAR>(smp, lambda, live, &mut choice, &mut frac),
+        _ => choices::<GL_NEAREST>(smp, lambda, live, &mut choice, &mut frac),
+    };
     let Some(mut run_choice) = previous else {
         out[..n].fill([0.0, 0.0, 0.0, 1.0]);
         return;
@@ -366,6 +352,40 @@ fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, s
         }
         k = end;
     }
+}
+
+/// Each live fragment's [`Choice`] (and frac, for two levels) for the
+/// minification filter `MIN` (the object's, so that [`sample::select_levels`]'s
+/// choice of formula is made once); dead lanes before the first live one
+/// take its choice. Returns the last live fragment's choice, `None` if
+/// there is none.
+#[inline(always)]
+fn choices<const MIN: GLenum>(smp: &Sampler2D<'_>, lambda: &[f64], live: &[bool], choice: &mut [Choice; SPAN_MAX], frac: &mut [f64; SPAN_MAX]) -> Option<Choice> {
+    let level_u8 = |l: usize| l.min(MAX_LEVELS - 1) as u8;
+    let n = lambda.len().min(live.len()).min(SPAN_MAX);
+    let mut previous = None;
+    for k in 0..n {
+        if !live[k] {
+            continue;
+        }
+        let c = if lambda[k] > smp.c {
+            match sample::select_levels_for(MIN, lambda[k], smp.base, smp.q) {
+                Levels::One { level, linear } => Choice { levels: [level_u8(level); 2], two: false, linear },
+                Levels::Two { levels: [l1, l2], frac: f, linear } => {
+                    frac[k] = f;
+                    Choice { levels: [level_u8(l1), level_u8(l2)], two: true, linear }
+                }
+            }
+        } else {
+            Choice { levels: [level_u8(smp.base); 2], two: false, linear: smp.mag_linear }
+        };
+        choice[k] = c;
+        if previous.is_none() {
+            choice[..k].fill(c);
+        }
+        previous = Some(c);
+    }
+    previous
 }
 
 #[cfg(test)]
