@@ -474,3 +474,98 @@ fn proxy_texture_images_execute_at_once() {
     unsafe { glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &mut w) };
     assert_eq!(w, 64);
 }
+
+/// Blocks of vertex commands, the kind a list replays as one draw: every
+/// independent mode, each with more vertices than one chunk of the draw
+/// and a last primitive cut short, and every current-attribute command
+/// mattering to the image (lighting reads the normals; unlit, the colour
+/// sum, the fog coordinates and the texture coordinates of a texture
+/// show); then a strip, and a block with `glMaterial` inside, which the
+/// list executes command by command.
+unsafe fn vertex_blocks(lit: bool) {
+    glClearColor(0.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+    if lit {
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        let position = [0.3f32, 0.5, 1.0, 0.0];
+        glLightfv(GL_LIGHT0, GL_POSITION, position.as_ptr());
+    } else {
+        glEnable(GL_COLOR_SUM);
+        glEnable(GL_FOG);
+        glFogi(GL_FOG_MODE, GL_LINEAR as i32);
+        glFogf(GL_FOG_START, 0.0);
+        glFogf(GL_FOG_END, 6000.0);
+        glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE as i32);
+        let texels: Vec<u8> = (0..16 * 4).map(|i| (i * 37 % 251) as u8).collect();
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8 as i32, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.as_ptr().cast());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as i32);
+        glEnable(GL_TEXTURE_2D);
+    }
+    let mut seed = 12345u32;
+    let mut random = move || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (seed >> 8) as f32 / (1u32 << 24) as f32
+    };
+    let vertices = 4092 + 4092 / 2 + 3;
+    for (k, mode) in [GL_POINTS, GL_LINES, GL_TRIANGLES, GL_QUADS, GL_TRIANGLE_STRIP, GL_TRIANGLES].into_iter().enumerate() {
+        let (x0, y0) = (random() * (W - 8) as f32, random() * (H - 8) as f32);
+        glBegin(mode);
+        let count = if mode == GL_TRIANGLE_STRIP { 40 } else { vertices };
+        for i in 0..count {
+            if k == 5 && i == 10 {
+                let red = [1.0f32, 0.0, 0.0, 1.0];
+                glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, red.as_ptr());
+            }
+            glColor4f(random(), random(), random(), 1.0);
+            glSecondaryColor3f(random() * 0.3, random() * 0.3, 0.0);
+            glNormal3f(random() - 0.5, random() - 0.5, 1.0);
+            glTexCoord2f(random(), random());
+            glMultiTexCoord2f(GL_TEXTURE0, random(), random());
+            glFogCoordf(i as f32);
+            glVertex3f(x0 + random() * 8.0, y0 + random() * 8.0, random() - 0.5);
+        }
+        glEnd();
+    }
+}
+
+/// The current values a block leaves, as queries read them.
+fn current_values() -> Vec<f32> {
+    let mut all = Vec::new();
+    for (name, n) in [(GL_CURRENT_COLOR, 4), (GL_CURRENT_SECONDARY_COLOR, 4), (GL_CURRENT_NORMAL, 3), (GL_CURRENT_TEXTURE_COORDS, 4), (GL_CURRENT_FOG_COORDINATE, 1)] {
+        let mut v = [0.0f32; 4];
+        unsafe { glGetFloatv(name, v.as_mut_ptr()) };
+        all.extend_from_slice(&v[..n]);
+    }
+    all
+}
+
+#[test]
+fn vertex_blocks_from_a_list_draw_the_bytes_and_leave_the_current_values_of_immediate_mode() {
+    for lit in [false, true] {
+        {
+            let o = Offscreen::new(W, H);
+            unsafe { vertex_blocks(lit) };
+            assert_eq!(glGetError(), GL_NO_ERROR);
+            let (direct, current) = (frame(&o), current_values());
+
+            let o = Offscreen::new(W, H);
+            glNewList(1, GL_COMPILE);
+            unsafe { vertex_blocks(lit) };
+            glEndList();
+            // The compiled glTexImage2D and state run on replay; start from
+            // the defaults again, as the direct frame did.
+            glCallList(1);
+            assert_eq!(glGetError(), GL_NO_ERROR);
+            let what = format!("vertex blocks from a list, lit {lit}");
+            assert_same(&what, &direct, &frame(&o));
+            assert_eq!(current_values(), current, "{what}: current values");
+        }
+    }
+}

@@ -27,8 +27,9 @@ use std::sync::Arc;
 
 use crate::context::{self, Context};
 use crate::ffi::enums::GL_INVALID_VALUE;
-use crate::list::Command;
-use crate::ffi::types::{GLsizei, GLuint};
+use crate::list::{Command, Shape};
+use crate::vertex::immediate::VertexCommand;
+use crate::ffi::types::{GLenum, GLsizei, GLuint};
 use crate::state::GlResult;
 
 /// Runs `f` with panics caught; a panic yields `R::default()`.
@@ -58,11 +59,11 @@ pub fn gl_in_begin<R: Default>(f: impl FnOnce(&mut Context) -> GlResult<R>) -> R
 
 /// Puts `f` into the list under construction, and runs it too under
 /// `GL_COMPILE_AND_EXECUTE`.
-fn record<F>(ctx: &mut Context, allowed_in_begin: bool, f: F)
+fn record<F>(ctx: &mut Context, allowed_in_begin: bool, f: F, shape: Shape)
 where
     F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
 {
-    let cmd = Command::new(allowed_in_begin, Arc::new(f));
+    let cmd = Command::shaped(allowed_in_begin, Arc::new(f), shape);
     if ctx.compile(cmd.clone()) {
         cmd.execute(ctx);
     }
@@ -72,10 +73,17 @@ fn run_compiled<F>(allowed_in_begin: bool, f: F)
 where
     F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
 {
+    run_shaped(allowed_in_begin, f, Shape::Other)
+}
+
+fn run_shaped<F>(allowed_in_begin: bool, f: F, shape: Shape)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
     boundary(|| {
         context::with_current(|ctx| {
             if ctx.compiling() {
-                record(ctx, allowed_in_begin, f)
+                record(ctx, allowed_in_begin, f, shape)
             } else {
                 ctx.execute(allowed_in_begin, f)
             }
@@ -87,6 +95,22 @@ where
 /// display list compiles; `f` owns its arguments.
 pub fn compiled(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
     run_compiled(false, f)
+}
+
+/// `glBegin(mode)`, recorded with its mode.
+pub fn compiled_begin(mode: GLenum) {
+    run_shaped(false, move |c| c.begin(mode), Shape::Begin(mode))
+}
+
+/// `glEnd`, recorded as such.
+pub fn compiled_end() {
+    run_shaped(true, |c| c.end(), Shape::End)
+}
+
+/// A vertex command (`glVertex`, `glColor`, `glNormal`, `glTexCoord`, ...),
+/// recorded with its values.
+pub fn compiled_vertex(cmd: VertexCommand) {
+    run_shaped(true, move |c| c.vertex_command(cmd), Shape::Vertex(cmd))
 }
 
 /// A GL command allowed between `glBegin` and `glEnd` that a display list
@@ -110,7 +134,7 @@ where
                 return ctx.execute(allowed_in_begin, now);
             }
             if let Some(f) = ctx.execute(true, |c| own(c).map(Some)) {
-                record(ctx, allowed_in_begin, f)
+                record(ctx, allowed_in_begin, f, Shape::Other)
             }
         });
     })

@@ -5,31 +5,32 @@
 //! `GL_DOUBLE`; another type is `GL_INVALID_ENUM`, a negative stride
 //! `GL_INVALID_VALUE`).
 
-use super::boundary::{compiled_in_begin, gl, read};
+use super::boundary::{compiled_vertex, gl, read};
+use crate::vertex::immediate::VertexCommand;
 use super::types::*;
 use crate::state::arrays::ArrayKind;
 
 #[no_mangle]
 pub extern "C" fn glFogCoordf(coord: GLfloat) {
-    compiled_in_begin(move |c| c.fog_coord(coord))
+    compiled_vertex(VertexCommand::FogCoord(coord))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glFogCoordfv(coord: *const GLfloat) {
     if let Some([v]) = read::<_, 1>(coord) {
-        compiled_in_begin(move |c| c.fog_coord(v))
+        compiled_vertex(VertexCommand::FogCoord(v))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glFogCoordd(coord: GLdouble) {
-    compiled_in_begin(move |c| c.fog_coord(coord as f32))
+    compiled_vertex(VertexCommand::FogCoord(coord as f32))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
     if let Some([v]) = read::<_, 1>(coord) {
-        compiled_in_begin(move |c| c.fog_coord(v as f32))
+        compiled_vertex(VertexCommand::FogCoord(v as f32))
     }
 }
 

@@ -5,104 +5,105 @@
 //! `glSecondaryColorPointer` the secondary-colour array (size 3 only,
 //! else `GL_INVALID_VALUE`, §2.8).
 
-use super::boundary::{compiled_in_begin, gl, read};
+use super::boundary::{compiled_vertex, gl, read};
+use crate::vertex::immediate::VertexCommand;
 use super::types::*;
 use crate::state::arrays::ArrayKind;
 use crate::vertex::immediate::Normalize;
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
-    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_vertex(VertexCommand::SecondaryColor([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3bv(v: *const GLbyte) {
     if let Some(v) = read::<_, 3>(v) {
-        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_vertex(VertexCommand::SecondaryColor(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
-    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_vertex(VertexCommand::SecondaryColor([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3dv(v: *const GLdouble) {
     if let Some(v) = read::<_, 3>(v) {
-        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_vertex(VertexCommand::SecondaryColor(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
-    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_vertex(VertexCommand::SecondaryColor([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3fv(v: *const GLfloat) {
     if let Some(v) = read::<_, 3>(v) {
-        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_vertex(VertexCommand::SecondaryColor(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3i(red: GLint, green: GLint, blue: GLint) {
-    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_vertex(VertexCommand::SecondaryColor([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3iv(v: *const GLint) {
     if let Some(v) = read::<_, 3>(v) {
-        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_vertex(VertexCommand::SecondaryColor(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3s(red: GLshort, green: GLshort, blue: GLshort) {
-    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_vertex(VertexCommand::SecondaryColor([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3sv(v: *const GLshort) {
     if let Some(v) = read::<_, 3>(v) {
-        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_vertex(VertexCommand::SecondaryColor(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
-    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_vertex(VertexCommand::SecondaryColor([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3ubv(v: *const GLubyte) {
     if let Some(v) = read::<_, 3>(v) {
-        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_vertex(VertexCommand::SecondaryColor(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
-    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_vertex(VertexCommand::SecondaryColor([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3uiv(v: *const GLuint) {
     if let Some(v) = read::<_, 3>(v) {
-        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_vertex(VertexCommand::SecondaryColor(v.map(Normalize::normalize)))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glSecondaryColor3us(red: GLushort, green: GLushort, blue: GLushort) {
-    compiled_in_begin(move |c| c.secondary_color([red.normalize(), green.normalize(), blue.normalize()]))
+    compiled_vertex(VertexCommand::SecondaryColor([red.normalize(), green.normalize(), blue.normalize()]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glSecondaryColor3usv(v: *const GLushort) {
     if let Some(v) = read::<_, 3>(v) {
-        compiled_in_begin(move |c| c.secondary_color(v.map(Normalize::normalize)))
+        compiled_vertex(VertexCommand::SecondaryColor(v.map(Normalize::normalize)))
     }
 }
 

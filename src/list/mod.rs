@@ -28,6 +28,10 @@ use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::state::lists::{Compiling, MAX_LISTS, MAX_LIST_NESTING};
 use crate::state::GlResult;
+use crate::ffi::types::GLenum;
+use crate::vertex::immediate::VertexCommand;
+
+mod block;
 
 /// What a command does, over owned values only.
 pub type CommandFn = dyn Fn(&mut Context) -> GlResult + Send + Sync;
@@ -39,11 +43,29 @@ pub struct Command {
     /// (§2.6.3).
     allowed_in_begin: bool,
     f: Arc<CommandFn>,
+    /// What the command is, where replay may need to know ([`block`]).
+    pub shape: Shape,
+}
+
+/// The commands a display list's `glBegin`/`glEnd` block is made of, as
+/// values ([`block`] replays such a block as one draw); every other
+/// command is `Other`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    Other,
+    Begin(GLenum),
+    End,
+    Vertex(VertexCommand),
 }
 
 impl Command {
     pub fn new(allowed_in_begin: bool, f: Arc<CommandFn>) -> Self {
-        Command { allowed_in_begin, f }
+        Command { allowed_in_begin, f, shape: Shape::Other }
+    }
+
+    /// A command with its shape.
+    pub fn shaped(allowed_in_begin: bool, f: Arc<CommandFn>, shape: Shape) -> Self {
+        Command { allowed_in_begin, f, shape }
     }
 
     /// Runs the command as its entry point would have.
@@ -110,8 +132,16 @@ impl Context {
         }
         let Some(commands) = lists.objects.get(&list).cloned() else { return Ok(()) };
         self.state.lists.depth += 1;
-        for cmd in commands.iter() {
-            cmd.execute(self);
+        let mut i = 0;
+        while let Some(cmd) = commands.get(i) {
+            // A glBegin/glEnd block of vertex commands draws at once.
+            i = match self.replay_block(&commands, i) {
+                Some(end) => end + 1,
+                None => {
+                    cmd.execute(self);
+                    i + 1
+                }
+            };
         }
         self.state.lists.depth -= 1;
         Ok(())

@@ -261,7 +261,7 @@ struct Cached {
 
 /// Vertices per chunk of a large array draw of independent primitives
 /// (a multiple of [`CHUNK_MULTIPLE`]).
-const DRAW_CHUNK: usize = 341 * CHUNK_MULTIPLE;
+pub(crate) const DRAW_CHUNK: usize = 341 * CHUNK_MULTIPLE;
 
 /// Sets the current attributes `cur` from element `index` of every enabled
 /// array (what `glArrayElement` does before its `glVertex`, §2.8).

@@ -44,8 +44,7 @@ fn eye_z(d: &Derived, obj: DVec4) -> f64 {
 impl crate::context::Context {
     /// `glFogCoord` (GL 1.4 §2.7): sets the current fog coordinate.
     pub fn fog_coord(&mut self, c: f32) -> crate::state::GlResult {
-        self.state.current.fog_coord = c;
-        Ok(())
+        self.vertex_command(crate::vertex::immediate::VertexCommand::FogCoord(c))
     }
 }
 

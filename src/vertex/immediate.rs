@@ -16,6 +16,44 @@ use crate::state::GlResult;
 /// Vertices kept before independent primitives are drawn early.
 const EARLY_DRAW_THRESHOLD: usize = 1024;
 
+/// A command of immediate mode with its values converted (§2.7): a vertex,
+/// or a current attribute. Display lists record these as values too, so
+/// that a `glBegin`/`glEnd` block can be replayed as one draw
+/// ([`crate::list`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum VertexCommand {
+    Vertex([f32; 4]),
+    Color([f32; 4]),
+    SecondaryColor([f32; 3]),
+    Normal([f32; 3]),
+    /// Texture unit 0's coordinates.
+    TexCoord([f32; 4]),
+    /// `glMultiTexCoord(target, …)`.
+    MultiTexCoord(GLenum, [f32; 4]),
+    FogCoord(f32),
+}
+
+impl VertexCommand {
+    /// The current value a current-attribute command sets, in `cur`:
+    /// `GL_INVALID_ENUM` for a texture unit beyond `GL_MAX_TEXTURE_UNITS`
+    /// (nothing is set). A vertex sets nothing.
+    pub fn set_current(self, cur: &mut CurrentState) -> GlResult {
+        match self {
+            VertexCommand::Vertex(_) => {}
+            VertexCommand::Color(rgba) => cur.color = rgba,
+            VertexCommand::SecondaryColor([r, g, b]) => cur.secondary_color = [r, g, b, 1.0],
+            VertexCommand::Normal(n) => cur.normal = n,
+            VertexCommand::TexCoord(stqr) => cur.tex_coords[0] = stqr,
+            VertexCommand::MultiTexCoord(target, stqr) => {
+                let unit = target.wrapping_sub(GL_TEXTURE0) as usize;
+                *cur.tex_coords.get_mut(unit).ok_or(GL_INVALID_ENUM)? = stqr;
+            }
+            VertexCommand::FogCoord(c) => cur.fog_coord = c,
+        }
+        Ok(())
+    }
+}
+
 /// Integer components to floating point, table 2.9 of GL 1.5: a type of
 /// `bits` bits maps its full range linearly onto [0, 1] (unsigned) or
 /// [-1, 1] (signed, `(2c + 1) / (2^b − 1)`).
@@ -102,35 +140,41 @@ impl Context {
         Ok(())
     }
 
+    /// One vertex command: `glVertex`, or a current-attribute command,
+    /// which sets the current value (and, for `glColor` under
+    /// `GL_COLOR_MATERIAL`, the tracked material, §2.14.3).
+    pub fn vertex_command(&mut self, cmd: VertexCommand) -> GlResult {
+        match cmd {
+            VertexCommand::Vertex(obj) => self.vertex(obj),
+            VertexCommand::Color(rgba) => {
+                self.state.lighting.track_color(rgba);
+                cmd.set_current(&mut self.state.current)
+            }
+            _ => cmd.set_current(&mut self.state.current),
+        }
+    }
+
     pub fn color(&mut self, rgba: [f32; 4]) -> GlResult {
-        self.state.current.color = rgba;
-        self.state.lighting.track_color(rgba);
-        Ok(())
+        self.vertex_command(VertexCommand::Color(rgba))
     }
 
     pub fn secondary_color(&mut self, rgb: [f32; 3]) -> GlResult {
-        self.state.current.secondary_color = [rgb[0], rgb[1], rgb[2], 1.0];
-        Ok(())
+        self.vertex_command(VertexCommand::SecondaryColor(rgb))
     }
 
     pub fn normal(&mut self, n: [f32; 3]) -> GlResult {
-        self.state.current.normal = n;
-        Ok(())
+        self.vertex_command(VertexCommand::Normal(n))
     }
 
     /// `glMultiTexCoord`: `GL_INVALID_ENUM` for a unit beyond
     /// `GL_MAX_TEXTURE_UNITS`.
     pub fn multi_tex_coord(&mut self, target: GLenum, stqr: [f32; 4]) -> GlResult {
-        let unit = target.wrapping_sub(GL_TEXTURE0) as usize;
-        let slot = self.state.current.tex_coords.get_mut(unit).ok_or(GL_INVALID_ENUM)?;
-        *slot = stqr;
-        Ok(())
+        self.vertex_command(VertexCommand::MultiTexCoord(target, stqr))
     }
 
     /// `glTexCoord`: unit 0 (§2.7).
     pub fn tex_coord(&mut self, stqr: [f32; 4]) -> GlResult {
-        self.state.current.tex_coords[0] = stqr;
-        Ok(())
+        self.vertex_command(VertexCommand::TexCoord(stqr))
     }
 
     /// `glRect(x1, y1, x2, y2)`: exactly `glBegin(GL_POLYGON)` with the four
