@@ -87,9 +87,11 @@ pub struct TextureSetup<'a> {
     /// The combiners divide by the level count exactly ([`env::Rescale`]),
     /// as the reference mode does; else they multiply by its reciprocal.
     pub exact_rescale: bool,
-    /// With one unit, whose combiner has a direct form: the specialised
-    /// path evaluates it from the texels straight into the colour.
-    pub direct: Option<Direct>,
+    /// The last unit that blends, where its combiner has a direct form and
+    /// no other unit reads its texel: its position in `units` and the form.
+    /// The specialised path evaluates it from its texels and the colour
+    /// before it straight into the colour.
+    pub direct: Option<(usize, Direct)>,
 }
 
 impl<'a> TextureSetup<'a> {
@@ -135,10 +137,15 @@ impl<'a> TextureSetup<'a> {
             a.blends = (0..MAX_TEXTURE_UNITS).all(|n| !a.combiner.reads_texture(n) || applying.contains(&n));
         }
         let all_fast = !units.is_empty() && units.iter().all(|a| a.fast.is_some());
-        let direct = match units.as_slice() {
-            [a] if a.blends => Direct::new(&a.combiner, a.base, a.unit),
-            _ => None,
-        };
+        let direct = units.iter().rposition(|a| a.blends).and_then(|last| {
+            let a = &units[last];
+            let first = !units[..last].iter().any(|b| b.blends);
+            let read_elsewhere = units.iter().enumerate().any(|(i, b)| i != last && b.blends && b.combiner.reads_texture(a.unit));
+            if read_elsewhere {
+                return None;
+            }
+            Direct::new(&a.combiner, a.base, a.unit, first).map(|d| (last, d))
+        });
         TextureSetup { units, all_fast, exact_rescale: false, direct }
     }
 
@@ -182,46 +189,27 @@ impl<'a> TextureSetup<'a> {
     /// arithmetic as [`Self::shade`] gives each fragment.
     fn apply_fast(&self, span: &mut Span, s: f64, w: &mut Scratch, live: &[bool; SPAN_MAX]) {
         let len = span.len.min(SPAN_MAX);
-        for a in &self.units {
-            let Some(smp) = &a.fast else { continue };
-            let base = slot::TEX + 4 * a.unit;
-            if a.lod_free {
-                // q = 1 at every fragment (it is constant over the
-                // triangle, so exactly its vertices' value): s/q = s.
-                let q_is_one = span.constant & (1 << (base + 3)) != 0 && span.attrs[base + 3][0] == 1.0;
-                if q_is_one {
-                    undivided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &mut w.st[..len]);
-                } else {
-                    divided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &span.attrs[base + 3][..len], &mut w.st[..len]);
-                }
-                w.lambda[..len].fill(0.0);
-            } else {
-                coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, smp, span, &mut w.st[..len], &mut w.lambda[..len]);
+        let direct = self.direct.as_ref();
+        for (i, a) in self.units.iter().enumerate() {
+            // The direct unit is sampled last, so that its texels stay.
+            if direct.is_some_and(|&(d, _)| d == i) {
+                continue;
             }
-            // The coordinates up to a multiple of four fragments: the
-            // sampler may compute (and never use) taps past the span's end.
-            let padded = len.next_multiple_of(4).min(SPAN_MAX);
-            smp.sample_span(&w.st[..padded], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
-            if let Some(d) = &self.direct {
-                // The one unit: its result straight into the colour slots.
-                let rescale = env::Rescale::new(s, self.exact_rescale);
-                if let Some(color) = span.attrs[slot::COLOR..].first_chunk_mut::<4>() {
-                    env_span::direct_span(d, &w.texels[..len], s, rescale, len, color);
-                    span.constant &= !(0xF << slot::COLOR);
-                }
-                return;
-            }
+            sample_span(a, span, w, live);
             env_span::texture_source_span(&w.texels[..len], a.base, s, &mut w.textures[a.unit]);
+        }
+        if let Some(&(d, _)) = direct {
+            sample_span(&self.units[d], span, w, live);
         }
         // The primary colour is read where the span holds it (the four
         // colour slots, an array of four lanes).
         let Some(primary) = span.attrs[slot::COLOR..].first_chunk::<4>() else { return };
         // Unit results alternate between the two result buffers; the first
         // unit's previous colour is the primary colour itself.
-        let Scratch { results, textures, args, .. } = w;
+        let Scratch { results, textures, args, texels, .. } = w;
         let rescale = env::Rescale::new(s, self.exact_rescale);
         let mut last: Option<usize> = None;
-        for a in self.units.iter().filter(|a| a.blends) {
+        for (_, a) in self.units.iter().enumerate().filter(|&(i, a)| a.blends && !direct.is_some_and(|&(d, _)| d == i)) {
             let k = last.map_or(0, |l| 1 - l);
             let (lo, hi) = results.split_at_mut(1);
             let (out, other) = if k == 0 { (&mut lo[0], &hi[0]) } else { (&mut hi[0], &lo[0]) };
@@ -236,6 +224,14 @@ impl<'a> TextureSetup<'a> {
                 span.attrs[slot::COLOR + c][..len].copy_from_slice(&results[k][c][..len]);
             }
             span.constant &= !(0xF << slot::COLOR);
+        }
+        // The direct unit: from its texels and the colour so far (the
+        // previous unit's result, or the primary colour) into the colour.
+        if let Some((_, d)) = direct {
+            if let Some(color) = span.attrs[slot::COLOR..].first_chunk_mut::<4>() {
+                env_span::direct_span(d, &texels[..len], s, rescale, len, color);
+                span.constant &= !(0xF << slot::COLOR);
+            }
         }
     }
 
@@ -257,6 +253,33 @@ impl<'a> TextureSetup<'a> {
         }
         previous
     }
+}
+
+/// Unit `a`'s filtered texels for the live fragments of `span`, into
+/// `w.texels`, through its specialised sampler (a unit without one, which
+/// the specialised path never has, leaves them as they are).
+#[inline(always)]
+fn sample_span(a: &ActiveUnit, span: &Span, w: &mut Scratch, live: &[bool; SPAN_MAX]) {
+    let len = span.len.min(SPAN_MAX);
+    let Some(smp) = &a.fast else { return };
+    let base = slot::TEX + 4 * a.unit;
+    if a.lod_free {
+        // q = 1 at every fragment (it is constant over the triangle, so
+        // exactly its vertices' value): s/q = s.
+        let q_is_one = span.constant & (1 << (base + 3)) != 0 && span.attrs[base + 3][0] == 1.0;
+        if q_is_one {
+            undivided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &mut w.st[..len]);
+        } else {
+            divided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &span.attrs[base + 3][..len], &mut w.st[..len]);
+        }
+        w.lambda[..len].fill(0.0);
+    } else {
+        coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, smp, span, &mut w.st[..len], &mut w.lambda[..len]);
+    }
+    // The coordinates up to a multiple of four fragments: the sampler may
+    // compute (and never use) taps past the span's end.
+    let padded = len.next_multiple_of(4).min(SPAN_MAX);
+    smp.sample_span(&w.st[..padded], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
 }
 
 crate::cpu::multiversioned! {
@@ -584,29 +607,41 @@ mod tests {
         Ok(fast.direct.is_some())
     }
 
-    /// [`case`] with one unit applying a texture (the unit of `index`),
-    /// whose environment is REPLACE, MODULATE, or COMBINE with those
-    /// functions of mostly plain operands of its own texel and the
-    /// primary colour, so that most spans take the direct combiner.
-    fn one_unit_case() -> impl Strategy<Value = Case> {
+    /// A unit whose environment is REPLACE, MODULATE, or COMBINE with those
+    /// functions of mostly plain operands of its own texel (unit `index`)
+    /// and the colour before it, so that it mostly has a direct form.
+    fn direct_unit(mut u: UnitCase, index: usize, funcs: [usize; 2], mode: usize, sources: [usize; 6], operands: [usize; 6]) -> UnitCase {
+        u.mode = [0, 1, 5][mode];
+        (u.combine.0, u.combine.1) = (funcs[0], funcs[1]);
+        // The unit's own TEXTUREn; alpha operands are SRC_ALPHA or ONE_MINUS_SRC_ALPHA.
+        u.combine.2 = sources.map(|s| if s == 4 { 4 + index } else { s });
+        u.combine.3 = operands;
+        for k in 3..6 {
+            u.combine.3[k] = operands[k] / 2;
+        }
+        u
+    }
+
+    /// [`case`] with its last unit (the unit of `index`, or a single unit
+    /// there when `alone`) made a [`direct_unit`], so that most spans take
+    /// the direct combiner, after any other units when not `alone`.
+    fn direct_case(alone: bool) -> impl Strategy<Value = Case> {
         // Indices into SOURCES (TEXTURE, PRIMARY_COLOR, PREVIOUS, TEXTUREn
         // as 4 + n, CONSTANT) and OPERANDS (SRC_COLOR, SRC_ALPHA, ONE_MINUS_SRC_COLOR).
-        let source = prop_oneof![3 => Just(0usize), 3 => Just(2usize), 2 => Just(3usize), 2 => Just(4usize), 1 => Just(1usize)];
+        let source = prop_oneof![3 => Just(0usize), 3 => Just(2usize), 3 => Just(3usize), 2 => Just(4usize), 1 => Just(1usize)];
         let operand = prop_oneof![6 => Just(0usize), 3 => Just(2usize), 1 => Just(1usize)];
         let sources = [(); 6].map(|_| source.clone());
         let operands = [(); 6].map(|_| operand.clone());
-        (case(), unit_case(), 0..MAX_TEXTURE_UNITS, [0..2usize, 0..2usize], 0..3usize, sources, operands).prop_map(
-            |(mut c, mut u, index, funcs, mode, sources, operands)| {
-                u.mode = [0, 1, 5][mode];
-                (u.combine.0, u.combine.1) = (funcs[0], funcs[1]);
-                // The unit's own TEXTUREn; alpha operands are SRC_ALPHA or ONE_MINUS_SRC_ALPHA.
-                u.combine.2 = sources.map(|s| if s == 4 { 4 + index } else { s });
-                u.combine.3 = operands;
-                for k in 3..6 {
-                    u.combine.3[k] = operands[k] / 2;
+        let index = if alone { (0..MAX_TEXTURE_UNITS).boxed() } else { (1..MAX_TEXTURE_UNITS).boxed() };
+        (case(), unit_case(), index, [0..2usize, 0..2usize], 0..3usize, sources, operands).prop_map(
+            move |(mut c, u, index, funcs, mode, sources, operands)| {
+                if alone {
+                    c.units = vec![None; MAX_TEXTURE_UNITS];
+                } else {
+                    c.units.truncate(index);
+                    c.units.resize(MAX_TEXTURE_UNITS, None);
                 }
-                c.units = vec![None; MAX_TEXTURE_UNITS];
-                c.units[index] = Some(u);
+                c.units[index] = Some(direct_unit(u, index, funcs, mode, sources, operands));
                 c
             },
         )
@@ -621,27 +656,35 @@ mod tests {
         }
 
         #[test]
-        fn direct_combiner_gives_the_generic_paths_bits(c in one_unit_case()) {
+        fn direct_combiner_gives_the_generic_paths_bits(c in direct_case(true)) {
+            fast_matches_generic(&c)?;
+        }
+
+        #[test]
+        fn direct_last_unit_after_others_gives_the_generic_paths_bits(c in direct_case(false)) {
             fast_matches_generic(&c)?;
         }
     }
 
-    /// [`one_unit_case`] does what it is for: most of a fixed sample of its
-    /// cases take the direct combiner (and match the generic path).
+    /// [`direct_case`] does what it is for: most of a fixed sample of its
+    /// cases take the direct combiner (and match the generic path), alone
+    /// and after other units.
     #[test]
-    fn one_unit_cases_mostly_take_the_direct_combiner() {
+    fn direct_cases_mostly_take_the_direct_combiner() {
         use proptest::strategy::ValueTree;
         use proptest::test_runner::TestRunner;
-        let mut runner = TestRunner::deterministic();
-        let strategy = one_unit_case();
-        let mut direct = 0;
-        for _ in 0..400 {
-            let c = strategy.new_tree(&mut runner).unwrap().current();
-            if fast_matches_generic(&c).unwrap() {
-                direct += 1;
+        for alone in [true, false] {
+            let mut runner = TestRunner::deterministic();
+            let strategy = direct_case(alone);
+            let mut direct = 0;
+            for _ in 0..400 {
+                let c = strategy.new_tree(&mut runner).unwrap().current();
+                if fast_matches_generic(&c).unwrap() {
+                    direct += 1;
+                }
             }
+            assert!(direct > 150, "alone {alone}: {direct} of 400 cases took the direct combiner");
         }
-        assert!(direct > 200, "{direct} of 400 cases took the direct combiner");
     }
 
     /// A run of spans over the same pixels through the fragment pipeline,

@@ -278,13 +278,14 @@ enum Term {
     Product(usize, usize),
 }
 
-/// A unit's combiner that reads nothing but its own texel and the primary
-/// colour through REPLACE or MODULATE, the first unit to apply a texture
-/// (so that PREVIOUS is the primary colour): the classic REPLACE and
-/// MODULATE modes for every base format, and COMBINE set up the same way.
-/// [`direct_span`] evaluates it straight from the filtered texels into the
-/// colour lanes, without the texture-source and argument lanes that
-/// [`evaluate_span`] goes through.
+/// A unit's combiner that reads nothing but its own texel and the colour
+/// before it through REPLACE or MODULATE: the classic REPLACE and MODULATE
+/// modes for every base format, and COMBINE set up the same way. The
+/// colour before it is PREVIOUS, which for the first unit to blend is the
+/// primary colour, so there PRIMARY_COLOR may be read too. [`direct_span`]
+/// evaluates it straight from the filtered texels into the colour lanes,
+/// without the texture-source and argument lanes that [`evaluate_span`]
+/// goes through.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Direct {
     terms: [Term; 4],
@@ -294,10 +295,11 @@ pub struct Direct {
 impl Direct {
     /// The direct form of `k` on unit `unit` with a texture of base format
     /// `base`, when it has one: every argument the functions read is
-    /// `TEXTURE` (this unit's) or `PRIMARY_COLOR`/`PREVIOUS` with a plain
-    /// operand, a texel component it reads is one the base format stores
-    /// (table 3.21), and a product has one argument of each.
-    pub fn new(k: &Combiner, base: BaseFormat, unit: usize) -> Option<Direct> {
+    /// `TEXTURE` (this unit's) or `PREVIOUS` (and `PRIMARY_COLOR` where
+    /// `first`, the first unit to blend) with a plain operand, a texel
+    /// component it reads is one the base format stores (table 3.21), and
+    /// a product has one argument of each.
+    pub fn new(k: &Combiner, base: BaseFormat, unit: usize, first: bool) -> Option<Direct> {
         if k.dot3_alpha || matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
             return None;
         }
@@ -321,7 +323,8 @@ impl Direct {
             };
             match src {
                 Source::Texture(n) if n == unit => stored(component).map(Ok),
-                Source::Primary | Source::Previous => Some(Err(component)),
+                Source::Previous => Some(Err(component)),
+                Source::Primary if first => Some(Err(component)),
                 _ => None,
             }
         };
@@ -349,7 +352,7 @@ impl Direct {
 crate::cpu::multiversioned! {
     /// [`texture_source_span`] and then [`evaluate_span`] of a [`Direct`]
     /// combiner for the first `len` fragments, with `color` as both the
-    /// primary colour and the result: each element goes through the same
+    /// colour before the unit and the result: each element goes through the same
     /// `f64` operations as there (a product is commutative, bit for bit),
     /// channel by channel. RGB is written before alpha, the only primary
     /// component that an RGB term of another channel may read.
