@@ -64,11 +64,9 @@ impl Memory {
     }
 }
 
-/// A scene that touches most kinds of compiled command: state, matrices,
-/// lighting, a texture upload under unusual unpack modes, immediate mode,
-/// every array draw, pixels, bitmaps, stipple and attribute stacks.
-unsafe fn scene(m: &Memory) {
-    glClearColor(0.1, 0.2, 0.3, 1.0);
+/// Clears to `clear` and depth, sets a pixel projection and the depth test.
+unsafe fn start_frame(clear: [f32; 4]) {
+    glClearColor(clear[0], clear[1], clear[2], clear[3]);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
@@ -76,6 +74,13 @@ unsafe fn scene(m: &Memory) {
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glEnable(GL_DEPTH_TEST);
+}
+
+/// A scene that touches most kinds of compiled command: state, matrices,
+/// lighting, a texture upload under unusual unpack modes, immediate mode,
+/// every array draw, pixels, bitmaps, stipple and attribute stacks.
+unsafe fn scene(m: &Memory) {
+    start_frame([0.1, 0.2, 0.3, 1.0]);
 
     // A lit, rotated quad.
     glPushMatrix();
@@ -483,14 +488,7 @@ fn proxy_texture_images_execute_at_once() {
 /// show); then a strip, and a block with `glMaterial` inside, which the
 /// list executes command by command.
 unsafe fn vertex_blocks(lit: bool) {
-    glClearColor(0.0, 0.0, 0.0, 1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
+    start_frame([0.0, 0.0, 0.0, 1.0]);
     if lit {
         glEnable(GL_LIGHTING);
         glEnable(GL_LIGHT0);

@@ -369,12 +369,23 @@ crate::cpu::multiversioned! {
 /// classic modes on RGBA and RGB textures), else channel by channel.
 #[inline(always)]
 fn direct_span_by<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+    // The test of `s` in `to_levels` taken out of the loop.
+    if s > 1.0 {
+        direct_span_of::<WIDE, true>(d, texels, s, len, color, by)
+    } else {
+        direct_span_of::<WIDE, false>(d, texels, s, len, color, by)
+    }
+}
+
+/// [`direct_span_by`] for `s > 1` (`SNAP`) or not.
+#[inline(always)]
+fn direct_span_of<const WIDE: bool, const SNAP: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
     use Term::{Primary as P, Product as M, Texel as T};
     match d.terms {
-        [M(0, 0), M(1, 1), M(2, 2), M(3, 3)] => own_components::<WIDE, PRODUCT, PRODUCT>(d, texels, s, len, color, by),
-        [M(0, 0), M(1, 1), M(2, 2), P(3)] => own_components::<WIDE, PRODUCT, PRIMARY>(d, texels, s, len, color, by),
-        [T(0), T(1), T(2), T(3)] => own_components::<WIDE, TEXEL, TEXEL>(d, texels, s, len, color, by),
-        [T(0), T(1), T(2), P(3)] => own_components::<WIDE, TEXEL, PRIMARY>(d, texels, s, len, color, by),
+        [M(0, 0), M(1, 1), M(2, 2), M(3, 3)] => own_components::<WIDE, SNAP, PRODUCT, PRODUCT>(d, texels, s, len, color, by),
+        [M(0, 0), M(1, 1), M(2, 2), P(3)] => own_components::<WIDE, SNAP, PRODUCT, PRIMARY>(d, texels, s, len, color, by),
+        [T(0), T(1), T(2), T(3)] => own_components::<WIDE, SNAP, TEXEL, TEXEL>(d, texels, s, len, color, by),
+        [T(0), T(1), T(2), P(3)] => own_components::<WIDE, SNAP, TEXEL, PRIMARY>(d, texels, s, len, color, by),
         _ => by_channel::<WIDE>(d, texels, s, len, color, by),
     }
 }
@@ -384,30 +395,12 @@ const TEXEL: u8 = 0;
 const PRIMARY: u8 = 1;
 const PRODUCT: u8 = 2;
 
-/// [`direct_span_by`] where channel c's term reads texel and primary
+/// [`direct_span_by`] where channel c's term reads texel and colour
 /// component c, of kind `RGB` for red, green and blue and `ALPHA` for
-/// alpha: all four channels of a fragment in one iteration, so that the
-/// texels' components load together.
+/// alpha (`SNAP`: `s > 1`): all four channels of a fragment in one
+/// iteration, so that the texels' components load together.
 #[inline(always)]
-fn own_components<const WIDE: bool, const RGB: u8, const ALPHA: u8>(
-    d: &Direct,
-    texels: &[[f64; 4]],
-    s: f64,
-    len: usize,
-    color: &mut Lanes,
-    by: impl Fn(f64) -> f64,
-) {
-    // The test of `s` in `to_levels` taken out of the loop.
-    if s > 1.0 {
-        own_components_of::<WIDE, RGB, ALPHA, true>(d, texels, s, len, color, by)
-    } else {
-        own_components_of::<WIDE, RGB, ALPHA, false>(d, texels, s, len, color, by)
-    }
-}
-
-/// [`own_components`] for `s > 1` (`SNAP`) or not.
-#[inline(always)]
-fn own_components_of<const WIDE: bool, const RGB: u8, const ALPHA: u8, const SNAP: bool>(
+fn own_components<const WIDE: bool, const SNAP: bool, const RGB: u8, const ALPHA: u8>(
     d: &Direct,
     texels: &[[f64; 4]],
     s: f64,
