@@ -134,8 +134,10 @@ impl Context {
         self.state.lists.depth += 1;
         let mut i = 0;
         while let Some(cmd) = commands.get(i) {
-            // A glBegin/glEnd block of vertex commands draws at once.
-            i = match self.replay_block(&commands, i) {
+            // A glBegin/glEnd block of vertex commands draws at once (under
+            // the panic guard each command has, so that the depth count
+            // below is kept).
+            i = match self.execute(true, |c| Ok(c.replay_block(&commands, i))) {
                 Some(end) => end + 1,
                 None => {
                     cmd.execute(self);
