@@ -111,8 +111,14 @@ impl Span {
     /// Fills every compact slot (and a compact `inv_w`) from its fragment
     /// 0, so that every fragment holds its value.
     pub fn expand_compact(&mut self) {
-        if self.compact != 0 || self.inv_w_compact {
-            expand_compact(self);
+        self.expand_compact_but(0);
+    }
+
+    /// [`Self::expand_compact`] but for the slots of `keep` (a mask of
+    /// slots), which stay compact for a reader that takes them so.
+    pub fn expand_compact_but(&mut self, keep: u64) {
+        if self.compact & !keep != 0 || self.inv_w_compact {
+            expand_compact(self, keep);
         }
     }
 
@@ -138,9 +144,9 @@ impl Span {
 
 crate::cpu::multiversioned! {
     /// [`Span::expand_compact`]'s fills, compiled for the wide stores too.
-    fn expand_compact(span: &mut Span) {
+    fn expand_compact(span: &mut Span, keep: u64) {
         let len = span.len.min(SPAN_MAX);
-        let mut bits = span.compact;
+        let mut bits = span.compact & !keep;
         while bits != 0 {
             let s = bits.trailing_zeros() as usize;
             if let Some(lane) = span.attrs.get_mut(s) {
@@ -153,7 +159,7 @@ crate::cpu::multiversioned! {
             let v = span.inv_w[0];
             span.inv_w[..len].fill(v);
         }
-        span.compact = 0;
+        span.compact &= keep;
         span.inv_w_compact = false;
     }
 }
@@ -334,7 +340,9 @@ impl FragmentSink for FragmentPipeline<'_> {
 
     fn flush_scratch(&mut self) {
         if !self.reads_compact {
-            self.span.expand_compact();
+            // The direct combiner takes a compact colour as it is.
+            let keep = if self.texture_scratch.is_some() { self.textures.compact_slots_read() } else { 0 };
+            self.span.expand_compact_but(keep);
         }
         if let Some(scratch) = self.texture_scratch.as_deref_mut() {
             let live = early_depth(self.fb, self.state, &self.span);

@@ -153,6 +153,19 @@ impl<'a> TextureSetup<'a> {
         !self.units.is_empty()
     }
 
+    /// The slots [`Self::apply_to_span`] reads where they are compact
+    /// (only fragment 0 written): the colour, where the specialised path's
+    /// direct combiner is the only unit to blend. The others must come
+    /// expanded.
+    pub fn compact_slots_read(&self) -> u64 {
+        let first = |&(d, _): &(usize, Direct)| !self.units[..d].iter().any(|a| a.blends);
+        if self.all_fast && self.direct.as_ref().is_some_and(first) {
+            0xF << slot::COLOR
+        } else {
+            0
+        }
+    }
+
     /// The texture-coordinate slots the rasterizer must interpolate.
     pub fn slots(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
         self.units.iter().map(|a| (slot::TEX + 4 * a.unit, slot::TEX + 4 * a.unit + 4))
@@ -228,9 +241,18 @@ impl<'a> TextureSetup<'a> {
         // The direct unit: from its texels and the colour so far (the
         // previous unit's result, or the primary colour) into the colour.
         if let Some((_, d)) = direct {
+            // A compact colour (see `compact_slots_read`) is read from
+            // fragment 0; every lane is written. Part of it compact is
+            // expanded first.
+            let colour_slots = 0xF << slot::COLOR;
+            let compact = span.compact & colour_slots == colour_slots;
+            if !compact {
+                span.expand_compact_but(!colour_slots);
+            }
             if let Some(color) = span.attrs[slot::COLOR..].first_chunk_mut::<4>() {
-                env_span::direct_span(d, &texels[..len], s, rescale, len, color);
+                env_span::direct_span(d, &texels[..len], s, rescale, len, compact, color);
                 span.constant &= !(0xF << slot::COLOR);
+                span.compact &= !(0xF << slot::COLOR);
             }
         }
     }
@@ -487,6 +509,9 @@ mod tests {
         constant_q: Vec<u8>,
         /// The colour buffer's levels of full intensity (1 for a float buffer).
         levels: f64,
+        /// The colour constant over the span and stored compact (only
+        /// fragment 0 written): not (0), all four channels (1), alpha (2).
+        compact_color: u8,
     }
 
     fn case() -> impl Strategy<Value = Case> {
@@ -505,9 +530,9 @@ mod tests {
             proptest::collection::vec(-0.05f64..0.05, 2 * 16),
             proptest::collection::vec(proptest::bool::weighted(0.2), SPAN_MAX),
             ((0i32..4, 0i32..4), any::<bool>()),
-            (proptest::collection::vec(0u8..3, MAX_TEXTURE_UNITS), prop_oneof![6 => Just(255.0), 1 => Just(1.0), 1 => Just(31.0), 1 => Just(65535.0)]),
+            (proptest::collection::vec(0u8..3, MAX_TEXTURE_UNITS), prop_oneof![6 => Just(255.0), 1 => Just(1.0), 1 => Just(31.0), 1 => Just(65535.0)], prop_oneof![2 => Just(0u8), 1 => Just(1u8), 1 => Just(2u8)]),
         )
-            .prop_map(|(units, len, colors, flat, inv_w, grads, dead, (origin, quad), (constant_q, levels))| Case {
+            .prop_map(|(units, len, colors, flat, inv_w, grads, dead, (origin, quad), (constant_q, levels, compact_color))| Case {
                 units,
                 len,
                 colors,
@@ -519,6 +544,7 @@ mod tests {
                 lod_eval: if quad { LodEvaluation::PerQuad } else { LodEvaluation::PerFragment },
                 constant_q,
                 levels,
+                compact_color,
             })
     }
 
@@ -569,6 +595,18 @@ mod tests {
         for k in 0..16 {
             sp.grad[slot::TEX + k] = [c.grads[2 * k], c.grads[2 * k + 1]];
         }
+        // A compact colour holds fragment 0's value; the other lanes are
+        // not to be read (NaN here, so that reading one shows).
+        let channels = match c.compact_color {
+            1 => 0..4,
+            2 => 3..4,
+            _ => 0..0,
+        };
+        for k in channels {
+            sp.attrs[slot::COLOR + k][1..].fill(f64::NAN);
+            sp.compact |= 1 << (slot::COLOR + k);
+            sp.constant |= 1 << (slot::COLOR + k);
+        }
         for (u, &kind) in c.constant_q.iter().enumerate().take(4) {
             if kind > 0 {
                 let q = slot::TEX + 4 * u + 3;
@@ -591,6 +629,9 @@ mod tests {
         prop_assert_eq!(fast.all_fast, any_unit, "every generated texture is one the fast sampler takes");
         let mut scratch = Scratch::new();
         let (mut a, mut b) = (span(c), span(c));
+        // As the fragment pipeline expands them for each path.
+        a.expand_compact();
+        b.expand_compact_but(fast.compact_slots_read());
         let mut live = [true; SPAN_MAX];
         for (l, &d) in live.iter_mut().zip(&c.dead) {
             *l = !d;
@@ -603,7 +644,14 @@ mod tests {
         for k in 0..4 {
             prop_assert_eq!(bits(&a, k), bits(&b, k), "channel {}", k);
         }
-        prop_assert_eq!(a.constant, b.constant);
+        // The colour slots a path still calls constant (with no unit to
+        // blend the specialised path keeps the primary colour's flags) are.
+        let colour = 0xFu64 << slot::COLOR;
+        prop_assert_eq!(a.constant & !colour, b.constant & !colour);
+        for k in (0..4).filter(|&k| b.constant & (1 << (slot::COLOR + k)) != 0) {
+            let values: Vec<u64> = bits(&b, k).into_iter().flatten().collect();
+            prop_assert!(values.windows(2).all(|w| w[0] == w[1]), "channel {} is not constant", k);
+        }
         Ok(fast.direct.is_some())
     }
 
@@ -733,7 +781,7 @@ mod tests {
         };
         fb.depth.as_mut().unwrap().data.fill(0x80_0000);
         let mut state = crate::state::State::new(W as i32, 1);
-        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![], origin: (0, 0), lod_eval: LodEvaluation::PerQuad, constant_q: vec![], levels: 255.0 };
+        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![], origin: (0, 0), lod_eval: LodEvaluation::PerQuad, constant_q: vec![], levels: 255.0, compact_color: 0 };
         state.texture = texture_state(&tc);
         let pf = &mut state.per_fragment;
         pf.depth_test = true;

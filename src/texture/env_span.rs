@@ -356,10 +356,10 @@ crate::cpu::multiversioned! {
     /// `f64` operations as there (a product is commutative, bit for bit),
     /// channel by channel. RGB is written before alpha, the only primary
     /// component that an RGB term of another channel may read.
-    pub fn direct_span(d: &Direct, texels: &[[f64; 4]], s: f64, rescale: Rescale, len: usize, color: &mut Lanes) {
+    pub fn direct_span(d: &Direct, texels: &[[f64; 4]], s: f64, rescale: Rescale, len: usize, compact: bool, color: &mut Lanes) {
         match rescale {
-            Rescale::Divide => direct_span_by::<WIDE>(d, texels, s, len, color, |x| Rescale::Divide.of(x, s)),
-            Rescale::Multiply(r) => direct_span_by::<WIDE>(d, texels, s, len, color, |x| Rescale::Multiply(r).of(x, s)),
+            Rescale::Divide => direct_span_by::<WIDE>(d, texels, s, len, compact, color, |x| Rescale::Divide.of(x, s)),
+            Rescale::Multiply(r) => direct_span_by::<WIDE>(d, texels, s, len, compact, color, |x| Rescale::Multiply(r).of(x, s)),
         }
     }
 }
@@ -368,25 +368,28 @@ crate::cpu::multiversioned! {
 /// over the fragments where each channel reads its own components (the
 /// classic modes on RGBA and RGB textures), else channel by channel.
 #[inline(always)]
-fn direct_span_by<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
-    // The test of `s` in `to_levels` taken out of the loop.
-    if s > 1.0 {
-        direct_span_of::<WIDE, true>(d, texels, s, len, color, by)
-    } else {
-        direct_span_of::<WIDE, false>(d, texels, s, len, color, by)
+fn direct_span_by<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, compact: bool, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+    // The test of `s` in `to_levels` taken out of the loop, and whether
+    // the colour is compact.
+    match (s > 1.0, compact) {
+        (true, false) => direct_span_of::<WIDE, true, false>(d, texels, s, len, color, by),
+        (true, true) => direct_span_of::<WIDE, true, true>(d, texels, s, len, color, by),
+        (false, false) => direct_span_of::<WIDE, false, false>(d, texels, s, len, color, by),
+        (false, true) => direct_span_of::<WIDE, false, true>(d, texels, s, len, color, by),
     }
 }
 
-/// [`direct_span_by`] for `s > 1` (`SNAP`) or not.
+/// [`direct_span_by`] for `s > 1` (`SNAP`) or not, and a colour held in
+/// each lane or, `COMPACT`, in fragment 0's.
 #[inline(always)]
-fn direct_span_of<const WIDE: bool, const SNAP: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+fn direct_span_of<const WIDE: bool, const SNAP: bool, const COMPACT: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
     use Term::{Primary as P, Product as M, Texel as T};
     match d.terms {
-        [M(0, 0), M(1, 1), M(2, 2), M(3, 3)] => own_components::<WIDE, SNAP, PRODUCT, PRODUCT>(d, texels, s, len, color, by),
-        [M(0, 0), M(1, 1), M(2, 2), P(3)] => own_components::<WIDE, SNAP, PRODUCT, PRIMARY>(d, texels, s, len, color, by),
-        [T(0), T(1), T(2), T(3)] => own_components::<WIDE, SNAP, TEXEL, TEXEL>(d, texels, s, len, color, by),
-        [T(0), T(1), T(2), P(3)] => own_components::<WIDE, SNAP, TEXEL, PRIMARY>(d, texels, s, len, color, by),
-        _ => by_channel::<WIDE>(d, texels, s, len, color, by),
+        [M(0, 0), M(1, 1), M(2, 2), M(3, 3)] => own_components::<WIDE, SNAP, COMPACT, PRODUCT, PRODUCT>(d, texels, s, len, color, by),
+        [M(0, 0), M(1, 1), M(2, 2), P(3)] => own_components::<WIDE, SNAP, COMPACT, PRODUCT, PRIMARY>(d, texels, s, len, color, by),
+        [T(0), T(1), T(2), T(3)] => own_components::<WIDE, SNAP, COMPACT, TEXEL, TEXEL>(d, texels, s, len, color, by),
+        [T(0), T(1), T(2), P(3)] => own_components::<WIDE, SNAP, COMPACT, TEXEL, PRIMARY>(d, texels, s, len, color, by),
+        _ => by_channel::<WIDE, COMPACT>(d, texels, s, len, color, by),
     }
 }
 
@@ -397,10 +400,11 @@ const PRODUCT: u8 = 2;
 
 /// [`direct_span_by`] where channel c's term reads texel and colour
 /// component c, of kind `RGB` for red, green and blue and `ALPHA` for
-/// alpha (`SNAP`: `s > 1`): all four channels of a fragment in one
-/// iteration, so that the texels' components load together.
+/// alpha (`SNAP`: `s > 1`; `COMPACT`: the colour is fragment 0's): all
+/// four channels of a fragment in one iteration, so that the texels'
+/// components load together.
 #[inline(always)]
-fn own_components<const WIDE: bool, const SNAP: bool, const RGB: u8, const ALPHA: u8>(
+fn own_components<const WIDE: bool, const SNAP: bool, const COMPACT: bool, const RGB: u8, const ALPHA: u8>(
     d: &Direct,
     texels: &[[f64; 4]],
     s: f64,
@@ -411,8 +415,11 @@ fn own_components<const WIDE: bool, const SNAP: bool, const RGB: u8, const ALPHA
     let n = len.min(texels.len()).min(SPAN_MAX);
     let level = |c: f64| if SNAP { env::snap_to_level_on::<WIDE>(c * s) } else { c * s };
     let [r, g, b, a] = color;
+    let first = [r[0], g[0], b[0], a[0]];
     let lanes = [&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]];
     let [r, g, b, a] = lanes;
+    // The colour before the unit at fragment i, channel c.
+    let colour = |lane: &[f64], i: usize, c: usize| if COMPACT { first[c] } else { lane[i] };
     for (i, t) in texels[..n].iter().enumerate() {
         let term = |kind: u8, c: usize, p: f64| {
             let x = match kind {
@@ -422,19 +429,27 @@ fn own_components<const WIDE: bool, const SNAP: bool, const RGB: u8, const ALPHA
             };
             (x * d.scale[c]).max(0.0).min(s)
         };
-        r[i] = term(RGB, 0, r[i]);
-        g[i] = term(RGB, 1, g[i]);
-        b[i] = term(RGB, 2, b[i]);
-        a[i] = term(ALPHA, 3, a[i]);
+        r[i] = term(RGB, 0, colour(r, i, 0));
+        g[i] = term(RGB, 1, colour(g, i, 1));
+        b[i] = term(RGB, 2, colour(b, i, 2));
+        a[i] = term(ALPHA, 3, colour(a, i, 3));
     }
 }
 
-/// [`direct_span_by`] for any terms, channel by channel (RGB before alpha).
+/// [`direct_span_by`] for any terms, channel by channel (RGB before alpha;
+/// `COMPACT` as for [`own_components`]).
 #[inline(always)]
-fn by_channel<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+fn by_channel<const WIDE: bool, const COMPACT: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
     let n = len.min(texels.len()).min(SPAN_MAX);
     let texels = &texels[..n];
     let level = |c: f64| env::to_levels_on::<WIDE>(c, s);
+    if COMPACT {
+        // The rare shapes take the colour expanded.
+        for lane in color.iter_mut() {
+            let v = lane[0];
+            lane[..n].fill(v);
+        }
+    }
     for c in 0..4 {
         let scale = d.scale[c];
         let clamp = |x: f64| (x * scale).max(0.0).min(s);
