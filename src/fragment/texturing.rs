@@ -245,10 +245,15 @@ impl<'a> TextureSetup<'a> {
             // fragment 0; every lane is written. Part of it compact is
             // expanded first.
             let colour_slots = 0xF << slot::COLOR;
-            let compact = span.compact & colour_slots == colour_slots;
-            if !compact {
-                span.expand_compact_but(!colour_slots);
-            }
+            let compact = match (span.compact & colour_slots) >> slot::COLOR {
+                0 => env_span::Compact::None,
+                0b1000 => env_span::Compact::Alpha,
+                0b1111 => env_span::Compact::All,
+                _ => {
+                    span.expand_compact_but(!colour_slots);
+                    env_span::Compact::None
+                }
+            };
             if let Some(color) = span.attrs[slot::COLOR..].first_chunk_mut::<4>() {
                 env_span::direct_span(d, &texels[..len], s, rescale, len, compact, color);
                 span.constant &= !(0xF << slot::COLOR);

@@ -356,7 +356,7 @@ crate::cpu::multiversioned! {
     /// `f64` operations as there (a product is commutative, bit for bit),
     /// channel by channel. RGB is written before alpha, the only primary
     /// component that an RGB term of another channel may read.
-    pub fn direct_span(d: &Direct, texels: &[[f64; 4]], s: f64, rescale: Rescale, len: usize, compact: bool, color: &mut Lanes) {
+    pub fn direct_span(d: &Direct, texels: &[[f64; 4]], s: f64, rescale: Rescale, len: usize, compact: Compact, color: &mut Lanes) {
         match rescale {
             Rescale::Divide => direct_span_by::<WIDE>(d, texels, s, len, compact, color, |x| Rescale::Divide.of(x, s)),
             Rescale::Multiply(r) => direct_span_by::<WIDE>(d, texels, s, len, compact, color, |x| Rescale::Multiply(r).of(x, s)),
@@ -368,21 +368,36 @@ crate::cpu::multiversioned! {
 /// over the fragments where each channel reads its own components (the
 /// classic modes on RGBA and RGB textures), else channel by channel.
 #[inline(always)]
-fn direct_span_by<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, compact: bool, color: &mut Lanes, by: impl Fn(f64) -> f64) {
-    // The test of `s` in `to_levels` taken out of the loop, and whether
-    // the colour is compact.
+fn direct_span_by<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, compact: Compact, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+    // The test of `s` in `to_levels` taken out of the loop, and which of
+    // the colour's channels are compact.
+    const NONE: u8 = Compact::None as u8;
+    const ALPHA: u8 = Compact::Alpha as u8;
+    const ALL: u8 = Compact::All as u8;
     match (s > 1.0, compact) {
-        (true, false) => direct_span_of::<WIDE, true, false>(d, texels, s, len, color, by),
-        (true, true) => direct_span_of::<WIDE, true, true>(d, texels, s, len, color, by),
-        (false, false) => direct_span_of::<WIDE, false, false>(d, texels, s, len, color, by),
-        (false, true) => direct_span_of::<WIDE, false, true>(d, texels, s, len, color, by),
+        (true, Compact::None) => direct_span_of::<WIDE, true, NONE>(d, texels, s, len, color, by),
+        (true, Compact::Alpha) => direct_span_of::<WIDE, true, ALPHA>(d, texels, s, len, color, by),
+        (true, Compact::All) => direct_span_of::<WIDE, true, ALL>(d, texels, s, len, color, by),
+        (false, Compact::None) => direct_span_of::<WIDE, false, NONE>(d, texels, s, len, color, by),
+        (false, Compact::Alpha) => direct_span_of::<WIDE, false, ALPHA>(d, texels, s, len, color, by),
+        (false, Compact::All) => direct_span_of::<WIDE, false, ALL>(d, texels, s, len, color, by),
     }
 }
 
-/// [`direct_span_by`] for `s > 1` (`SNAP`) or not, and a colour held in
-/// each lane or, `COMPACT`, in fragment 0's.
+/// Which channels of the colour before a [`Direct`] unit are compact (held
+/// in fragment 0's lane only), for [`direct_span`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Compact {
+    None,
+    Alpha,
+    All,
+}
+
+/// [`direct_span_by`] for `s > 1` (`SNAP`) or not, and a colour whose
+/// channels are held in each lane or, as `COMPACT` (a [`Compact`]) says,
+/// in fragment 0's.
 #[inline(always)]
-fn direct_span_of<const WIDE: bool, const SNAP: bool, const COMPACT: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+fn direct_span_of<const WIDE: bool, const SNAP: bool, const COMPACT: u8>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
     use Term::{Primary as P, Product as M, Texel as T};
     match d.terms {
         [M(0, 0), M(1, 1), M(2, 2), M(3, 3)] => own_components::<WIDE, SNAP, COMPACT, PRODUCT, PRODUCT>(d, texels, s, len, color, by),
@@ -400,11 +415,11 @@ const PRODUCT: u8 = 2;
 
 /// [`direct_span_by`] where channel c's term reads texel and colour
 /// component c, of kind `RGB` for red, green and blue and `ALPHA` for
-/// alpha (`SNAP`: `s > 1`; `COMPACT`: the colour is fragment 0's): all
+/// alpha (`SNAP`: `s > 1`; `COMPACT` as for [`direct_span_of`]): all
 /// four channels of a fragment in one iteration, so that the texels'
 /// components load together.
 #[inline(always)]
-fn own_components<const WIDE: bool, const SNAP: bool, const COMPACT: bool, const RGB: u8, const ALPHA: u8>(
+fn own_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const RGB: u8, const ALPHA: u8>(
     d: &Direct,
     texels: &[[f64; 4]],
     s: f64,
@@ -413,39 +428,50 @@ fn own_components<const WIDE: bool, const SNAP: bool, const COMPACT: bool, const
     by: impl Fn(f64) -> f64,
 ) {
     let n = len.min(texels.len()).min(SPAN_MAX);
-    let level = |c: f64| if SNAP { env::snap_to_level_on::<WIDE>(c * s) } else { c * s };
     let [r, g, b, a] = color;
     let first = [r[0], g[0], b[0], a[0]];
     let lanes = [&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]];
     let [r, g, b, a] = lanes;
-    // The colour before the unit at fragment i, channel c.
-    let colour = |lane: &[f64], i: usize, c: usize| if COMPACT { first[c] } else { lane[i] };
     for (i, t) in texels[..n].iter().enumerate() {
-        let term = |kind: u8, c: usize, p: f64| {
-            let x = match kind {
-                TEXEL => level(t[c]),
-                PRIMARY => p,
-                _ => by(level(t[c]) * p),
-            };
-            (x * d.scale[c]).max(0.0).min(s)
+        // The colour before the unit at fragment i.
+        let p = match COMPACT {
+            0 => [r[i], g[i], b[i], a[i]],
+            1 => [r[i], g[i], b[i], first[3]],
+            _ => first,
         };
-        r[i] = term(RGB, 0, colour(r, i, 0));
-        g[i] = term(RGB, 1, colour(g, i, 1));
-        b[i] = term(RGB, 2, colour(b, i, 2));
-        a[i] = term(ALPHA, 3, colour(a, i, 3));
+        r[i] = own_term::<WIDE, SNAP, RGB>(t[0], p[0], s, d.scale[0], &by);
+        g[i] = own_term::<WIDE, SNAP, RGB>(t[1], p[1], s, d.scale[1], &by);
+        b[i] = own_term::<WIDE, SNAP, RGB>(t[2], p[2], s, d.scale[2], &by);
+        a[i] = own_term::<WIDE, SNAP, ALPHA>(t[3], p[3], s, d.scale[3], &by);
     }
 }
 
-/// [`direct_span_by`] for any terms, channel by channel (RGB before alpha;
-/// `COMPACT` as for [`own_components`]).
+/// One channel of [`own_components`]: the term of kind `KIND` of texel
+/// component `t` and colour component `p`, scaled and clamped. A function,
+/// not a closure, so that it is always inlined into the loop (and compiled
+/// with its target features).
 #[inline(always)]
-fn by_channel<const WIDE: bool, const COMPACT: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+fn own_term<const WIDE: bool, const SNAP: bool, const KIND: u8>(t: f64, p: f64, s: f64, scale: f64, by: &impl Fn(f64) -> f64) -> f64 {
+    let level = if SNAP { env::snap_to_level_on::<WIDE>(t * s) } else { t * s };
+    let x = match KIND {
+        TEXEL => level,
+        PRIMARY => p,
+        _ => by(level * p),
+    };
+    (x * scale).max(0.0).min(s)
+}
+
+/// [`direct_span_by`] for any terms, channel by channel (RGB before alpha;
+/// `COMPACT` as for [`direct_span_of`]).
+#[inline(always)]
+fn by_channel<const WIDE: bool, const COMPACT: u8>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
     let n = len.min(texels.len()).min(SPAN_MAX);
     let texels = &texels[..n];
     let level = |c: f64| env::to_levels_on::<WIDE>(c, s);
-    if COMPACT {
+    if COMPACT != 0 {
         // The rare shapes take the colour expanded.
-        for lane in color.iter_mut() {
+        let from = if COMPACT == 1 { 3 } else { 0 };
+        for lane in &mut color[from..] {
             let v = lane[0];
             lane[..n].fill(v);
         }
