@@ -27,7 +27,7 @@ use std::sync::Arc;
 
 use crate::context::{self, Context};
 use crate::ffi::enums::GL_INVALID_VALUE;
-use crate::list::{Command, Shape};
+use crate::list::Command;
 use crate::vertex::immediate::VertexCommand;
 use crate::ffi::types::{GLenum, GLsizei, GLuint};
 use crate::state::GlResult;
@@ -57,13 +57,9 @@ pub fn gl_in_begin<R: Default>(f: impl FnOnce(&mut Context) -> GlResult<R>) -> R
     run(true, f)
 }
 
-/// Puts `f` into the list under construction, and runs it too under
+/// Puts `cmd` into the list under construction, and runs it too under
 /// `GL_COMPILE_AND_EXECUTE`.
-fn record<F>(ctx: &mut Context, allowed_in_begin: bool, f: F, shape: Shape)
-where
-    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
-{
-    let cmd = Command::shaped(allowed_in_begin, Arc::new(f), shape);
+fn record(ctx: &mut Context, cmd: Command) {
     if ctx.compile(cmd.clone()) {
         cmd.execute(ctx);
     }
@@ -73,19 +69,26 @@ fn run_compiled<F>(allowed_in_begin: bool, f: F)
 where
     F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
 {
-    run_shaped(allowed_in_begin, f, Shape::Other)
-}
-
-fn run_shaped<F>(allowed_in_begin: bool, f: F, shape: Shape)
-where
-    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
-{
     boundary(|| {
         context::with_current(|ctx| {
             if ctx.compiling() {
-                record(ctx, allowed_in_begin, f, shape)
+                record(ctx, Command::new(allowed_in_begin, Arc::new(f)))
             } else {
                 ctx.execute(allowed_in_begin, f)
+            }
+        });
+    })
+}
+
+/// A command held as a value in a list: recorded, or run as it would be
+/// from the list.
+fn run_command(cmd: Command) {
+    boundary(|| {
+        context::with_current(|ctx| {
+            if ctx.compiling() {
+                record(ctx, cmd)
+            } else {
+                cmd.execute(ctx)
             }
         });
     })
@@ -99,18 +102,28 @@ pub fn compiled(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
 
 /// `glBegin(mode)`, recorded with its mode.
 pub fn compiled_begin(mode: GLenum) {
-    run_shaped(false, move |c| c.begin(mode), Shape::Begin(mode))
+    run_command(Command::begin(mode))
 }
 
 /// `glEnd`, recorded as such.
 pub fn compiled_end() {
-    run_shaped(true, |c| c.end(), Shape::End)
+    run_command(Command::end())
 }
 
 /// A vertex command (`glVertex`, `glColor`, `glNormal`, `glTexCoord`, ...),
 /// recorded with its values.
+#[inline(always)]
 pub fn compiled_vertex(cmd: VertexCommand) {
-    run_shaped(true, move |c| c.vertex_command(cmd), Shape::Vertex(cmd))
+    boundary(|| {
+        context::with_current(|ctx| {
+            if ctx.compiling() {
+                record(ctx, Command::vertex(cmd))
+            } else {
+                // Inlined into each entry point, with `cmd`'s kind known there.
+                ctx.execute(true, |c| c.vertex_command(cmd))
+            }
+        });
+    })
 }
 
 /// A GL command allowed between `glBegin` and `glEnd` that a display list
@@ -134,7 +147,7 @@ where
                 return ctx.execute(allowed_in_begin, now);
             }
             if let Some(f) = ctx.execute(true, |c| own(c).map(Some)) {
-                record(ctx, allowed_in_begin, f, Shape::Other)
+                record(ctx, Command::new(allowed_in_begin, Arc::new(f)))
             }
         });
     })

@@ -34,14 +34,14 @@ impl Context {
     /// contract); the position of its `glEnd`, or `None` if it is not one
     /// this replays.
     pub(super) fn replay_block(&mut self, commands: &[Command], begin: usize) -> Option<usize> {
-        let Shape::Begin(mode) = commands.get(begin)?.shape else { return None };
+        let Shape::Begin(mode) = commands.get(begin)?.shape() else { return None };
         if !matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) || self.in_begin_end() || self.state.lighting.color_material {
             return None;
         }
         let units = self.state.current.tex_coords.len();
         let mut end = None;
         for (k, c) in commands.iter().enumerate().skip(begin + 1) {
-            match c.shape {
+            match c.shape() {
                 Shape::End => {
                     end = Some(k);
                     break;
@@ -62,7 +62,7 @@ impl Context {
             VertexSource::Chunks(|derived: &_, state: &crate::state::State, store: &mut Vec<_>, _order: &mut Vec<u32>| {
                 while let Some(c) = body.get(at) {
                     at += 1;
-                    let Shape::Vertex(cmd) = c.shape else { continue };
+                    let Shape::Vertex(cmd) = c.shape() else { continue };
                     if let VertexCommand::Vertex(obj) = cmd {
                         push_transformed_vertex(store, derived, obj, &cur, &state.lighting);
                         if store.len() >= DRAW_CHUNK {
@@ -79,7 +79,7 @@ impl Context {
         // A draw that needed no vertices (nothing to draw into) leaves the
         // rest of the block unread; its current values are still set.
         for c in body.get(at..).unwrap_or(&[]) {
-            if let Shape::Vertex(cmd) = c.shape {
+            if let Shape::Vertex(cmd) = c.shape() {
                 let _ = cmd.set_current(&mut cur);
             }
         }
@@ -101,13 +101,12 @@ mod tests {
 
     /// A command as the boundary records it.
     fn command(shape: Shape) -> Command {
-        let f: Arc<crate::list::CommandFn> = match shape {
-            Shape::Begin(mode) => Arc::new(move |c: &mut Context| c.begin(mode)),
-            Shape::End => Arc::new(|c: &mut Context| c.end()),
-            Shape::Vertex(v) => Arc::new(move |c: &mut Context| c.vertex_command(v)),
-            Shape::Other => Arc::new(|c: &mut Context| c.normal([0.0, 0.0, -1.0])),
-        };
-        Command::shaped(!matches!(shape, Shape::Begin(_)), f, shape)
+        match shape {
+            Shape::Begin(mode) => Command::begin(mode),
+            Shape::End => Command::end(),
+            Shape::Vertex(v) => Command::vertex(v),
+            Shape::Other => Command::new(true, Arc::new(|c: &mut Context| c.normal([0.0, 0.0, -1.0]))),
+        }
     }
 
     /// A block of `mode` with `n` vertices and every current-attribute

@@ -36,20 +36,27 @@ mod block;
 /// What a command does, over owned values only.
 pub type CommandFn = dyn Fn(&mut Context) -> GlResult + Send + Sync;
 
-/// One command of a display list.
+/// One command of a display list. `glBegin`, `glEnd` and the vertex
+/// commands are held as values (their [`Shape`]), which [`block`] reads and
+/// which take no allocation each; every other command as a closure.
 #[derive(Clone)]
-pub struct Command {
-    /// Whether the spec allows the command between `glBegin` and `glEnd`
-    /// (§2.6.3).
-    allowed_in_begin: bool,
-    f: Arc<CommandFn>,
-    /// What the command is, where replay may need to know ([`block`]).
-    pub shape: Shape,
+pub struct Command(Body);
+
+#[derive(Clone)]
+enum Body {
+    Call {
+        /// Whether the spec allows the command between `glBegin` and
+        /// `glEnd` (§2.6.3).
+        allowed_in_begin: bool,
+        f: Arc<CommandFn>,
+    },
+    Begin(GLenum),
+    End,
+    Vertex(VertexCommand),
 }
 
-/// The commands a display list's `glBegin`/`glEnd` block is made of, as
-/// values ([`block`] replays such a block as one draw); every other
-/// command is `Other`.
+/// What a command is, as [`block`] needs to know: `glBegin`, `glEnd`, a
+/// vertex command with its values, or any other.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Shape {
     Other,
@@ -60,17 +67,41 @@ pub enum Shape {
 
 impl Command {
     pub fn new(allowed_in_begin: bool, f: Arc<CommandFn>) -> Self {
-        Command { allowed_in_begin, f, shape: Shape::Other }
+        Command(Body::Call { allowed_in_begin, f })
     }
 
-    /// A command with its shape.
-    pub fn shaped(allowed_in_begin: bool, f: Arc<CommandFn>, shape: Shape) -> Self {
-        Command { allowed_in_begin, f, shape }
+    /// `glBegin(mode)`.
+    pub fn begin(mode: GLenum) -> Self {
+        Command(Body::Begin(mode))
+    }
+
+    /// `glEnd`.
+    pub fn end() -> Self {
+        Command(Body::End)
+    }
+
+    /// A vertex command (`glVertex`, `glColor`, ...).
+    pub fn vertex(cmd: VertexCommand) -> Self {
+        Command(Body::Vertex(cmd))
+    }
+
+    pub fn shape(&self) -> Shape {
+        match self.0 {
+            Body::Call { .. } => Shape::Other,
+            Body::Begin(mode) => Shape::Begin(mode),
+            Body::End => Shape::End,
+            Body::Vertex(v) => Shape::Vertex(v),
+        }
     }
 
     /// Runs the command as its entry point would have.
     pub fn execute(&self, ctx: &mut Context) {
-        ctx.execute(self.allowed_in_begin, |c| (self.f)(c))
+        match &self.0 {
+            Body::Call { allowed_in_begin, f } => ctx.execute(*allowed_in_begin, |c| f(c)),
+            Body::Begin(mode) => ctx.execute(false, |c| c.begin(*mode)),
+            Body::End => ctx.execute(true, |c| c.end()),
+            Body::Vertex(v) => ctx.execute(true, |c| c.vertex_command(*v)),
+        }
     }
 }
 

@@ -143,6 +143,7 @@ impl Context {
     /// One vertex command: `glVertex`, or a current-attribute command,
     /// which sets the current value (and, for `glColor` under
     /// `GL_COLOR_MATERIAL`, the tracked material, §2.14.3).
+    #[inline(always)]
     pub fn vertex_command(&mut self, cmd: VertexCommand) -> GlResult {
         match cmd {
             VertexCommand::Vertex(obj) => self.vertex(obj),
