@@ -65,33 +65,27 @@ fn record(ctx: &mut Context, cmd: Command) {
     }
 }
 
-fn run_compiled<F>(allowed_in_begin: bool, f: F)
-where
-    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
-{
+/// A command a display list holds, made from `value`: while a list is
+/// compiled, `command(value)` goes into it (and runs under
+/// `GL_COMPILE_AND_EXECUTE`); otherwise `now(ctx, value)` runs it.
+#[inline(always)]
+fn run_recorded<T>(value: T, command: impl FnOnce(T) -> Command, now: impl FnOnce(&mut Context, T)) {
     boundary(|| {
         context::with_current(|ctx| {
             if ctx.compiling() {
-                record(ctx, Command::new(allowed_in_begin, Arc::new(f)))
+                record(ctx, command(value))
             } else {
-                ctx.execute(allowed_in_begin, f)
+                now(ctx, value)
             }
         });
     })
 }
 
-/// A command held as a value in a list: recorded, or run as it would be
-/// from the list.
-fn run_command(cmd: Command) {
-    boundary(|| {
-        context::with_current(|ctx| {
-            if ctx.compiling() {
-                record(ctx, cmd)
-            } else {
-                cmd.execute(ctx)
-            }
-        });
-    })
+fn run_compiled<F>(allowed_in_begin: bool, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    run_recorded(f, |f| Command::new(allowed_in_begin, Arc::new(f)), |ctx, f| ctx.execute(allowed_in_begin, f))
 }
 
 /// A GL command that is illegal between `glBegin` and `glEnd` and that a
@@ -102,16 +96,17 @@ pub fn compiled(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
 
 /// `glBegin(mode)`, recorded with its mode.
 pub fn compiled_begin(mode: GLenum) {
-    run_command(Command::begin(mode))
+    run_recorded(Command::begin(mode), |c| c, |ctx, c| c.execute(ctx))
 }
 
 /// `glEnd`, recorded as such.
 pub fn compiled_end() {
-    run_command(Command::end())
+    run_recorded(Command::end(), |c| c, |ctx, c| c.execute(ctx))
 }
 
 /// A vertex command (`glVertex`, `glColor`, `glNormal`, `glTexCoord`, ...),
-/// recorded with its values.
+/// recorded with its values. Inlined into each entry point, where the
+/// command's kind is known, so that running it dispatches on nothing.
 #[inline(always)]
 pub fn compiled_vertex(cmd: VertexCommand) {
     boundary(|| {
@@ -119,7 +114,6 @@ pub fn compiled_vertex(cmd: VertexCommand) {
             if ctx.compiling() {
                 record(ctx, Command::vertex(cmd))
             } else {
-                // Inlined into each entry point, with `cmd`'s kind known there.
                 ctx.execute(true, |c| c.vertex_command(cmd))
             }
         });

@@ -92,6 +92,8 @@ pub struct TextureSetup<'a> {
     /// The specialised path evaluates it from its texels and the colour
     /// before it straight into the colour.
     pub direct: Option<(usize, Direct)>,
+    /// What [`Self::compact_slots_read`] answers, decided with `direct`.
+    compact_slots: u64,
 }
 
 impl<'a> TextureSetup<'a> {
@@ -137,16 +139,20 @@ impl<'a> TextureSetup<'a> {
             a.blends = (0..MAX_TEXTURE_UNITS).all(|n| !a.combiner.reads_texture(n) || applying.contains(&n));
         }
         let all_fast = !units.is_empty() && units.iter().all(|a| a.fast.is_some());
-        let direct = units.iter().rposition(|a| a.blends).and_then(|last| {
+        // The last unit to blend, and whether it is the first as well.
+        let last = units.iter().rposition(|a| a.blends).map(|l| (l, !units[..l].iter().any(|b| b.blends)));
+        let direct = last.and_then(|(last, first)| {
             let a = &units[last];
-            let first = !units[..last].iter().any(|b| b.blends);
             let read_elsewhere = units.iter().enumerate().any(|(i, b)| i != last && b.blends && b.combiner.reads_texture(a.unit));
             if read_elsewhere {
                 return None;
             }
             Direct::new(&a.combiner, a.base, a.unit, first).map(|d| (last, d))
         });
-        TextureSetup { units, all_fast, exact_rescale: false, direct }
+        // The direct unit alone reads the primary colour, compact or not.
+        let alone = last.is_some_and(|(_, first)| first);
+        let compact_slots = if all_fast && direct.is_some() && alone { 0xF << slot::COLOR } else { 0 };
+        TextureSetup { units, all_fast, exact_rescale: false, direct, compact_slots }
     }
 
     pub fn is_active(&self) -> bool {
@@ -158,12 +164,7 @@ impl<'a> TextureSetup<'a> {
     /// direct combiner is the only unit to blend. The others must come
     /// expanded.
     pub fn compact_slots_read(&self) -> u64 {
-        let first = |&(d, _): &(usize, Direct)| !self.units[..d].iter().any(|a| a.blends);
-        if self.all_fast && self.direct.as_ref().is_some_and(first) {
-            0xF << slot::COLOR
-        } else {
-            0
-        }
+        self.compact_slots
     }
 
     /// The texture-coordinate slots the rasterizer must interpolate.
@@ -203,9 +204,10 @@ impl<'a> TextureSetup<'a> {
     fn apply_fast(&self, span: &mut Span, s: f64, w: &mut Scratch, live: &[bool; SPAN_MAX]) {
         let len = span.len.min(SPAN_MAX);
         let direct = self.direct.as_ref();
+        let is_direct = |i: usize| direct.is_some_and(|&(d, _)| d == i);
         for (i, a) in self.units.iter().enumerate() {
             // The direct unit is sampled last, so that its texels stay.
-            if direct.is_some_and(|&(d, _)| d == i) {
+            if is_direct(i) {
                 continue;
             }
             sample_span(a, span, w, live);
@@ -222,7 +224,7 @@ impl<'a> TextureSetup<'a> {
         let Scratch { results, textures, args, texels, .. } = w;
         let rescale = env::Rescale::new(s, self.exact_rescale);
         let mut last: Option<usize> = None;
-        for (_, a) in self.units.iter().enumerate().filter(|&(i, a)| a.blends && !direct.is_some_and(|&(d, _)| d == i)) {
+        for (_, a) in self.units.iter().enumerate().filter(|&(i, a)| a.blends && !is_direct(i)) {
             let k = last.map_or(0, |l| 1 - l);
             let (lo, hi) = results.split_at_mut(1);
             let (out, other) = if k == 0 { (&mut lo[0], &hi[0]) } else { (&mut hi[0], &lo[0]) };

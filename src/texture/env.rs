@@ -327,21 +327,43 @@ impl Combiner {
     }
 }
 
-/// The texture source colour of a texel by base format (table 3.21 of GL 1.5):
-/// ALPHA (0, 0, 0, A); LUMINANCE (L, L, L, 1); LUMINANCE_ALPHA (L, L, L, A);
-/// INTENSITY (I, I, I, I); RGB (R, G, B, 1); RGBA as stored. `s` is the
-/// number of levels of full intensity (1 for float buffers); an 8-bit texel
-/// enters as exactly its k (see `to_levels`).
+/// Where component `c` (3 is alpha) of a texture source colour comes from
+/// by base format (table 3.21 of GL 1.5): ALPHA (0, 0, 0, A); LUMINANCE
+/// (L, L, L, 1); LUMINANCE_ALPHA (L, L, L, A); INTENSITY (I, I, I, I); RGB
+/// (R, G, B, 1); RGBA as stored. L, I and D are stored as component 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SourceComponent {
+    /// The stored texel's component.
+    Stored(usize),
+    Zero,
+    /// Full intensity (1).
+    One,
+}
+
+pub fn source_component(base: BaseFormat, c: usize) -> SourceComponent {
+    use SourceComponent::*;
+    let alpha = c >= 3;
+    match base {
+        BaseFormat::Rgba => Stored(c.min(3)),
+        BaseFormat::Rgb => if alpha { One } else { Stored(c) },
+        BaseFormat::Alpha => if alpha { Stored(3) } else { Zero },
+        BaseFormat::Luminance | BaseFormat::DepthComponent => if alpha { One } else { Stored(0) },
+        BaseFormat::LuminanceAlpha => if alpha { Stored(3) } else { Stored(0) },
+        BaseFormat::Intensity => Stored(0),
+    }
+}
+
+/// The texture source colour of a texel by base format
+/// ([`source_component`], table 3.21). `s` is the number of levels of full
+/// intensity (1 for float buffers); an 8-bit texel enters as exactly its k
+/// (see `to_levels`).
 pub fn texture_source(texel: [f64; 4], base: BaseFormat, s: f64) -> [f64; 4] {
     let v = [to_levels(texel[0], s), to_levels(texel[1], s), to_levels(texel[2], s), to_levels(texel[3], s)];
-    match base {
-        BaseFormat::Alpha => [0.0, 0.0, 0.0, v[3]],
-        BaseFormat::Luminance | BaseFormat::DepthComponent => [v[0], v[0], v[0], s],
-        BaseFormat::LuminanceAlpha => [v[0], v[0], v[0], v[3]],
-        BaseFormat::Intensity => [v[0]; 4],
-        BaseFormat::Rgb => [v[0], v[1], v[2], s],
-        BaseFormat::Rgba => v,
-    }
+    [0, 1, 2, 3].map(|c| match source_component(base, c) {
+        SourceComponent::Stored(k) => v[k],
+        SourceComponent::Zero => 0.0,
+        SourceComponent::One => s,
+    })
 }
 
 /// A normalised colour in units of `s` levels. A value that the `f32`

@@ -303,16 +303,11 @@ impl Direct {
         if k.dot3_alpha || matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
             return None;
         }
-        // The stored texel component behind a texture-source component (table 3.21).
-        let stored = |c: usize| -> Option<usize> {
-            match base {
-                BaseFormat::Rgba => Some(c),
-                BaseFormat::Rgb => (c < 3).then_some(c),
-                BaseFormat::Alpha => (c == 3).then_some(3),
-                BaseFormat::Luminance | BaseFormat::DepthComponent => (c < 3).then_some(0),
-                BaseFormat::LuminanceAlpha => Some(if c < 3 { 0 } else { 3 }),
-                BaseFormat::Intensity => Some(0),
-            }
+        // The stored texel component behind a texture-source component (a
+        // constant one has no direct form).
+        let stored = |c: usize| match env::source_component(base, c) {
+            env::SourceComponent::Stored(k) => Some(k),
+            _ => None,
         };
         // An argument: Ok(texel component) or Err(primary component).
         let argument = |src: Source, op: Operand, c: usize| -> Option<Result<usize, usize>> {
