@@ -2,65 +2,94 @@
 //!
 //! The library is built for the baseline of its target (x86-64: SSE2), so
 //! it runs on any CPU. A few span loops, the ones a frame spends most of
-//! its time in, are compiled a second time with AVX2 and chosen at run
-//! time where the CPU has it ([`wide`]); [`multiversioned!`] writes both
-//! copies from one body.
+//! its time in, are compiled twice more, with AVX2 and with AVX-512
+//! (F, DQ, BW and VL, the set every AVX-512 CPU has), and the widest copy
+//! the CPU runs is chosen at run time ([`simd`]); [`multiversioned!`]
+//! writes the three copies from one body.
 //!
-//! Both copies run the same IEEE operations in the same order (no fused
+//! Every copy runs the same IEEE operations in the same order (no fused
 //! multiply-add: Rust never contracts `a * b + c`), so the wider
 //! registers change how many lanes an instruction carries, never a
 //! result: output is bit-identical on every CPU. `SOFTGL_SIMD=0` keeps
-//! every loop on the baseline copy; a test renders every C program both
-//! ways and compares the bytes.
+//! every loop on the baseline copy and `SOFTGL_SIMD=avx2` on the AVX2
+//! one at most; a test renders every C program each way and compares
+//! the bytes.
 
-/// Whether the AVX2 copies run: the CPU has AVX2 and `SOFTGL_SIMD` is not
-/// `0` (read once).
+/// The copies of the span loops, narrowest first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Simd {
+    /// The target's baseline (x86-64: SSE2).
+    Baseline = 1,
+    /// AVX2 (with AVX).
+    Avx2 = 2,
+    /// AVX-512 F, DQ, BW and VL (with AVX2).
+    Avx512 = 3,
+}
+
+/// The copy the span loops run: the widest the CPU has, capped by
+/// `SOFTGL_SIMD` (`0`: baseline; `avx2`: AVX2 at most), decided once.
 #[inline]
-pub fn wide() -> bool {
-    // 0: not yet known; 1: baseline; 2: AVX2. Asked at every span of
+pub fn simd() -> Simd {
+    // 0: not yet known; else the `Simd` value. Asked at every span of
     // every hot loop, so the known answer is one relaxed load (deciding
     // twice, on two threads at once, gives the same answer).
     use std::sync::atomic::{AtomicU8, Ordering::Relaxed};
-    static WIDE: AtomicU8 = AtomicU8::new(0);
-    match WIDE.load(Relaxed) {
-        0 => {
-            let wide = decide_wide();
-            WIDE.store(if wide { 2 } else { 1 }, Relaxed);
-            wide
+    static SIMD: AtomicU8 = AtomicU8::new(0);
+    match SIMD.load(Relaxed) {
+        3 => Simd::Avx512,
+        2 => Simd::Avx2,
+        1 => Simd::Baseline,
+        _ => {
+            let simd = decide_simd();
+            SIMD.store(simd as u8, Relaxed);
+            simd
         }
-        known => known == 2,
     }
 }
 
-/// [`wide`]'s answer, worked out once: kept out of line so that the
+/// [`simd`]'s answer, worked out once: kept out of line so that the
 /// dispatchers it is inlined into stay a load and a jump.
 #[cold]
 #[inline(never)]
-fn decide_wide() -> bool {
-    let allowed = std::env::var_os("SOFTGL_SIMD").is_none_or(|v| v != "0");
-    allowed && has_avx2()
+fn decide_simd() -> Simd {
+    let cap = match std::env::var_os("SOFTGL_SIMD") {
+        Some(v) if v == "0" => Simd::Baseline,
+        Some(v) if v.eq_ignore_ascii_case("avx2") => Simd::Avx2,
+        _ => Simd::Avx512,
+    };
+    cap.min(cpu_simd())
 }
 
-/// AVX2 usable: the CPU has AVX and AVX2 and the system saves the YMM
-/// registers (XCR0 bits 1 and 2). Asked with two `cpuid`s, not the full
-/// feature census `is_x86_feature_detected!` takes on first use: under a
-/// hypervisor each `cpuid` traps, about 10 µs here, which a process that
-/// draws one frame pays at its first span. Every CPU with AVX has leaf 7
-/// (AVX implies XSAVE, whose leaf 0xD is above it), so the maximum leaf
-/// need not be asked.
+/// The widest copy this CPU runs, asked with three `cpuid`s and `xgetbv`,
+/// not the full feature census `is_x86_feature_detected!` takes on first
+/// use: under a hypervisor each `cpuid` traps, about 10 µs here, which a
+/// process that draws one frame pays at its first span. AVX2 needs AVX
+/// and AVX2 and a system that saves the YMM registers (XCR0 bits 1 and
+/// 2); AVX-512 also the four subsets and the opmask and ZMM state (XCR0
+/// bits 5 to 7). Every CPU with AVX has leaf 7 (AVX implies XSAVE, whose
+/// leaf 0xD is above it), so the maximum leaf need not be asked.
 #[cfg(target_arch = "x86_64")]
-fn has_avx2() -> bool {
+fn cpu_simd() -> Simd {
     use std::arch::x86_64::{__cpuid, __cpuid_count};
     const OSXSAVE: u32 = 1 << 27;
     const AVX: u32 = 1 << 28;
     const AVX2: u32 = 1 << 5;
+    // F, DQ, BW, VL.
+    const AVX512: u32 = (1 << 16) | (1 << 17) | (1 << 30) | (1 << 31);
     let leaf1 = __cpuid(1);
     if leaf1.ecx & OSXSAVE == 0 || leaf1.ecx & AVX == 0 {
-        return false;
+        return Simd::Baseline;
     }
     // SAFETY: OSXSAVE says the system enabled XGETBV.
     let xcr0 = unsafe { xcr0() };
-    xcr0 & 0b110 == 0b110 && __cpuid_count(7, 0).ebx & AVX2 != 0
+    let leaf7 = __cpuid_count(7, 0).ebx;
+    if xcr0 & 0b110 != 0b110 || leaf7 & AVX2 == 0 {
+        Simd::Baseline
+    } else if xcr0 & 0b1110_0000 == 0b1110_0000 && leaf7 & AVX512 == AVX512 {
+        Simd::Avx512
+    } else {
+        Simd::Avx2
+    }
 }
 
 /// Extended control register 0: which register states the system saves.
@@ -71,19 +100,19 @@ unsafe fn xcr0() -> u64 {
 }
 
 #[cfg(not(target_arch = "x86_64"))]
-fn has_avx2() -> bool {
-    false
+fn cpu_simd() -> Simd {
+    Simd::Baseline
 }
 
-/// Defines a free function whose body is compiled twice, for the baseline
-/// and (on x86-64) with AVX2, and that runs the AVX2 copy when [`wide`]
-/// says so. The body is inlined into both copies, with whatever it calls
+/// Defines a free function whose body is compiled three times, for the
+/// baseline and (on x86-64) with AVX2 and with AVX-512, and that runs the
+/// copy [`simd`] names. The body is inlined into both copies, with whatever it calls
 /// that is itself inlined; const generic parameters are passed through.
 /// The function itself is only the choice, inlined where it is called:
 /// the loops it serves run per span, and a dispatcher with a copy of the
 /// body in it cost a full prologue and epilogue per call.
-/// In the body, the constant `WIDE` says which copy it is (true in the
-/// AVX2 one), for helpers whose best exact form differs between the two,
+/// In the body, the constant `WIDE` says whether it is a wide copy (true
+/// in the AVX2 and AVX-512 ones, which have SSE4.1's rounding), for helpers whose best exact form differs between the two,
 /// such as [`crate::numeric::floor_on`].
 ///
 /// ```ignore
@@ -111,15 +140,25 @@ macro_rules! multiversioned {
                 body::<true $($(, $g)*)?> ($($arg),*)
             }
 
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx2,avx512f,avx512dq,avx512bw,avx512vl")]
+            #[inline(never)]
+            unsafe fn avx512 $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
+                body::<true $($(, $g)*)?> ($($arg),*)
+            }
+
             #[inline(never)]
             fn baseline $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
                 body::<false $($(, $g)*)?> ($($arg),*)
             }
 
             #[cfg(target_arch = "x86_64")]
-            if $crate::cpu::wide() {
-                // SAFETY: `wide` found AVX2 on this CPU.
-                return unsafe { avx2 $(::<$($g),*>)? ($($arg),*) };
+            match $crate::cpu::simd() {
+                // SAFETY: `simd` found AVX-512 F, DQ, BW and VL on this CPU.
+                $crate::cpu::Simd::Avx512 => return unsafe { avx512 $(::<$($g),*>)? ($($arg),*) },
+                // SAFETY: `simd` found AVX2 on this CPU.
+                $crate::cpu::Simd::Avx2 => return unsafe { avx2 $(::<$($g),*>)? ($($arg),*) },
+                $crate::cpu::Simd::Baseline => {}
             }
             baseline $(::<$($g),*>)? ($($arg),*)
         }
@@ -146,7 +185,19 @@ pub fn prefetch<T>(p: *const T) {
 mod tests {
     #[cfg(target_arch = "x86_64")]
     #[test]
-    fn avx2_detection_agrees_with_the_standard_library() {
-        assert_eq!(super::has_avx2(), std::is_x86_feature_detected!("avx2"));
+    fn simd_detection_agrees_with_the_standard_library() {
+        use super::Simd;
+        let avx512 = std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512dq")
+            && std::is_x86_feature_detected!("avx512bw")
+            && std::is_x86_feature_detected!("avx512vl");
+        let want = if !std::is_x86_feature_detected!("avx2") {
+            Simd::Baseline
+        } else if avx512 {
+            Simd::Avx512
+        } else {
+            Simd::Avx2
+        };
+        assert_eq!(super::cpu_simd(), want);
     }
 }

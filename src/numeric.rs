@@ -23,7 +23,7 @@ pub fn floor(x: f64) -> f64 {
     f.copysign(x)
 }
 
-/// [`floor`] where the caller may be the AVX2 copy of a multiversioned
+/// [`floor`] where the caller may be a wide (AVX2 or AVX-512) copy of a multiversioned
 /// loop (`WIDE`, see [`crate::cpu::multiversioned`]): there `f64::floor`
 /// is one SSE4.1 round instruction, which vectorises; in the baseline copy
 /// it would be a libm call per element, so the branch-free form serves.

@@ -806,11 +806,12 @@ fn textured_blending_mixes_the_green_quad_half_and_half_with_the_picture() {
 
 // ---------------------------------------------------------------- threads
 
-/// The same bytes for every thread count, and with the AVX2 copies of the
-/// span loops switched off (`SOFTGL_SIMD=0`, see `softgl::cpu`): golden
-/// images must not depend on the machine.
+/// The same bytes for every thread count, and with the wide copies of the
+/// span loops capped at AVX2 (`SOFTGL_SIMD=avx2`) or switched off
+/// (`SOFTGL_SIMD=0`, see `softgl::cpu`): golden images must not depend on
+/// the machine.
 #[test]
-fn every_program_renders_the_same_bytes_for_any_thread_count_and_without_simd() {
+fn every_program_renders_the_same_bytes_for_any_thread_count_and_simd_width() {
     let mut programs = cprog::lecture_programs().unwrap();
     programs.push(source("mesa/osdemo_shapes.c"));
     programs.push(source("mesa/mipmap_plane.c"));
@@ -824,9 +825,11 @@ fn every_program_renders_the_same_bytes_for_any_thread_count_and_without_simd() 
             let d = images::compare(&one.image, &many.image, 0);
             assert_eq!(d.differing, 0, "{}: {} pixels differ between 1 and {n} threads", stem(src), d.differing);
         }
-        let scalar = render("threads", src, &Link::Softgl(lib_dir()), &[("SOFTGL_THREADS", "1"), ("SOFTGL_SIMD", "0")]);
-        let d = images::compare(&one.image, &scalar.image, 0);
-        assert_eq!(d.differing, 0, "{}: {} pixels differ without the SIMD copies", stem(src), d.differing);
+        for simd in ["avx2", "0"] {
+            let narrow = render("threads", src, &Link::Softgl(lib_dir()), &[("SOFTGL_THREADS", "1"), ("SOFTGL_SIMD", simd)]);
+            let d = images::compare(&one.image, &narrow.image, 0);
+            assert_eq!(d.differing, 0, "{}: {} pixels differ with SOFTGL_SIMD={simd}", stem(src), d.differing);
+        }
     }
 }
 
@@ -855,15 +858,17 @@ fn for_each_bench_scene(work: &str, mut check: impl FnMut(&Path, &dyn Fn(&str, &
 /// The benchmark's scenes, which drive the specialised paths hardest, at
 /// 256 × 256 (one frame): the generic path (`SOFTGL_GENERIC=1`: the generic
 /// fragment path and samplers, and every triangle through the clipper), two
-/// threads on every batch, and the baseline copies of the span loops
-/// (`SOFTGL_SIMD=0`) all give the bytes of the default single-threaded run.
+/// threads on every batch, and the span loops' AVX2 and baseline copies
+/// (`SOFTGL_SIMD=avx2`, `SOFTGL_SIMD=0`) all give the bytes of the default
+/// single-threaded run.
 #[test]
-fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_and_without_simd() {
+fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_and_at_every_simd_width() {
     for_each_bench_scene("bench_identity", |src, frame| {
         let base = frame("base", &[("SOFTGL_THREADS", "1")]);
-        let variants: [(&str, &[(&str, &str)]); 3] = [
+        let variants: [(&str, &[(&str, &str)]); 4] = [
             ("generic", &[("SOFTGL_THREADS", "1"), ("SOFTGL_GENERIC", "1")]),
             ("threads", &[("SOFTGL_THREADS", "2"), ("SOFTGL_THREAD_MIN_PIXELS", "0")]),
+            ("avx2", &[("SOFTGL_THREADS", "1"), ("SOFTGL_SIMD", "avx2")]),
             ("scalar", &[("SOFTGL_THREADS", "1"), ("SOFTGL_SIMD", "0")]),
         ];
         for (tag, env) in variants {

@@ -383,7 +383,7 @@ pub(crate) fn to_levels(c: f64, s: f64) -> f64 {
     to_levels_on::<false>(c, s)
 }
 
-/// [`to_levels`] where the caller may be the AVX2 copy of a multiversioned
+/// [`to_levels`] where the caller may be a wide copy of a multiversioned
 /// loop (`WIDE`): there the nearest integer is SSE4.1's one round
 /// instruction (`round_ties_even`, which vectorises), in the baseline copy
 /// the `x + c − c` form. They differ only where |x| ≥ 2⁵¹ or x is not

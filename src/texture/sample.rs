@@ -268,7 +268,7 @@ impl Wrap {
 /// −1 < s < 0 does `s + 1` round, within 2⁻⁵³. CLAMP_TO_EDGE and
 /// CLAMP_TO_BORDER, and MIRRORED_REPEAT's final clamp to the edge, act on
 /// texel indices ([`fix_index`]), which is the same thing exactly.
-/// `WIDE`: the caller is an AVX2 loop ([`crate::numeric::floor_on`]).
+/// `WIDE`: the caller is a wide (AVX2 or AVX-512) loop ([`crate::numeric::floor_on`]).
 #[inline(always)]
 fn wrap_coord<const WIDE: bool>(w: Wrap, s: f64) -> f64 {
     let floor = crate::numeric::floor_on::<WIDE>;
