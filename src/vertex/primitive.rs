@@ -689,6 +689,16 @@ const JOB_BATCH: usize = 4096;
 /// the same triangles at 4096², 160–800 pixels each, 35 % slower).
 const SMALL_JOB_BATCH: usize = 1024;
 
+/// How many batches the calling thread of [`Batches`] may hand on before
+/// the rasterizing thread has taken them. A mesh drawn in its index order
+/// sweeps the rows, so that a run of batches falls in one thread's band
+/// and then a run in the other's; with two batches in flight each thread
+/// waited for the other in turn, about a third of the frame, on the
+/// 50,000-triangle meshes at 1024² (two threads, median of 60 frames:
+/// 26.5 → 22.2 ms per-vertex colours, 30.8 → 26.6 ms lit). At 1,024 small
+/// triangles a batch this holds about 3.5 MiB.
+const BATCHES_AHEAD: usize = 16;
+
 /// How many jobs ahead of the one being drawn a triangle's memory is
 /// prefetched.
 const PREFETCH_AHEAD: usize = 4;
@@ -1038,7 +1048,7 @@ impl<'scope, 'env> Batches<'scope, 'env> {
         } else {
             WorkerTarget::Whole(fb)
         };
-        let (batches, inbox) = std::sync::mpsc::sync_channel::<std::sync::Arc<JobList>>(2);
+        let (batches, inbox) = std::sync::mpsc::sync_channel::<std::sync::Arc<JobList>>(BATCHES_AHEAD);
         let (give_back, emptied) = std::sync::mpsc::channel::<JobList>();
         let done = self.scope.spawn(move || {
             let (mut samples, mut busy) = (0u64, std::time::Duration::ZERO);
