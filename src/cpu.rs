@@ -26,29 +26,36 @@ pub enum Simd {
     Avx512 = 3,
 }
 
+/// Which copy the span loops run, once decided: 0 before, else a [`Simd`].
+static SIMD: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
+
 /// The copy the span loops run: the widest the CPU has, capped by
-/// `SOFTGL_SIMD` (`0`: baseline; `avx2`: AVX2 at most), decided once.
-#[inline]
+/// `SOFTGL_SIMD` (`0`: baseline; `avx2`: AVX2 at most), decided once
+/// (deciding twice, on two threads at once, gives the same answer).
 pub fn simd() -> Simd {
-    // 0: not yet known; else the `Simd` value. Asked at every span of
-    // every hot loop, so the known answer is one relaxed load (deciding
-    // twice, on two threads at once, gives the same answer).
-    use std::sync::atomic::{AtomicU8, Ordering::Relaxed};
-    static SIMD: AtomicU8 = AtomicU8::new(0);
-    match SIMD.load(Relaxed) {
-        3 => Simd::Avx512,
-        2 => Simd::Avx2,
-        1 => Simd::Baseline,
-        _ => {
-            let simd = decide_simd();
-            SIMD.store(simd as u8, Relaxed);
-            simd
-        }
+    known_simd().unwrap_or_else(|| {
+        let simd = decide_simd();
+        SIMD.store(simd as u8, std::sync::atomic::Ordering::Relaxed);
+        simd
+    })
+}
+
+/// [`simd`] once decided, else `None`: one relaxed load, which the
+/// dispatchers of [`multiversioned!`] make at every span of every hot
+/// loop. They leave the first decision to [`simd`] in a cold function, so
+/// that each choice of copy is a jump that keeps the arguments where
+/// they are.
+#[inline(always)]
+pub fn known_simd() -> Option<Simd> {
+    match SIMD.load(std::sync::atomic::Ordering::Relaxed) {
+        0 => None,
+        3 => Some(Simd::Avx512),
+        2 => Some(Simd::Avx2),
+        _ => Some(Simd::Baseline),
     }
 }
 
-/// [`simd`]'s answer, worked out once: kept out of line so that the
-/// dispatchers it is inlined into stay a load and a jump.
+/// [`simd`]'s answer, worked out.
 #[cold]
 #[inline(never)]
 fn decide_simd() -> Simd {
@@ -152,13 +159,23 @@ macro_rules! multiversioned {
                 body::<false $($(, $g)*)?> ($($arg),*)
             }
 
-            #[cfg(target_arch = "x86_64")]
-            match $crate::cpu::simd() {
+            /// The first call: decides the copy, then runs it.
+            #[cold]
+            #[inline(never)]
+            fn first $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
+                $crate::cpu::simd();
+                $name $(::<$($g),*>)? ($($arg),*)
+            }
+
+            match $crate::cpu::known_simd() {
+                #[cfg(target_arch = "x86_64")]
                 // SAFETY: `simd` found AVX-512 F, DQ, BW and VL on this CPU.
-                $crate::cpu::Simd::Avx512 => return unsafe { avx512 $(::<$($g),*>)? ($($arg),*) },
+                Some($crate::cpu::Simd::Avx512) => return unsafe { avx512 $(::<$($g),*>)? ($($arg),*) },
+                #[cfg(target_arch = "x86_64")]
                 // SAFETY: `simd` found AVX2 on this CPU.
-                $crate::cpu::Simd::Avx2 => return unsafe { avx2 $(::<$($g),*>)? ($($arg),*) },
-                $crate::cpu::Simd::Baseline => {}
+                Some($crate::cpu::Simd::Avx2) => return unsafe { avx2 $(::<$($g),*>)? ($($arg),*) },
+                None => return first $(::<$($g),*>)? ($($arg),*),
+                _ => {}
             }
             baseline $(::<$($g),*>)? ($($arg),*)
         }
