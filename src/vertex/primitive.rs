@@ -227,7 +227,7 @@ impl Context {
         } else {
             &fs
         };
-        let mut jobs = JobList::new(fs.attr_mask, pixel_weight(&textures));
+        let mut jobs = JobList::new(fs.attr_mask, pixel_weight(fs, &textures));
         let fb = &mut self.framebuffer;
         let r = &state.rasterization;
         let stipple = r.polygon_stipple.then_some(&r.polygon_stipple_pattern);
@@ -708,6 +708,16 @@ const PREFETCH_AHEAD: usize = 4;
 /// times what the rest of a fragment does).
 const TEXTURED_PIXEL_WEIGHT: f64 = 3.0;
 
+/// What a plain write costs against an untextured pixel with a test or a
+/// blend, for the thread threshold: the flat fullscreen quad wrote 3.5
+/// Gpixel/s on one thread, the depth-tested one 0.47. Such a fill runs at
+/// memory speed, which a second thread raises little: at 1024² it drew
+/// slower on two threads than on one (median 0.43 against 0.31 ms), the
+/// cost of starting the thread, and at 2048² faster (0.59 against 0.90
+/// ms, fastest of 80). With 1/16, a quad's two triangles, whose bounding
+/// boxes each cover it, thread from about 1448² up.
+const PLAIN_PIXEL_WEIGHT: f64 = 0.0625;
+
 /// Bands a batch drawn on threads is cut into, per thread ([`render`]).
 const BANDS_PER_THREAD: usize = 4;
 
@@ -1088,9 +1098,21 @@ impl<'scope, 'env> Batches<'scope, 'env> {
 }
 
 /// What a pixel costs in untextured pixels, for the cost estimates: a
-/// textured fragment costs several untextured ones.
-fn pixel_weight(textures: &TextureSetup) -> f64 {
-    1.0 + TEXTURED_PIXEL_WEIGHT * textures.units.len() as f64
+/// textured fragment costs several untextured ones, and a plain write (no
+/// per-fragment test, fog, blend or logic op) a fraction of one.
+fn pixel_weight(fs: &FragmentState, textures: &TextureSetup) -> f64 {
+    let plain = textures.units.is_empty()
+        && fs.alpha_test.is_none()
+        && fs.stencil.is_none()
+        && fs.depth.is_none()
+        && fs.blend.is_none()
+        && fs.logic_op.is_none()
+        && fs.fog.is_none();
+    if plain {
+        PLAIN_PIXEL_WEIGHT
+    } else {
+        1.0 + TEXTURED_PIXEL_WEIGHT * textures.units.len() as f64
+    }
 }
 
 /// Rasterizes a batch of jobs, on several threads when it is large enough:
@@ -1102,7 +1124,7 @@ fn pixel_weight(textures: &TextureSetup) -> f64 {
 fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
     let (y0, y1) = (rect.y0.max(0), rect.y1.min(fb.height));
-    let weight = pixel_weight(textures);
+    let weight = pixel_weight(fs, textures);
     let one_thread = one_thread();
     let work: f64 = if one_thread { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
     // Batches of small primitives stay on one thread: their cost is mostly
