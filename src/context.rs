@@ -58,6 +58,9 @@ pub struct Context {
     pub framebuffer: Framebuffer,
     /// `Some` between `glBegin` and `glEnd`.
     pub assembly: Option<Assembly>,
+    /// The emptied record of the last recorded block, kept for the next
+    /// (`vertex::deferred`).
+    pub spare_record: Vec<crate::vertex::immediate::VertexCommand>,
     /// The first error since the last `glGetError` (GL 1.5 §2.5).
     error: GLenum,
     /// Derived state, valid where `state.dirty` is clear.
@@ -76,6 +79,7 @@ impl Context {
             state: State::new(0, 0),
             framebuffer: Framebuffer::default(),
             assembly: None,
+            spare_record: Vec::new(),
             error: GL_NO_ERROR,
             derived: Default::default(),
             destroyed: false,
@@ -94,10 +98,24 @@ impl Context {
     /// `GL_OUT_OF_MEMORY`. Entry points and display lists both run commands
     /// through here.
     pub fn execute<R: Default>(&mut self, allowed_in_begin: bool, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
-        if !allowed_in_begin && self.in_begin_end() {
-            self.record_error(GL_INVALID_OPERATION);
-            return R::default();
+        if self.in_begin_end() {
+            if !allowed_in_begin {
+                self.record_error(GL_INVALID_OPERATION);
+                return R::default();
+            }
+            // A command inside a block sees the state the block has made so
+            // far (`vertex::deferred`).
+            self.execute_record();
         }
+        self.execute_block_command(f)
+    }
+
+    /// [`Context::execute`] for a command of a `glBegin`/`glEnd` block
+    /// itself (`glEnd`, a vertex command, the list replay that declines
+    /// inside a block): allowed there, and leaving a block's record as it
+    /// is (`vertex::deferred`).
+    #[inline]
+    pub fn execute_block_command<R: Default>(&mut self, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
         match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(self))) {
             Ok(Ok(r)) => r,
             Ok(Err(e)) => {

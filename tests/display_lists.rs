@@ -480,15 +480,26 @@ fn proxy_texture_images_execute_at_once() {
     assert_eq!(w, 64);
 }
 
-/// Blocks of vertex commands, the kind a list replays as one draw: every
-/// independent mode, each with more vertices than one chunk of the draw
-/// and a last primitive cut short, and every current-attribute command
-/// mattering to the image (lighting reads the normals; unlit, the colour
-/// sum, the fog coordinates and the texture coordinates of a texture
-/// show); then a strip, and a block with `glMaterial` inside, which the
-/// list executes command by command.
-unsafe fn vertex_blocks(lit: bool) {
+/// Blocks of vertex commands, the kind a list replays and immediate mode
+/// records as one draw: every independent mode, each with more vertices
+/// than one chunk of the draw and a last primitive cut short, and every
+/// current-attribute command mattering to the image (lighting reads the
+/// normals; unlit, the colour sum, the fog coordinates and the texture
+/// coordinates of a texture show); then a strip, a block with
+/// `glMaterial` half-way, which both execute command by command from there,
+/// and a block of more commands than immediate mode records at once.
+/// `one_by_one`: `GL_COLOR_MATERIAL` is on, tracking the back emission,
+/// which neither one-sided lighting nor unlit drawing reads, so that
+/// immediate mode executes every block command by command.
+unsafe fn vertex_blocks(lit: bool, one_by_one: bool) {
     start_frame([0.0, 0.0, 0.0, 1.0]);
+    // The last primitive drawn at a pixel shows (a block's vertices lie
+    // in 8 × 8 pixels, so with the depth test the nearest of hundreds would).
+    glDisable(GL_DEPTH_TEST);
+    if one_by_one {
+        glColorMaterial(GL_BACK, GL_EMISSION);
+        glEnable(GL_COLOR_MATERIAL);
+    }
     if lit {
         glEnable(GL_LIGHTING);
         glEnable(GL_LIGHT0);
@@ -512,12 +523,18 @@ unsafe fn vertex_blocks(lit: bool) {
         (seed >> 8) as f32 / (1u32 << 24) as f32
     };
     let vertices = 4092 + 4092 / 2 + 3;
-    for (k, mode) in [GL_POINTS, GL_LINES, GL_TRIANGLES, GL_QUADS, GL_TRIANGLE_STRIP, GL_TRIANGLES].into_iter().enumerate() {
+    // Seven commands a vertex: the last block passes the record's limit.
+    let past_limit = softgl::vertex::deferred::RECORD_LIMIT / 7 + 3000;
+    for (k, mode) in [GL_POINTS, GL_LINES, GL_TRIANGLES, GL_QUADS, GL_TRIANGLE_STRIP, GL_TRIANGLES, GL_TRIANGLES].into_iter().enumerate() {
         let (x0, y0) = (random() * (W - 8) as f32, random() * (H - 8) as f32);
         glBegin(mode);
-        let count = if mode == GL_TRIANGLE_STRIP { 40 } else { vertices };
+        let count = match k {
+            4 => 40,
+            6 => past_limit + 1,
+            _ => vertices,
+        };
         for i in 0..count {
-            if k == 5 && i == 10 {
+            if k == 5 && i == count / 2 {
                 let red = [1.0f32, 0.0, 0.0, 1.0];
                 glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, red.as_ptr());
             }
@@ -527,7 +544,10 @@ unsafe fn vertex_blocks(lit: bool) {
             glTexCoord2f(random(), random());
             glMultiTexCoord2f(GL_TEXTURE0, random(), random());
             glFogCoordf(i as f32);
-            glVertex3f(x0 + random() * 8.0, y0 + random() * 8.0, random() - 0.5);
+            // The block with glMaterial moves across the frame, so that
+            // what it draws before the material changes shows.
+            let x = if k == 5 { (W - 8) as f32 * i as f32 / count as f32 } else { x0 };
+            glVertex3f(x + random() * 8.0, y0 + random() * 8.0, random() - 0.5);
         }
         glEnd();
     }
@@ -544,26 +564,40 @@ fn current_values() -> Vec<f32> {
     all
 }
 
+/// [`vertex_blocks`] drawn in immediate mode on a new context: the image
+/// and the current values left.
+fn vertex_blocks_drawn(lit: bool, one_by_one: bool) -> (image::RgbaImage, Vec<f32>) {
+    let o = Offscreen::new(W, H);
+    unsafe { vertex_blocks(lit, one_by_one) };
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    (frame(&o), current_values())
+}
+
 #[test]
 fn vertex_blocks_from_a_list_draw_the_bytes_and_leave_the_current_values_of_immediate_mode() {
     for lit in [false, true] {
-        {
-            let o = Offscreen::new(W, H);
-            unsafe { vertex_blocks(lit) };
-            assert_eq!(glGetError(), GL_NO_ERROR);
-            let (direct, current) = (frame(&o), current_values());
+        let (direct, current) = vertex_blocks_drawn(lit, true);
+        let o = Offscreen::new(W, H);
+        glNewList(1, GL_COMPILE);
+        unsafe { vertex_blocks(lit, false) };
+        glEndList();
+        // The compiled glTexImage2D and state run on replay; start from
+        // the defaults again, as the direct frame did.
+        glCallList(1);
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        let what = format!("vertex blocks from a list, lit {lit}");
+        assert_same(&what, &direct, &frame(&o));
+        assert_eq!(current_values(), current, "{what}: current values");
+    }
+}
 
-            let o = Offscreen::new(W, H);
-            glNewList(1, GL_COMPILE);
-            unsafe { vertex_blocks(lit) };
-            glEndList();
-            // The compiled glTexImage2D and state run on replay; start from
-            // the defaults again, as the direct frame did.
-            glCallList(1);
-            assert_eq!(glGetError(), GL_NO_ERROR);
-            let what = format!("vertex blocks from a list, lit {lit}");
-            assert_same(&what, &direct, &frame(&o));
-            assert_eq!(current_values(), current, "{what}: current values");
-        }
+#[test]
+fn vertex_blocks_recorded_in_immediate_mode_draw_the_bytes_and_leave_the_current_values_of_executing_them_one_by_one() {
+    for lit in [false, true] {
+        let (one_by_one, current) = vertex_blocks_drawn(lit, true);
+        let (recorded, recorded_current) = vertex_blocks_drawn(lit, false);
+        let what = format!("vertex blocks recorded, lit {lit}");
+        assert_same(&what, &one_by_one, &recorded);
+        assert_eq!(recorded_current, current, "{what}: current values");
     }
 }

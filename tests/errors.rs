@@ -349,6 +349,33 @@ fn vertex_attribute_commands_and_array_element_are_legal_inside_begin_end() {
 }
 
 #[test]
+fn multi_tex_coord_of_a_missing_unit_inside_a_block_is_invalid_enum_and_sets_nothing() {
+    let o = Offscreen::new(8, 8);
+    o.pixel_projection();
+    glMultiTexCoord4f(GL_TEXTURE1, 0.25, 0.5, 0.75, 1.0);
+    let mut units = 0;
+    unsafe { glGetIntegerv(GL_MAX_TEXTURE_UNITS, &mut units) };
+    // A block that immediate mode records (independent triangles), and a
+    // strip, which it executes as it comes.
+    for mode in [GL_TRIANGLES, GL_TRIANGLE_STRIP] {
+        glBegin(mode);
+        glColor4ub(0, 255, 0, 255);
+        glMultiTexCoord4f(GL_TEXTURE0 + units as GLenum, 1.0, 1.0, 1.0, 1.0);
+        glVertex2f(0.0, 0.0);
+        glVertex2f(8.0, 0.0);
+        glVertex2f(0.0, 8.0);
+        glEnd();
+        assert_error(GL_INVALID_ENUM, "glMultiTexCoord of a missing unit inside glBegin/glEnd");
+        assert_eq!(o.pixel(2, 2), [0, 255, 0, 255], "the block still draws");
+        let mut tc = [0.0f32; 4];
+        glActiveTexture(GL_TEXTURE1);
+        unsafe { glGetFloatv(GL_CURRENT_TEXTURE_COORDS, tc.as_mut_ptr()) };
+        glActiveTexture(GL_TEXTURE0);
+        assert_eq!(tc, [0.25, 0.5, 0.75, 1.0], "another unit's coordinates changed");
+    }
+}
+
+#[test]
 fn begin_left_open_across_illegal_calls_still_draws_at_end_with_the_old_state() {
     let o = Offscreen::new(8, 8);
     white_triangle_cover(&o);

@@ -114,7 +114,7 @@ pub fn compiled_vertex(cmd: VertexCommand) {
             if ctx.compiling() {
                 record(ctx, Command::vertex(cmd))
             } else {
-                ctx.execute(true, |c| c.vertex_command(cmd))
+                ctx.execute_block_command(|c| c.vertex_command(cmd))
             }
         });
     })

@@ -10,11 +10,10 @@
 //!   its values ([`VertexCommand`]; a `glMultiTexCoord` of an existing
 //!   unit), no `glBegin` is open, and `GL_COLOR_MATERIAL` is off (so no
 //!   `glColor` of the block changes the material that lights the next
-//!   vertex). The vertices go to [`Context::draw_from`] chunk by chunk, so
-//!   the calling thread transforms the next chunk while the rasterizer
-//!   draws the last one, as for a large array draw; executed one by one,
-//!   the same commands would draw 1024 vertices at a time, each batch
-//!   waiting for the one before. The vertices, primitives and their order,
+//!   vertex). The commands go to [`Context::draw_vertex_commands`], as a
+//!   recorded block of immediate mode does ([`crate::vertex::deferred`]):
+//!   vertices transformed chunk by chunk while the rasterizer draws the
+//!   last chunk. The vertices, primitives and their order,
 //!   and the current values left behind are those of executing the
 //!   commands one by one, so the bytes are the same (`tests/display_lists.rs`
 //!   compares the two).
@@ -23,11 +22,6 @@
 
 use super::{Command, Shape};
 use crate::context::Context;
-use crate::ffi::enums::*;
-use crate::vertex::arrays::DRAW_CHUNK;
-use crate::vertex::immediate::VertexCommand;
-use crate::vertex::primitive::VertexSource;
-use crate::vertex::transform::push_transformed_vertex;
 
 impl Context {
     /// Draws the block that starts at `commands[begin]` (see the module
@@ -35,7 +29,7 @@ impl Context {
     /// this replays.
     pub(super) fn replay_block(&mut self, commands: &[Command], begin: usize) -> Option<usize> {
         let Shape::Begin(mode) = commands.get(begin)?.shape() else { return None };
-        if !matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) || self.in_begin_end() || self.state.lighting.color_material {
+        if !crate::vertex::deferred::records(self, mode) || self.in_begin_end() {
             return None;
         }
         let units = self.state.current.tex_coords.len();
@@ -47,43 +41,17 @@ impl Context {
                     break;
                 }
                 // One that records an error stays on the one-by-one path.
-                Shape::Vertex(VertexCommand::MultiTexCoord(target, _)) if target.wrapping_sub(GL_TEXTURE0) as usize >= units => return None,
+                Shape::Vertex(cmd) if cmd.fails(units) => return None,
                 Shape::Vertex(_) => {}
                 Shape::Begin(_) | Shape::Other => return None,
             }
         }
         let end = end?;
-        let body = &commands[begin + 1..end];
-        // The current values as the commands leave them, vertex by vertex.
-        let mut cur = self.state.current.clone();
-        let mut at = 0;
-        self.draw_from(
-            mode,
-            VertexSource::Chunks(|derived: &_, state: &crate::state::State, store: &mut Vec<_>, _order: &mut Vec<u32>| {
-                while let Some(c) = body.get(at) {
-                    at += 1;
-                    let Shape::Vertex(cmd) = c.shape() else { continue };
-                    if let VertexCommand::Vertex(obj) = cmd {
-                        push_transformed_vertex(store, derived, obj, &cur, &state.lighting);
-                        if store.len() >= DRAW_CHUNK {
-                            break;
-                        }
-                    } else {
-                        // Checked above: no error.
-                        let _ = cmd.set_current(&mut cur);
-                    }
-                }
-                !store.is_empty()
-            }),
-        );
-        // A draw that needed no vertices (nothing to draw into) leaves the
-        // rest of the block unread; its current values are still set.
-        for c in body.get(at..).unwrap_or(&[]) {
-            if let Shape::Vertex(cmd) = c.shape() {
-                let _ = cmd.set_current(&mut cur);
-            }
-        }
-        self.state.current = cur;
+        let body = commands[begin + 1..end].iter().filter_map(|c| match c.shape() {
+            Shape::Vertex(cmd) => Some(cmd),
+            _ => None,
+        });
+        self.draw_vertex_commands(mode, body);
         Some(end)
     }
 }
@@ -92,7 +60,10 @@ impl Context {
 mod tests {
     use super::*;
     use crate::context::ContextConfig;
+    use crate::ffi::enums::*;
     use crate::ffi::types::GLenum;
+    use crate::vertex::arrays::DRAW_CHUNK;
+    use crate::vertex::immediate::VertexCommand;
     use std::sync::Arc;
 
     fn context() -> Context {

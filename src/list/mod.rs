@@ -99,8 +99,8 @@ impl Command {
         match &self.0 {
             Body::Call { allowed_in_begin, f } => ctx.execute(*allowed_in_begin, |c| f(c)),
             Body::Begin(mode) => ctx.execute(false, |c| c.begin(*mode)),
-            Body::End => ctx.execute(true, |c| c.end()),
-            Body::Vertex(v) => ctx.execute(true, |c| c.vertex_command(*v)),
+            Body::End => ctx.execute_block_command(|c| c.end()),
+            Body::Vertex(v) => ctx.execute_block_command(|c| c.vertex_command(*v)),
         }
     }
 }
@@ -168,7 +168,7 @@ impl Context {
             // A glBegin/glEnd block of vertex commands draws at once (under
             // the panic guard each command has, so that the depth count
             // below is kept).
-            i = match self.execute(true, |c| Ok(c.replay_block(&commands, i))) {
+            i = match self.execute_block_command(|c| Ok(c.replay_block(&commands, i))) {
                 Some(end) => end + 1,
                 None => {
                     cmd.execute(self);

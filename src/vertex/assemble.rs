@@ -109,11 +109,14 @@ pub fn decompose_whole(mode: GLenum, n: usize, mut emit: impl FnMut(Whole)) {
 pub struct Assembly {
     pub mode: GLenum,
     pub vertices: Vec<Vertex>,
+    /// The block's commands, not yet executed, while it is recorded
+    /// ([`super::deferred`]); `vertices` is then empty.
+    pub record: Option<Vec<super::immediate::VertexCommand>>,
 }
 
 impl Assembly {
     pub fn new(mode: GLenum) -> Self {
-        Assembly { mode, vertices: Vec::new() }
+        Assembly { mode, vertices: Vec::new(), record: None }
     }
 
     /// How many leading vertices form complete primitives that no later

@@ -3,7 +3,8 @@
 //! table 2.9. `glRect` (§2.10) is here too: it is a polygon in immediate mode.
 //!
 //! Takes: calls from the C shims. Hands on: the vertex sequence of each
-//! `glBegin`/`glEnd` block to [`super::primitive`].
+//! `glBegin`/`glEnd` block to [`super::primitive`], or a block of
+//! independent primitives as its commands to [`super::deferred`].
 
 use super::assemble::{is_primitive_mode, Assembly};
 use super::transform::push_transformed_vertex;
@@ -34,6 +35,12 @@ pub enum VertexCommand {
 }
 
 impl VertexCommand {
+    /// Whether [`Self::set_current`] fails with `units` texture units (a
+    /// `glMultiTexCoord` of a unit beyond them).
+    pub fn fails(self, units: usize) -> bool {
+        matches!(self, VertexCommand::MultiTexCoord(target, _) if target.wrapping_sub(GL_TEXTURE0) as usize >= units)
+    }
+
     /// The current value a current-attribute command sets, in `cur`:
     /// `GL_INVALID_ENUM` for a texture unit beyond `GL_MAX_TEXTURE_UNITS`
     /// (nothing is set). A vertex sets nothing.
@@ -104,14 +111,22 @@ impl Context {
             return Err(GL_INVALID_ENUM);
         }
         self.validate();
-        self.assembly = Some(Assembly::new(mode));
+        let mut asm = Assembly::new(mode);
+        if super::deferred::records(self, mode) {
+            let mut record = std::mem::take(&mut self.spare_record);
+            record.clear();
+            asm.record = Some(record);
+        }
+        self.assembly = Some(asm);
         Ok(())
     }
 
     /// `glEnd`: draws the block; `GL_INVALID_OPERATION` without `glBegin`.
     pub fn end(&mut self) -> GlResult {
-        let asm = self.assembly.take().ok_or(GL_INVALID_OPERATION)?;
-        self.draw(asm.mode, &asm.vertices);
+        let mut asm = self.assembly.take().ok_or(GL_INVALID_OPERATION)?;
+        if !self.end_recorded(&mut asm) {
+            self.draw(asm.mode, &asm.vertices);
+        }
         Ok(())
     }
 
@@ -124,6 +139,12 @@ impl Context {
     /// A vertex with the attributes `cur` instead of the current ones
     /// (evaluators, §5.1, which leave the current values as they are).
     pub fn vertex_with(&mut self, obj: [f32; 4], cur: Option<&CurrentState>) -> GlResult {
+        if self.assembly.as_ref().is_some_and(|a| a.record.is_some()) {
+            // Every caller has executed the record already (a recorded
+            // block's vertices come through `vertex_command`, anything
+            // else through `execute`); this keeps the order if one has not.
+            self.execute_record();
+        }
         let Some(asm) = self.assembly.as_mut() else { return Ok(()) };
         let cur = cur.unwrap_or(&self.state.current);
         push_transformed_vertex(&mut asm.vertices, &self.derived, obj, cur, &self.state.lighting);
@@ -145,6 +166,9 @@ impl Context {
     /// `GL_COLOR_MATERIAL`, the tracked material, §2.14.3).
     #[inline(always)]
     pub fn vertex_command(&mut self, cmd: VertexCommand) -> GlResult {
+        if let Some(result) = self.record_vertex_command(cmd) {
+            return result;
+        }
         match cmd {
             VertexCommand::Vertex(obj) => self.vertex(obj),
             VertexCommand::Color(rgba) => {

@@ -9,6 +9,7 @@
 
 pub mod arrays;
 pub mod assemble;
+pub mod deferred;
 pub mod derived;
 pub mod fog;
 pub mod immediate;

@@ -760,6 +760,12 @@ fn thread_count() -> usize {
 /// [`thread_count`], once something has asked for it.
 static THREAD_COUNT: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
 
+/// Whether draws may use more than one thread (counting the cores, if
+/// not yet counted).
+pub fn threads_available() -> bool {
+    !one_thread() && thread_count() > 1
+}
+
 /// Known to be one thread without counting cores: `SOFTGL_THREADS=1`, or
 /// a count already taken that came to one.
 fn one_thread() -> bool {
