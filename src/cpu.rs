@@ -26,6 +26,12 @@ pub enum Simd {
     Avx512 = 3,
 }
 
+/// Fragments a span has at least for the per-span loops that primitives
+/// of any size reach (attribute interpolation, the depth test, the 8-bit
+/// fragment operations) to run their AVX-512 copy: below it their AVX2
+/// one. Every copy gives the same bytes; this is speed alone.
+pub const WIDE_SPAN: usize = 16;
+
 /// Which copy the span loops run, once decided: 0 before, else a [`Simd`].
 static SIMD: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
 
@@ -122,6 +128,12 @@ fn cpu_simd() -> Simd {
 /// in the AVX2 and AVX-512 ones, which have SSE4.1's rounding), for helpers whose best exact form differs between the two,
 /// such as [`crate::numeric::floor_on`].
 ///
+/// Written `multiversioned! { avx512 if COND; fn ... }`, the AVX-512 copy
+/// runs only where COND (an expression of the arguments) holds, the AVX2
+/// one otherwise: for loops over spans that are often only a few
+/// fragments long, where the wider loops' set-up does not pay
+/// ([`WIDE_SPAN`]).
+///
 /// ```ignore
 /// multiversioned! {
 ///     pub fn add_lanes<const N: usize>(a: &mut [f64], b: &[f64]) {
@@ -131,6 +143,17 @@ fn cpu_simd() -> Simd {
 /// ```
 macro_rules! multiversioned {
     (
+        $(#[$meta:meta])*
+        $vis:vis fn $name:ident $(<$(const $g:ident: $gt:ty),* $(,)?>)? ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? $body:block
+    ) => {
+        $crate::cpu::multiversioned! {
+            avx512 if true;
+            $(#[$meta])*
+            $vis fn $name $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? $body
+        }
+    };
+    (
+        avx512 if $wide:expr;
         $(#[$meta:meta])*
         $vis:vis fn $name:ident $(<$(const $g:ident: $gt:ty),* $(,)?>)? ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? $body:block
     ) => {
@@ -170,10 +193,10 @@ macro_rules! multiversioned {
             match $crate::cpu::known_simd() {
                 #[cfg(target_arch = "x86_64")]
                 // SAFETY: `simd` found AVX-512 F, DQ, BW and VL on this CPU.
-                Some($crate::cpu::Simd::Avx512) => return unsafe { avx512 $(::<$($g),*>)? ($($arg),*) },
+                Some($crate::cpu::Simd::Avx512) if $wide => return unsafe { avx512 $(::<$($g),*>)? ($($arg),*) },
                 #[cfg(target_arch = "x86_64")]
-                // SAFETY: `simd` found AVX2 on this CPU.
-                Some($crate::cpu::Simd::Avx2) => return unsafe { avx2 $(::<$($g),*>)? ($($arg),*) },
+                // SAFETY: `simd` found AVX2 (or AVX-512, which implies it) on this CPU.
+                Some($crate::cpu::Simd::Avx2 | $crate::cpu::Simd::Avx512) => return unsafe { avx2 $(::<$($g),*>)? ($($arg),*) },
                 None => return first $(::<$($g),*>)? ($($arg),*),
                 _ => {}
             }

@@ -16,6 +16,7 @@ pub fn test_and_update(test: &DepthTest, z: u32, stored: &mut u32) -> bool {
 }
 
 crate::cpu::multiversioned! {
+    avx512 if z.len() >= crate::cpu::WIDE_SPAN;
     /// The depth test over a span: `live[i]` becomes whether fragment `i`
     /// passes; passing values are written if writes are on. A fragment that
     /// arrives with `live[i]` false (discarded by an earlier test) stays so
@@ -60,6 +61,7 @@ fn run_as<const NARROW: bool>(write: bool, conv: &DepthConversion, z: &[f64], st
 }
 
 crate::cpu::multiversioned! {
+    avx512 if z.len() >= crate::cpu::WIDE_SPAN;
     /// [`test_span`] for a span whose every fragment is alive and has the
     /// colour `word`, fused with the colour store: each passing fragment
     /// writes `word` to its 4-byte pixel of `pixels` in the same pass over

@@ -143,6 +143,7 @@ impl Span {
 }
 
 crate::cpu::multiversioned! {
+    avx512 if span.len >= crate::cpu::WIDE_SPAN;
     /// [`Span::expand_compact`]'s fills, compiled for the wide stores too.
     fn expand_compact(span: &mut Span, keep: u64) {
         let len = span.len.min(SPAN_MAX);

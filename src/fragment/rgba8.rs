@@ -101,6 +101,7 @@ impl Work {
 }
 
 crate::cpu::multiversioned! {
+    avx512 if span.len >= crate::cpu::WIDE_SPAN;
     /// Returns how many fragments passed the alpha and depth tests (all
     /// without them).
     pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work) -> u32 {
@@ -244,6 +245,7 @@ pub fn store_run(fb: &mut Framebuffer, color: [f64; 4], x: i32, y: i32, len: usi
 }
 
 crate::cpu::multiversioned! {
+    avx512 if len >= crate::cpu::WIDE_SPAN;
     /// The blend of a span, channel by channel: the integer form of the
     /// module's contract, `(s·fs ± d·fd + 127) / 255` clamped.
     /// `factors` is working memory; the result goes to `out`.

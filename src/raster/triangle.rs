@@ -304,6 +304,7 @@ const LANE: [f64; SPAN_MAX] = {
 };
 
 crate::cpu::multiversioned! {
+    avx512 if out.len() >= crate::cpu::WIDE_SPAN;
     /// `out[i] = (w + i·step) · inv_area`: the weight an edge function gives
     /// each fragment of a span, the integer edge value converted once. When
     /// every edge value of the span is below 2⁵² in magnitude, `w + i·step`
@@ -330,6 +331,7 @@ crate::cpu::multiversioned! {
 }
 
 crate::cpu::multiversioned! {
+    avx512 if len >= crate::cpu::WIDE_SPAN;
     /// Fills the first `len` fragments of the span from their barycentric
     /// weights (1 − l1 − l2, l1, l2), which it replaces by the
     /// perspective-correct ones. Each value is a function of its own
