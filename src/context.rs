@@ -104,8 +104,11 @@ impl Context {
                 return R::default();
             }
             // A command inside a block sees the state the block has made so
-            // far (`vertex::deferred`).
-            self.execute_record();
+            // far (`vertex::deferred`); the record runs under its guard.
+            return self.execute_block_command(|c| {
+                c.execute_record();
+                f(c)
+            });
         }
         self.execute_block_command(f)
     }
