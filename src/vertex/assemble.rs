@@ -124,13 +124,19 @@ impl Assembly {
     /// for long `glBegin` blocks). Strips, fans, loops and polygons keep
     /// everything until `glEnd`.
     pub fn flushable(&self) -> usize {
-        let n = self.vertices.len();
-        match self.mode {
-            GL_POINTS => n,
-            GL_LINES => n - n % 2,
-            GL_TRIANGLES => n - n % 3,
-            GL_QUADS => n - n % 4,
-            _ => 0,
-        }
+        complete_primitive_vertices(self.mode, self.vertices.len())
+    }
+}
+
+/// Of `n` vertices in a block of `mode`, how many form complete primitives
+/// that no later vertex can join: those of the independent-primitive modes
+/// up to the last whole one; none for strips, fans, loops and polygons.
+pub fn complete_primitive_vertices(mode: GLenum, n: usize) -> usize {
+    match mode {
+        GL_POINTS => n,
+        GL_LINES => n - n % 2,
+        GL_TRIANGLES => n - n % 3,
+        GL_QUADS => n - n % 4,
+        _ => 0,
     }
 }

@@ -62,16 +62,6 @@ pub fn records(ctx: &Context, mode: GLenum) -> bool {
     matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) && !ctx.state.lighting.color_material
 }
 
-/// Vertices per primitive of an independent-primitive mode.
-fn vertices_per_primitive(mode: GLenum) -> usize {
-    match mode {
-        GL_LINES => 2,
-        GL_TRIANGLES => 3,
-        GL_QUADS => 4,
-        _ => 1,
-    }
-}
-
 impl Context {
     /// Draws `commands`, the vertex commands of a block of `mode` (an
     /// independent-primitive mode, with no error among them), as one draw
@@ -131,16 +121,15 @@ impl Context {
     fn draw_recorded_primitives(&mut self) {
         let Some(mut asm) = self.assembly.take() else { return };
         if let Some(record) = asm.record.as_mut() {
-            let per = vertices_per_primitive(asm.mode);
             let vertices = record.iter().filter(|c| matches!(c, VertexCommand::Vertex(_))).count();
-            let complete = vertices - vertices % per;
-            // The position after the `complete`-th vertex.
+            let complete = super::assemble::complete_primitive_vertices(asm.mode, vertices);
+            // The position after the `complete`-th vertex (none if 0).
             let mut seen = 0;
             let cut = record
                 .iter()
                 .position(|c| {
                     seen += usize::from(matches!(c, VertexCommand::Vertex(_)));
-                    seen == complete
+                    complete > 0 && seen == complete
                 })
                 .map_or(0, |k| k + 1);
             if cut > 0 {

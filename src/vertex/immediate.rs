@@ -139,12 +139,10 @@ impl Context {
     /// A vertex with the attributes `cur` instead of the current ones
     /// (evaluators, §5.1, which leave the current values as they are).
     pub fn vertex_with(&mut self, obj: [f32; 4], cur: Option<&CurrentState>) -> GlResult {
-        if self.assembly.as_ref().is_some_and(|a| a.record.is_some()) {
-            // Every caller has executed the record already (a recorded
-            // block's vertices come through `vertex_command`, anything
-            // else through `execute`); this keeps the order if one has not.
-            self.execute_record();
-        }
+        // A recorded block's vertices come through `vertex_command`, and
+        // anything else inside a block through `execute`, which has
+        // executed the record first.
+        debug_assert!(self.assembly.as_ref().is_none_or(|a| a.record.is_none()), "a vertex behind a block's record");
         let Some(asm) = self.assembly.as_mut() else { return Ok(()) };
         let cur = cur.unwrap_or(&self.state.current);
         push_transformed_vertex(&mut asm.vertices, &self.derived, obj, cur, &self.state.lighting);

@@ -1130,7 +1130,8 @@ fn pixel_weight(fs: &FragmentState, textures: &TextureSetup) -> f64 {
 fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
     let (y0, y1) = (rect.y0.max(0), rect.y1.min(fb.height));
-    let weight = pixel_weight(fs, textures);
+    // The weight the batch was gathered with, taken once per draw.
+    let weight = jobs.pixel_weight;
     let one_thread = one_thread();
     let work: f64 = if one_thread { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
     // Batches of small primitives stay on one thread: their cost is mostly
