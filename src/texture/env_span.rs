@@ -425,19 +425,22 @@ fn own_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const R
     let n = len.min(texels.len()).min(SPAN_MAX);
     let [r, g, b, a] = color;
     let first = [r[0], g[0], b[0], a[0]];
-    let lanes = [&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]];
-    let [r, g, b, a] = lanes;
-    for (i, t) in texels[..n].iter().enumerate() {
-        // The colour before the unit at fragment i.
+    // Zipped, not indexed: with an index, the compact shapes kept a bounds
+    // check and were vectorised across a texel's four channels instead of
+    // across fragments (a third of this function's time in the textured
+    // fill, whose colour has a compact alpha).
+    let lanes = r[..n].iter_mut().zip(&mut g[..n]).zip(&mut b[..n]).zip(&mut a[..n]);
+    for (t, (((r, g), b), a)) in texels[..n].iter().zip(lanes) {
+        // The colour before the unit at this fragment.
         let p = match COMPACT {
-            0 => [r[i], g[i], b[i], a[i]],
-            1 => [r[i], g[i], b[i], first[3]],
+            0 => [*r, *g, *b, *a],
+            1 => [*r, *g, *b, first[3]],
             _ => first,
         };
-        r[i] = own_term::<WIDE, SNAP, RGB>(t[0], p[0], s, d.scale[0], &by);
-        g[i] = own_term::<WIDE, SNAP, RGB>(t[1], p[1], s, d.scale[1], &by);
-        b[i] = own_term::<WIDE, SNAP, RGB>(t[2], p[2], s, d.scale[2], &by);
-        a[i] = own_term::<WIDE, SNAP, ALPHA>(t[3], p[3], s, d.scale[3], &by);
+        *r = own_term::<WIDE, SNAP, RGB>(t[0], p[0], s, d.scale[0], &by);
+        *g = own_term::<WIDE, SNAP, RGB>(t[1], p[1], s, d.scale[1], &by);
+        *b = own_term::<WIDE, SNAP, RGB>(t[2], p[2], s, d.scale[2], &by);
+        *a = own_term::<WIDE, SNAP, ALPHA>(t[3], p[3], s, d.scale[3], &by);
     }
 }
 
