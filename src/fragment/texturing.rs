@@ -92,7 +92,14 @@ pub struct TextureSetup<'a> {
     /// The specialised path evaluates it from its texels and the colour
     /// before it straight into the colour.
     pub direct: Option<(usize, Direct)>,
-    /// What [`Self::compact_slots_read`] answers, decided with `direct`.
+    /// Every unit that blends, in order, where each has a direct form
+    /// (it then reads no other unit's texel): their positions in `units`
+    /// and forms. The specialised path then evaluates them one after
+    /// another, each from its texels into the colour, with no texture
+    /// source or argument lanes; `direct` is unused. Empty otherwise.
+    pub chain: Vec<(usize, Direct)>,
+    /// What [`Self::compact_slots_read`] answers, decided with `direct`
+    /// and `chain`.
     compact_slots: u64,
 }
 
@@ -149,10 +156,20 @@ impl<'a> TextureSetup<'a> {
             }
             Direct::new(&a.combiner, a.base, a.unit, first).map(|d| (last, d))
         });
-        // The direct unit alone reads the primary colour, compact or not.
+        // Every blending unit direct: the chain, each unit's colour before
+        // it the previous one's result (the primary colour for the first).
+        let blending: Vec<usize> = (0..units.len()).filter(|&i| units[i].blends).collect();
+        let chain: Vec<(usize, Direct)> = blending
+            .iter()
+            .enumerate()
+            .map_while(|(k, &i)| Direct::new(&units[i].combiner, units[i].base, units[i].unit, k == 0).map(|d| (i, d)))
+            .collect();
+        let chain = if all_fast && !blending.is_empty() && chain.len() == blending.len() { chain } else { Vec::new() };
+        // The direct unit alone, or the chain's first, reads the primary
+        // colour, compact or not.
         let alone = last.is_some_and(|(_, first)| first);
-        let compact_slots = if all_fast && direct.is_some() && alone { 0xF << slot::COLOR } else { 0 };
-        TextureSetup { units, all_fast, exact_rescale: false, direct, compact_slots }
+        let compact_slots = if all_fast && ((direct.is_some() && alone) || !chain.is_empty()) { 0xF << slot::COLOR } else { 0 };
+        TextureSetup { units, all_fast, exact_rescale: false, direct, chain, compact_slots }
     }
 
     pub fn is_active(&self) -> bool {
@@ -203,6 +220,14 @@ impl<'a> TextureSetup<'a> {
     /// arithmetic as [`Self::shade`] gives each fragment.
     fn apply_fast(&self, span: &mut Span, s: f64, w: &mut Scratch, live: &[bool; SPAN_MAX]) {
         let len = span.len.min(SPAN_MAX);
+        let rescale = env::Rescale::new(s, self.exact_rescale);
+        if !self.chain.is_empty() {
+            for &(i, d) in &self.chain {
+                sample_span(&self.units[i], span, w, live);
+                direct_into_colour(span, &d, &w.texels[..len], s, rescale, len);
+            }
+            return;
+        }
         let direct = self.direct.as_ref();
         let is_direct = |i: usize| direct.is_some_and(|&(d, _)| d == i);
         for (i, a) in self.units.iter().enumerate() {
@@ -222,7 +247,6 @@ impl<'a> TextureSetup<'a> {
         // Unit results alternate between the two result buffers; the first
         // unit's previous colour is the primary colour itself.
         let Scratch { results, textures, args, texels, .. } = w;
-        let rescale = env::Rescale::new(s, self.exact_rescale);
         let mut last: Option<usize> = None;
         for (_, a) in self.units.iter().enumerate().filter(|&(i, a)| a.blends && !is_direct(i)) {
             let k = last.map_or(0, |l| 1 - l);
@@ -243,24 +267,7 @@ impl<'a> TextureSetup<'a> {
         // The direct unit: from its texels and the colour so far (the
         // previous unit's result, or the primary colour) into the colour.
         if let Some((_, d)) = direct {
-            // A compact colour (see `compact_slots_read`) is read from
-            // fragment 0; every lane is written. Part of it compact is
-            // expanded first.
-            let colour_slots = 0xF << slot::COLOR;
-            let compact = match (span.compact & colour_slots) >> slot::COLOR {
-                0 => env_span::Compact::None,
-                0b1000 => env_span::Compact::Alpha,
-                0b1111 => env_span::Compact::All,
-                _ => {
-                    span.expand_compact_but(!colour_slots);
-                    env_span::Compact::None
-                }
-            };
-            if let Some(color) = span.attrs[slot::COLOR..].first_chunk_mut::<4>() {
-                env_span::direct_span(d, &texels[..len], s, rescale, len, compact, color);
-                span.constant &= !(0xF << slot::COLOR);
-                span.compact &= !(0xF << slot::COLOR);
-            }
+            direct_into_colour(span, d, &texels[..len], s, rescale, len);
         }
     }
 
@@ -281,6 +288,28 @@ impl<'a> TextureSetup<'a> {
             previous = env::evaluate(&a.combiner, &inputs);
         }
         previous
+    }
+}
+
+/// A direct unit ([`Direct`]) from its filtered texels and the colour
+/// before it (the span's colour) into the span's colour. A compact colour
+/// (see [`TextureSetup::compact_slots_read`]) is read from fragment 0;
+/// every lane is written. Part of it compact is expanded first.
+fn direct_into_colour(span: &mut Span, d: &Direct, texels: &[[f64; 4]], s: f64, rescale: env::Rescale, len: usize) {
+    let colour_slots = 0xF << slot::COLOR;
+    let compact = match (span.compact & colour_slots) >> slot::COLOR {
+        0 => env_span::Compact::None,
+        0b1000 => env_span::Compact::Alpha,
+        0b1111 => env_span::Compact::All,
+        _ => {
+            span.expand_compact_but(!colour_slots);
+            env_span::Compact::None
+        }
+    };
+    if let Some(color) = span.attrs[slot::COLOR..].first_chunk_mut::<4>() {
+        env_span::direct_span(d, texels, s, rescale, len, compact, color);
+        span.constant &= !colour_slots;
+        span.compact &= !colour_slots;
     }
 }
 
@@ -624,10 +653,19 @@ mod tests {
         sp
     }
 
+    /// Which direct evaluation the specialised path took for a case.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    struct Took {
+        /// The last unit direct (`TextureSetup::direct`).
+        direct: bool,
+        /// Every blending unit direct, one after another (`TextureSetup::chain`).
+        chain: bool,
+    }
+
     /// The specialised span path against the generic one on `c`: the same
-    /// bits in every live fragment's colour; returns whether the span took
-    /// the direct combiner.
-    fn fast_matches_generic(c: &Case) -> Result<bool, TestCaseError> {
+    /// bits in every live fragment's colour; returns which direct
+    /// evaluation the span took.
+    fn fast_matches_generic(c: &Case) -> Result<Took, TestCaseError> {
         let st = texture_state(c);
         let generic = TextureSetup::with_fast_paths(&st, c.lod_eval, false);
         let fast = TextureSetup::with_fast_paths(&st, c.lod_eval, true);
@@ -659,7 +697,7 @@ mod tests {
             let values: Vec<u64> = bits(&b, k).into_iter().flatten().collect();
             prop_assert!(values.windows(2).all(|w| w[0] == w[1]), "channel {} is not constant", k);
         }
-        Ok(fast.direct.is_some())
+        Ok(Took { direct: fast.direct.is_some(), chain: !fast.chain.is_empty() })
     }
 
     /// A unit whose environment is REPLACE, MODULATE, or COMBINE with those
@@ -719,6 +757,59 @@ mod tests {
         fn direct_last_unit_after_others_gives_the_generic_paths_bits(c in direct_case(false)) {
             fast_matches_generic(&c)?;
         }
+
+        #[test]
+        fn direct_units_one_after_another_give_the_generic_paths_bits(c in chain_case()) {
+            fast_matches_generic(&c)?;
+        }
+    }
+
+    /// [`case`] with every unit present a [`direct_unit`] (some units
+    /// left out), whose RGB function may be any DOT3 as well, so that most
+    /// spans evaluate the units one after another (`TextureSetup::chain`).
+    fn chain_case() -> impl Strategy<Value = Case> {
+        // Mostly TEXTURE and PREVIOUS; PRIMARY_COLOR (direct on the first
+        // unit only), TEXTUREn and CONSTANT now and then.
+        let source = prop_oneof![8 => Just(0usize), 8 => Just(3usize), 1 => Just(2usize), 1 => Just(4usize), 1 => Just(1usize)];
+        let operand = prop_oneof![8 => Just(0usize), 1 => Just(2usize), 1 => Just(1usize)];
+        // REPLACE, MODULATE, or one of the four DOT3 functions.
+        let rgb = prop_oneof![1 => Just(0usize), 2 => Just(1usize), 1 => Just(6usize), 1 => Just(7usize), 1 => Just(8usize), 1 => Just(9usize)];
+        let unit = (unit_case(), (rgb, 0..2usize), 0..3usize, [(); 6].map(|_| source.clone()), [(); 6].map(|_| operand.clone()), proptest::bool::weighted(0.25), (proptest::bool::weighted(0.7), any::<[bool; 2]>()));
+        (case(), proptest::collection::vec(unit, MAX_TEXTURE_UNITS)).prop_map(|(mut c, units)| {
+            for (index, (u, (rgb, alpha), mode, mut sources, operands, present, (tidy, order))) in units.into_iter().enumerate() {
+                let funcs = [rgb, alpha];
+                if tidy {
+                    // The two arguments TEXTURE and PREVIOUS, in either order.
+                    for (k, swap) in order.into_iter().enumerate() {
+                        (sources[3 * k], sources[3 * k + 1]) = if swap { (3, 0) } else { (0, 3) };
+                    }
+                }
+                // Unit 0 always, the others at random; DOT3 only through COMBINE.
+                let mode = if funcs[0] >= 6 { 2 } else { mode };
+                c.units[index] = (index == 0 || present).then(|| direct_unit(u, index, funcs, mode, sources, operands));
+            }
+            c
+        })
+    }
+
+    /// [`chain_case`] does what it is for: most of a fixed sample of its
+    /// cases evaluate every unit directly one after another (and match the
+    /// generic path), and some of those have a DOT3 unit.
+    #[test]
+    fn chain_cases_mostly_take_the_chain() {
+        use proptest::strategy::ValueTree;
+        use proptest::test_runner::TestRunner;
+        let mut runner = TestRunner::deterministic();
+        let strategy = chain_case();
+        let (mut chain, mut dot3) = (0, 0);
+        for _ in 0..400 {
+            let c = strategy.new_tree(&mut runner).unwrap().current();
+            if fast_matches_generic(&c).unwrap().chain {
+                chain += 1;
+                dot3 += c.units.iter().flatten().any(|u| u.combine.0 >= 6) as usize;
+            }
+        }
+        assert!(chain > 150 && dot3 > 60, "{chain} of 400 cases took the chain, {dot3} of them with a DOT3 unit");
     }
 
     /// [`direct_case`] does what it is for: most of a fixed sample of its
@@ -734,7 +825,7 @@ mod tests {
             let mut direct = 0;
             for _ in 0..400 {
                 let c = strategy.new_tree(&mut runner).unwrap().current();
-                if fast_matches_generic(&c).unwrap() {
+                if fast_matches_generic(&c).unwrap().direct {
                     direct += 1;
                 }
             }

@@ -16,7 +16,7 @@
 //!   element-wise, so the compiler may vectorise them.
 //! * Never panics and allocates nothing.
 
-use super::env::{self, Combiner, Func, Operand, Rescale, Source};
+use super::env::{self, Combiner, Func, Operand, Rescale, Source, SourceComponent};
 use super::BaseFormat;
 use crate::fragment::SPAN_MAX;
 use crate::state::transform::MAX_TEXTURE_UNITS;
@@ -265,27 +265,38 @@ fn dot3_lanes(a: [&[f64]; 3], b: [&[f64]; 3], s: f64, len: usize, out: &mut Lane
 }
 
 /// One channel of a [`Direct`] combiner's result before RGB_SCALE or
-/// ALPHA_SCALE: table 3.24's REPLACE or MODULATE of plain operands (table
-/// 3.25's `SRC_COLOR` or `SRC_ALPHA`) of the unit's own texel and the
-/// primary colour.
+/// ALPHA_SCALE: table 3.24's REPLACE, MODULATE or DOT3 of plain operands
+/// (table 3.25's `SRC_COLOR` or `SRC_ALPHA`) of the unit's own texel and
+/// the colour before the unit. A texel component is one the base format
+/// stores, or one of table 3.21's constants (`Fixed`, `FixedProduct`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Term {
-    /// REPLACE of the texel's component `k` (as a level).
+    /// REPLACE of the texel's stored component `k` (as a level).
     Texel(usize),
-    /// REPLACE of the primary colour's component `k`.
+    /// REPLACE of a constant texture-source component (0 or full intensity).
+    Fixed(SourceComponent),
+    /// REPLACE of the colour's component `k`.
     Primary(usize),
-    /// MODULATE of the texel's component `k` and the primary colour's `l`.
+    /// MODULATE of the texel's stored component `k` and the colour's `l`.
     Product(usize, usize),
+    /// MODULATE of a constant texture-source component and the colour's `l`.
+    FixedProduct(SourceComponent, usize),
+    /// DOT3 of the texture-source colour (these components for red, green
+    /// and blue) and the colour's red, green and blue: the same value in
+    /// every channel that has it (RGB, and alpha for DOT3_RGBA).
+    Dot3([SourceComponent; 3]),
 }
 
 /// A unit's combiner that reads nothing but its own texel and the colour
-/// before it through REPLACE or MODULATE: the classic REPLACE and MODULATE
-/// modes for every base format, and COMBINE set up the same way. The
-/// colour before it is PREVIOUS, which for the first unit to blend is the
-/// primary colour, so there PRIMARY_COLOR may be read too. [`direct_span`]
+/// before it through REPLACE, MODULATE or DOT3: the classic REPLACE and
+/// MODULATE modes for every base format, COMBINE set up the same way,
+/// and the usual DOT3 of a normal map with the colour. The colour before
+/// it is PREVIOUS, which for the first unit to blend is the primary
+/// colour, so there PRIMARY_COLOR may be read too. [`direct_span`]
 /// evaluates it straight from the filtered texels into the colour lanes,
 /// without the texture-source and argument lanes that [`evaluate_span`]
-/// goes through.
+/// goes through; units that are all direct are evaluated so one after
+/// another.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Direct {
     terms: [Term; 4],
@@ -296,28 +307,18 @@ impl Direct {
     /// The direct form of `k` on unit `unit` with a texture of base format
     /// `base`, when it has one: every argument the functions read is
     /// `TEXTURE` (this unit's) or `PREVIOUS` (and `PRIMARY_COLOR` where
-    /// `first`, the first unit to blend) with a plain operand, a texel
-    /// component it reads is one the base format stores (table 3.21), and
-    /// a product has one argument of each.
+    /// `first`, the first unit to blend) with a plain operand (for DOT3,
+    /// `SRC_COLOR`), and a product or dot product has one argument of each.
     pub fn new(k: &Combiner, base: BaseFormat, unit: usize, first: bool) -> Option<Direct> {
-        if k.dot3_alpha || matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
-            return None;
-        }
-        // The stored texel component behind a texture-source component (a
-        // constant one has no direct form).
-        let stored = |c: usize| match env::source_component(base, c) {
-            env::SourceComponent::Stored(k) => Some(k),
-            _ => None,
-        };
-        // An argument: Ok(texel component) or Err(primary component).
-        let argument = |src: Source, op: Operand, c: usize| -> Option<Result<usize, usize>> {
+        // An argument: Ok(texture-source component) or Err(colour component).
+        let argument = |src: Source, op: Operand, c: usize| -> Option<Result<SourceComponent, usize>> {
             let component = match op {
                 Operand::Color => c,
                 Operand::Alpha => 3,
                 Operand::OneMinusColor | Operand::OneMinusAlpha => return None,
             };
             match src {
-                Source::Texture(n) if n == unit => stored(component).map(Ok),
+                Source::Texture(n) if n == unit => Some(Ok(env::source_component(base, component))),
                 Source::Previous => Some(Err(component)),
                 Source::Primary if first => Some(Err(component)),
                 _ => None,
@@ -326,21 +327,54 @@ impl Direct {
         let term = |f: Func, src: &[Source; 3], op: &[Operand; 3], c: usize| -> Option<Term> {
             match f {
                 Func::Replace => Some(match argument(src[0], op[0], c)? {
-                    Ok(k) => Term::Texel(k),
+                    Ok(SourceComponent::Stored(k)) => Term::Texel(k),
+                    Ok(fixed) => Term::Fixed(fixed),
                     Err(l) => Term::Primary(l),
                 }),
                 Func::Modulate => match (argument(src[0], op[0], c)?, argument(src[1], op[1], c)?) {
-                    (Ok(k), Err(l)) | (Err(l), Ok(k)) => Some(Term::Product(k, l)),
+                    (Ok(SourceComponent::Stored(k)), Err(l)) | (Err(l), Ok(SourceComponent::Stored(k))) => Some(Term::Product(k, l)),
+                    (Ok(fixed), Err(l)) | (Err(l), Ok(fixed)) => Some(Term::FixedProduct(fixed, l)),
                     _ => None,
                 },
                 _ => None,
             }
         };
+        if matches!(k.rgb, Func::Dot3 | Func::Dot3Ext) {
+            if k.op_rgb[..2] != [Operand::Color; 2] {
+                return None;
+            }
+            // One argument of each kind; the order does not matter (a
+            // product is commutative, bit for bit).
+            match (argument(k.src_rgb[0], Operand::Color, 0)?, argument(k.src_rgb[1], Operand::Color, 0)?) {
+                (Ok(_), Err(_)) | (Err(_), Ok(_)) => {}
+                _ => return None,
+            }
+            let dot = Term::Dot3([0, 1, 2].map(|c| env::source_component(base, c)));
+            let alpha = if k.dot3_alpha { dot } else { term(k.alpha, &k.src_alpha, &k.op_alpha, 3)? };
+            // EXT dot3 results are never scaled, alpha included (as
+            // `env::evaluate` has it).
+            let scale = if k.rgb == Func::Dot3Ext { [1.0; 4] } else { [k.scale_rgb, k.scale_rgb, k.scale_rgb, k.scale_alpha] };
+            return Some(Direct { terms: [dot, dot, dot, alpha], scale });
+        }
+        if k.dot3_alpha {
+            return None;
+        }
         let rgb = |c| term(k.rgb, &k.src_rgb, &k.op_rgb, c);
         Some(Direct {
             terms: [rgb(0)?, rgb(1)?, rgb(2)?, term(k.alpha, &k.src_alpha, &k.op_alpha, 3)?],
             scale: [k.scale_rgb, k.scale_rgb, k.scale_rgb, k.scale_alpha],
         })
+    }
+}
+
+/// A texture-source component of texel `t` in units of `s` (table 3.21,
+/// as [`env::texture_source`] gives it).
+#[inline(always)]
+fn source_value<const WIDE: bool>(c: SourceComponent, t: &[f64; 4], s: f64) -> f64 {
+    match c {
+        SourceComponent::Stored(k) => env::to_levels_on::<WIDE>(t[k.min(3)], s),
+        SourceComponent::Zero => 0.0,
+        SourceComponent::One => s,
     }
 }
 
@@ -399,9 +433,27 @@ fn direct_span_of<const WIDE: bool, const SNAP: bool, const COMPACT: u8>(d: &Dir
         [M(0, 0), M(1, 1), M(2, 2), P(3)] => own_components::<WIDE, SNAP, COMPACT, PRODUCT, PRIMARY>(d, texels, s, len, color, by),
         [T(0), T(1), T(2), T(3)] => own_components::<WIDE, SNAP, COMPACT, TEXEL, TEXEL>(d, texels, s, len, color, by),
         [T(0), T(1), T(2), P(3)] => own_components::<WIDE, SNAP, COMPACT, TEXEL, PRIMARY>(d, texels, s, len, color, by),
+        [Term::Dot3(parts), ..] => {
+            // The texel's red, green and blue as stored (RGB, RGBA) or its
+            // one stored component thrice (luminance, intensity): constant
+            // indices in the loop, which then vectorises.
+            use SourceComponent::Stored as S;
+            match parts {
+                [S(0), S(1), S(2)] => dot3_components::<WIDE, SNAP, COMPACT, OWN>(d, parts, texels, s, len, color, by),
+                [S(0), S(0), S(0)] => dot3_components::<WIDE, SNAP, COMPACT, FIRST>(d, parts, texels, s, len, color, by),
+                _ => dot3_components::<WIDE, SNAP, COMPACT, ANY>(d, parts, texels, s, len, color, by),
+            }
+        }
         _ => by_channel::<WIDE, COMPACT>(d, texels, s, len, color, by),
     }
 }
+
+/// Which texel components a DOT3 unit reads, as const-generic parameters
+/// of [`dot3_components`]: stored red, green and blue; stored component 0
+/// for all three; any (one by one).
+const OWN: u8 = 0;
+const FIRST: u8 = 1;
+const ANY: u8 = 2;
 
 /// The kinds of [`Term`] as const-generic parameters of [`own_components`].
 const TEXEL: u8 = 0;
@@ -459,13 +511,64 @@ fn own_term<const WIDE: bool, const SNAP: bool, const KIND: u8>(t: f64, p: f64, 
     (x * scale).max(0.0).min(s)
 }
 
-/// [`direct_span_by`] for any terms, channel by channel (RGB before alpha;
-/// `COMPACT` as for [`direct_span_of`]).
+/// [`direct_span_by`] for a DOT3 unit ([`Term::Dot3`] in red, green and
+/// blue, with the texture-source components `parts`): per fragment the
+/// dot product of the texel and the colour before the unit,
+/// Σ(2t − s)(2p − s) from red to blue, rescaled, scaled and clamped, into
+/// red, green and blue (and alpha for DOT3_RGBA); any other alpha term
+/// after it ([`channel`]), which reads only alpha. A compact colour
+/// (`COMPACT` as for [`direct_span_of`]) is read from fragment 0.
+/// `PARTS` says which components `parts` are: [`OWN`] (stored red, green,
+/// blue), [`FIRST`] (stored component 0 thrice) or [`ANY`]; `SNAP`: `s > 1`.
+#[inline(always)]
+fn dot3_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const PARTS: u8>(
+    d: &Direct,
+    parts: [SourceComponent; 3],
+    texels: &[[f64; 4]],
+    s: f64,
+    len: usize,
+    color: &mut Lanes,
+    by: impl Fn(f64) -> f64,
+) {
+    let n = len.min(texels.len()).min(SPAN_MAX);
+    let alpha_dot = matches!(d.terms[3], Term::Dot3(_));
+    let [r, g, b, a] = color;
+    let first = [r[0], g[0], b[0], a[0]];
+    if COMPACT != 0 {
+        // The alpha term reads every lane.
+        a[..n].fill(first[3]);
+    }
+    let (sr, sa) = (d.scale[0], d.scale[3]);
+    let lanes = r[..n].iter_mut().zip(&mut g[..n]).zip(&mut b[..n]).zip(&mut a[..n]);
+    for (t, (((r, g), b), a)) in texels[..n].iter().zip(lanes) {
+        let p = if COMPACT == 2 { [first[0], first[1], first[2]] } else { [*r, *g, *b] };
+        let level = |c: f64| if SNAP { env::snap_to_level_on::<WIDE>(c * s) } else { c * s };
+        let x = match PARTS {
+            OWN => [level(t[0]), level(t[1]), level(t[2])],
+            FIRST => [level(t[0]); 3],
+            _ => parts.map(|c| source_value::<WIDE>(c, t, s)),
+        };
+        let mut sum = 0.0;
+        for c in 0..3 {
+            sum += (2.0 * x[c] - s) * (2.0 * p[c] - s);
+        }
+        let dot = by(sum);
+        let rgb = (dot * sr).max(0.0).min(s);
+        (*r, *g, *b) = (rgb, rgb, rgb);
+        if alpha_dot {
+            *a = (dot * sa).max(0.0).min(s);
+        }
+    }
+    if !alpha_dot {
+        channel::<WIDE>(d, 3, texels, s, n, color, &by);
+    }
+}
+
+/// [`direct_span_by`] for any terms but DOT3, channel by channel (RGB
+/// before alpha; `COMPACT` as for [`direct_span_of`]).
 #[inline(always)]
 fn by_channel<const WIDE: bool, const COMPACT: u8>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
     let n = len.min(texels.len()).min(SPAN_MAX);
-    let texels = &texels[..n];
-    let level = |c: f64| env::to_levels_on::<WIDE>(c, s);
     if COMPACT != 0 {
         // The rare shapes take the colour expanded.
         let from = if COMPACT == 1 { 3 } else { 0 };
@@ -475,39 +578,69 @@ fn by_channel<const WIDE: bool, const COMPACT: u8>(d: &Direct, texels: &[[f64; 4
         }
     }
     for c in 0..4 {
-        let scale = d.scale[c];
-        let clamp = |x: f64| (x * scale).max(0.0).min(s);
-        match d.terms[c] {
-            Term::Texel(k) => {
-                let k = k.min(3);
-                for (o, t) in color[c][..n].iter_mut().zip(texels) {
-                    *o = clamp(level(t[k]));
+        channel::<WIDE>(d, c, texels, s, n, color, &by);
+    }
+}
+
+/// Channel `c` of a [`Direct`] unit's result for the first `n` fragments
+/// of an expanded colour, in place: its term (never DOT3, which
+/// [`dot3_components`] takes), scaled and clamped.
+#[inline(always)]
+fn channel<const WIDE: bool>(d: &Direct, c: usize, texels: &[[f64; 4]], s: f64, n: usize, color: &mut Lanes, by: &impl Fn(f64) -> f64) {
+    let n = n.min(texels.len()).min(SPAN_MAX);
+    let texels = &texels[..n];
+    let c = c.min(3);
+    let level = |c: f64| env::to_levels_on::<WIDE>(c, s);
+    let scale = d.scale[c];
+    let clamp = |x: f64| (x * scale).max(0.0).min(s);
+    match d.terms[c] {
+        Term::Texel(k) => {
+            let k = k.min(3);
+            for (o, t) in color[c][..n].iter_mut().zip(texels) {
+                *o = clamp(level(t[k]));
+            }
+        }
+        Term::Fixed(part) => {
+            let v = clamp(source_value::<WIDE>(part, &[0.0; 4], s));
+            color[c][..n].fill(v);
+        }
+        Term::Primary(l) => match primary_lane(color, c, l) {
+            (out, None) => out[..n].iter_mut().for_each(|o| *o = clamp(*o)),
+            (out, Some(p)) => {
+                for (o, &p) in out[..n].iter_mut().zip(&p[..n]) {
+                    *o = clamp(p);
                 }
             }
-            Term::Primary(l) => match primary_lane(color, c, l) {
-                (out, None) => out[..n].iter_mut().for_each(|o| *o = clamp(*o)),
-                (out, Some(p)) => {
-                    for (o, &p) in out[..n].iter_mut().zip(&p[..n]) {
-                        *o = clamp(p);
+        },
+        Term::Product(k, l) => {
+            let k = k.min(3);
+            match primary_lane(color, c, l) {
+                (out, None) => {
+                    for (o, t) in out[..n].iter_mut().zip(texels) {
+                        *o = clamp(by(level(t[k]) * *o));
                     }
                 }
-            },
-            Term::Product(k, l) => {
-                let k = k.min(3);
-                match primary_lane(color, c, l) {
-                    (out, None) => {
-                        for (o, t) in out[..n].iter_mut().zip(texels) {
-                            *o = clamp(by(level(t[k]) * *o));
-                        }
-                    }
-                    (out, Some(p)) => {
-                        for ((o, &p), t) in out[..n].iter_mut().zip(&p[..n]).zip(texels) {
-                            *o = clamp(by(level(t[k]) * p));
-                        }
+                (out, Some(p)) => {
+                    for ((o, &p), t) in out[..n].iter_mut().zip(&p[..n]).zip(texels) {
+                        *o = clamp(by(level(t[k]) * p));
                     }
                 }
             }
         }
+        Term::FixedProduct(part, l) => {
+            let v = source_value::<WIDE>(part, &[0.0; 4], s);
+            match primary_lane(color, c, l) {
+                (out, None) => out[..n].iter_mut().for_each(|o| *o = clamp(by(v * *o))),
+                (out, Some(p)) => {
+                    for (o, &p) in out[..n].iter_mut().zip(&p[..n]) {
+                        *o = clamp(by(v * p));
+                    }
+                }
+            }
+        }
+        // Not reached: a DOT3 unit goes to `dot3_components`, whose alpha
+        // term is never DOT3 when it calls this. Left as it is.
+        Term::Dot3(_) => {}
     }
 }
 
