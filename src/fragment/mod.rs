@@ -117,8 +117,14 @@ impl Span {
     /// [`Self::expand_compact`] but for the slots of `keep` (a mask of
     /// slots), which stay compact for a reader that takes them so.
     pub fn expand_compact_but(&mut self, keep: u64) {
-        if self.compact & !keep != 0 || self.inv_w_compact {
-            expand_compact(self, keep);
+        self.expand_compact_keeping(keep, false);
+    }
+
+    /// [`Self::expand_compact_but`], keeping a compact `inv_w` as well
+    /// where `keep_inv_w`.
+    pub fn expand_compact_keeping(&mut self, keep: u64, keep_inv_w: bool) {
+        if self.compact & !keep != 0 || (self.inv_w_compact && !keep_inv_w) {
+            expand_compact(self, keep, keep_inv_w);
         }
     }
 
@@ -144,8 +150,8 @@ impl Span {
 
 crate::cpu::multiversioned! {
     avx512 if span.len >= crate::cpu::WIDE_SPAN;
-    /// [`Span::expand_compact`]'s fills, compiled for the wide stores too.
-    fn expand_compact(span: &mut Span, keep: u64) {
+    /// [`Span::expand_compact_keeping`]'s fills, compiled for the wide stores too.
+    fn expand_compact(span: &mut Span, keep: u64, keep_inv_w: bool) {
         let len = span.len.min(SPAN_MAX);
         let mut bits = span.compact & !keep;
         while bits != 0 {
@@ -156,12 +162,12 @@ crate::cpu::multiversioned! {
             }
             bits &= bits - 1;
         }
-        if span.inv_w_compact {
+        if span.inv_w_compact && !keep_inv_w {
             let v = span.inv_w[0];
             span.inv_w[..len].fill(v);
+            span.inv_w_compact = false;
         }
         span.compact &= keep;
-        span.inv_w_compact = false;
     }
 }
 
@@ -341,13 +347,20 @@ impl FragmentSink for FragmentPipeline<'_> {
 
     fn flush_scratch(&mut self) {
         if !self.reads_compact {
-            // The direct combiner takes a compact colour as it is.
-            let keep = if self.texture_scratch.is_some() { self.textures.compact_slots_read() } else { 0 };
-            self.span.expand_compact_but(keep);
+            // Texturing takes the slots it reads compact as they are (a
+            // compact colour for the direct combiner, the constant
+            // coordinates of units without a level of detail).
+            let (keep, keep_inv_w) = if self.texture_scratch.is_some() { (self.textures.compact_slots_read(), self.textures.reads_inv_w_compact()) } else { (0, false) };
+            self.span.expand_compact_keeping(keep, keep_inv_w);
         }
         if let Some(scratch) = self.texture_scratch.as_deref_mut() {
             let live = early_depth(self.fb, self.state, &self.span);
             self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), scratch, &live);
+            // The 8-bit path reads compact slots as they are; the generic
+            // one gets every slot texturing left compact expanded.
+            if matches!(self.state.path, SpanPath::Generic) {
+                self.span.expand_compact();
+            }
         }
         let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
         self.samples_passed += process_span(fb, fs, span, &mut self.work) as u64;

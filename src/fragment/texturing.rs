@@ -98,9 +98,11 @@ pub struct TextureSetup<'a> {
     /// another, each from its texels into the colour, with no texture
     /// source or argument lanes; `direct` is unused. Empty otherwise.
     pub chain: Vec<(usize, Direct)>,
-    /// What [`Self::compact_slots_read`] answers, decided with `direct`
-    /// and `chain`.
+    /// What [`Self::compact_slots_read`] answers, decided with `direct`,
+    /// `chain` and the units.
     compact_slots: u64,
+    /// What [`Self::reads_inv_w_compact`] answers.
+    inv_w_compact: bool,
 }
 
 impl<'a> TextureSetup<'a> {
@@ -168,8 +170,14 @@ impl<'a> TextureSetup<'a> {
         // The direct unit alone, or the chain's first, reads the primary
         // colour, compact or not.
         let alone = last.is_some_and(|(_, first)| first);
-        let compact_slots = if all_fast && ((direct.is_some() && alone) || !chain.is_empty()) { 0xF << slot::COLOR } else { 0 };
-        TextureSetup { units, all_fast, exact_rescale: false, direct, chain, compact_slots }
+        let colour = if all_fast && ((direct.is_some() && alone) || !chain.is_empty()) { 0xF << slot::COLOR } else { 0 };
+        // A unit without a level of detail reads s and t lane by lane, q
+        // from fragment 0 where it is constant, and neither r (a 2D
+        // sampler) nor 1/w; the others read all four and 1/w per fragment.
+        let lod_free_coords = units.iter().filter(|a| a.lod_free).fold(0u64, |m, a| m | (0b1100 << (slot::TEX + 4 * a.unit)));
+        let compact_slots = if all_fast { colour | lod_free_coords } else { 0 };
+        let inv_w_compact = all_fast && units.iter().all(|a| a.lod_free);
+        TextureSetup { units, all_fast, exact_rescale: false, direct, chain, compact_slots, inv_w_compact }
     }
 
     pub fn is_active(&self) -> bool {
@@ -177,11 +185,19 @@ impl<'a> TextureSetup<'a> {
     }
 
     /// The slots [`Self::apply_to_span`] reads where they are compact
-    /// (only fragment 0 written): the colour, where the specialised path's
-    /// direct combiner is the only unit to blend. The others must come
-    /// expanded.
+    /// (only fragment 0 written), on the specialised path: the colour,
+    /// where a direct combiner reads it first (the only unit to blend, or
+    /// the first of a chain), and the r and q coordinates of units without
+    /// a level of detail. The others must come expanded.
     pub fn compact_slots_read(&self) -> u64 {
         self.compact_slots
+    }
+
+    /// Whether [`Self::apply_to_span`] takes a compact `inv_w` as it is:
+    /// on the specialised path with no unit that has a level of detail
+    /// (nothing else reads it).
+    pub fn reads_inv_w_compact(&self) -> bool {
+        self.inv_w_compact
     }
 
     /// The texture-coordinate slots the rasterizer must interpolate.
@@ -324,11 +340,14 @@ fn sample_span(a: &ActiveUnit, span: &Span, w: &mut Scratch, live: &[bool; SPAN_
     if a.lod_free {
         // q = 1 at every fragment (it is constant over the triangle, so
         // exactly its vertices' value): s/q = s.
-        let q_is_one = span.constant & (1 << (base + 3)) != 0 && span.attrs[base + 3][0] == 1.0;
-        if q_is_one {
-            undivided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &mut w.st[..len]);
-        } else {
-            divided_coords(&span.attrs[base][..len], &span.attrs[base + 1][..len], &span.attrs[base + 3][..len], &mut w.st[..len]);
+        // A constant q (compact or not) is read from fragment 0.
+        let q = (span.constant & (1 << (base + 3)) != 0).then_some(span.attrs[base + 3][0]);
+        let (s, t) = (&span.attrs[base][..len], &span.attrs[base + 1][..len]);
+        match q {
+            // x / 1 = x, and q = 0 takes the coordinates undivided.
+            Some(q) if q == 1.0 || q == 0.0 => undivided_coords(s, t, &mut w.st[..len]),
+            Some(q) => divided_by(s, t, q, &mut w.st[..len]),
+            None => divided_coords(s, t, &span.attrs[base + 3][..len], &mut w.st[..len]),
         }
         w.lambda[..len].fill(0.0);
     } else {
@@ -350,8 +369,18 @@ crate::cpu::multiversioned! {
     }
 }
 
+crate::cpu::multiversioned! {
+    /// `(s/q, t/q)` lane by lane for one q ≠ 0: [`divided_coords`] where
+    /// every q is that one.
+    fn divided_by(s: &[f64], t: &[f64], q: f64, st: &mut [[f64; 2]]) {
+        for ((o, &s), &t) in st.iter_mut().zip(s).zip(t) {
+            *o = [s / q, t / q];
+        }
+    }
+}
+
 /// `(s, t)` lane by lane: [`divided_coords`] where every q is 1 (x / 1 = x
-/// for every `f64`).
+/// for every `f64`) or 0 (undivided).
 fn undivided_coords(s: &[f64], t: &[f64], st: &mut [[f64; 2]]) {
     for ((o, &s), &t) in st.iter_mut().zip(s).zip(t) {
         *o = [s, t];
@@ -548,6 +577,8 @@ mod tests {
         /// The colour constant over the span and stored compact (only
         /// fragment 0 written): not (0), all four channels (1), alpha (2).
         compact_color: u8,
+        /// 1/w constant over the span and stored compact.
+        compact_inv_w: bool,
     }
 
     fn case() -> impl Strategy<Value = Case> {
@@ -566,9 +597,9 @@ mod tests {
             proptest::collection::vec(-0.05f64..0.05, 2 * 16),
             proptest::collection::vec(proptest::bool::weighted(0.2), SPAN_MAX),
             ((0i32..4, 0i32..4), any::<bool>()),
-            (proptest::collection::vec(0u8..3, MAX_TEXTURE_UNITS), prop_oneof![6 => Just(255.0), 1 => Just(1.0), 1 => Just(31.0), 1 => Just(65535.0)], prop_oneof![2 => Just(0u8), 1 => Just(1u8), 1 => Just(2u8)]),
+            (proptest::collection::vec(0u8..3, MAX_TEXTURE_UNITS), prop_oneof![6 => Just(255.0), 1 => Just(1.0), 1 => Just(31.0), 1 => Just(65535.0)], prop_oneof![2 => Just(0u8), 1 => Just(1u8), 1 => Just(2u8)], any::<bool>()),
         )
-            .prop_map(|(units, len, colors, flat, inv_w, grads, dead, (origin, quad), (constant_q, levels, compact_color))| Case {
+            .prop_map(|(units, len, colors, flat, inv_w, grads, dead, (origin, quad), (constant_q, levels, compact_color, compact_inv_w))| Case {
                 units,
                 len,
                 colors,
@@ -581,6 +612,7 @@ mod tests {
                 constant_q,
                 levels,
                 compact_color,
+                compact_inv_w,
             })
     }
 
@@ -643,12 +675,22 @@ mod tests {
             sp.compact |= 1 << (slot::COLOR + k);
             sp.constant |= 1 << (slot::COLOR + k);
         }
+        // A constant q (and then r, at fragment 0's value) is compact as
+        // the rasterizer hands it on: NaN past fragment 0.
         for (u, &kind) in c.constant_q.iter().enumerate().take(4) {
             if kind > 0 {
-                let q = slot::TEX + 4 * u + 3;
-                sp.attrs[q][..c.len].fill(kind as f64);
-                sp.constant |= 1 << q;
+                let (r, q) = (slot::TEX + 4 * u + 2, slot::TEX + 4 * u + 3);
+                sp.attrs[q][0] = kind as f64;
+                for k in [r, q] {
+                    sp.attrs[k][1..].fill(f64::NAN);
+                    sp.constant |= 1 << k;
+                    sp.compact |= 1 << k;
+                }
             }
+        }
+        if c.compact_inv_w {
+            sp.inv_w[1..].fill(f64::NAN);
+            sp.inv_w_compact = true;
         }
         sp
     }
@@ -676,7 +718,7 @@ mod tests {
         let (mut a, mut b) = (span(c), span(c));
         // As the fragment pipeline expands them for each path.
         a.expand_compact();
-        b.expand_compact_but(fast.compact_slots_read());
+        b.expand_compact_keeping(fast.compact_slots_read(), fast.reads_inv_w_compact());
         let mut live = [true; SPAN_MAX];
         for (l, &d) in live.iter_mut().zip(&c.dead) {
             *l = !d;
@@ -879,7 +921,7 @@ mod tests {
         };
         fb.depth.as_mut().unwrap().data.fill(0x80_0000);
         let mut state = crate::state::State::new(W as i32, 1);
-        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![], origin: (0, 0), lod_eval: LodEvaluation::PerQuad, constant_q: vec![], levels: 255.0, compact_color: 0 };
+        let tc = Case { units: vec![Some(c.unit.clone())], len: 1, colors: vec![], coords: vec![], inv_w: vec![], grads: vec![], dead: vec![], origin: (0, 0), lod_eval: LodEvaluation::PerQuad, constant_q: vec![], levels: 255.0, compact_color: 0, compact_inv_w: false };
         state.texture = texture_state(&tc);
         let pf = &mut state.per_fragment;
         pf.depth_test = true;
