@@ -246,14 +246,21 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
             out[k] = [0.0, 0.0, 0.0, 1.0];
             continue;
         }
-        let mut acc = [0.0f64; 4];
-        for tap in 0..4 {
-            // SAFETY: k < n, so both were written above; the index lies in
-            // 0 ..= last < texels.len().
+        // SAFETY: k < n, so both were written above; the index lies in
+        // 0 ..= last < texels.len().
+        let product = |tap: usize| -> [f64; 4] {
             let (i, w) = unsafe { (index[tap][k].assume_init(), weight[tap][k].assume_init()) };
             let t = unsafe { *lv.texels.get_unchecked(i as usize) };
+            t.map(|c| w * c as f64)
+        };
+        // The sum from +0 in tap order, as `filter` adds: the first
+        // product is the sum so far itself (+0 + x = x for the x ≥ +0 a
+        // weight and a stored texel give), so it starts there.
+        let mut acc = product(0);
+        for tap in 1..4 {
+            let p = product(tap);
             for ch in 0..4 {
-                acc[ch] += w * t[ch] as f64;
+                acc[ch] += p[ch];
             }
         }
         out[k] = acc;
