@@ -212,6 +212,8 @@ pub struct DepthTest {
 pub struct FragmentState {
     /// Function and reference, converted like an alpha value (§4.1.4).
     pub alpha_test: Option<(GLenum, f64)>,
+    /// The same test over the 8-bit alpha levels, for the 8-bit path.
+    pub alpha_levels: Option<alpha_test::Levels>,
     pub stencil: Option<StencilState>,
     pub depth: Option<DepthTest>,
     /// Blending, when on and no logic op replaces it (§4.1.10).
@@ -277,8 +279,10 @@ impl FragmentState {
         }
         let depth = (pf.depth_test && fb.depth.is_some()).then_some(DepthTest { func: pf.depth_func, write: pf.depth_mask });
         attr_mask.depth = depth.is_some();
+        let alpha_test = pf.alpha_test.then(|| (pf.alpha_func, quantize(pf.alpha_ref as f64)));
         FragmentState {
-            alpha_test: pf.alpha_test.then(|| (pf.alpha_func, quantize(pf.alpha_ref as f64))),
+            alpha_test,
+            alpha_levels: alpha_test.map(|(func, reference)| alpha_test::Levels::new(func, reference)),
             stencil: (pf.stencil_test && fb.stencil.is_some()).then_some(pf.stencil),
             depth,
             blend: (pf.blend && !(pf.color_logic_op && color_max.is_some())).then_some(pf.blend_state),

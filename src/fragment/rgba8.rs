@@ -151,13 +151,12 @@ crate::cpu::multiversioned! {
 
         // Alpha test, then depth: which fragments survive.
         live[..len].fill(true);
-        if let Some((func, reference)) = fs.alpha_test {
-            let test = |a: u32| super::compare(func, a as f64 / 255.0, reference);
+        if let Some(levels) = fs.alpha_levels {
             if uniform {
-                live[..len].fill(test(src[3][0]));
+                live[..len].fill(levels.passes(src[3][0]));
             } else {
                 for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
-                    *l = test(a);
+                    *l = levels.passes(a);
                 }
             }
         }
