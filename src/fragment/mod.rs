@@ -319,7 +319,20 @@ pub struct FragmentPipeline<'a> {
     /// Uniform runs are stored at once: the 8-bit path with no test, blend
     /// or texture.
     stores_runs: bool,
+    /// The pixels of the primitive before this one, `[x0, x1, y0, y1]`
+    /// inclusive ([`FragmentSink::expect`]).
+    previous: [i32; 4],
 }
+
+/// How close to the primitive before it (in pixels, on each side) a
+/// primitive's rectangle lies when [`FragmentSink::expect`] fetches
+/// nothing ahead: a mesh drawn in order moves to a neighbour whose rows
+/// the last primitives brought into the cache, and the hint then only
+/// costs its loop (the per-vertex-colour and lit meshes, one thread: 6 %
+/// faster without it; 23.32 -> 21.89 and 27.01 -> 25.43 ms fastest of 120
+/// and 80 alternating frames). Scattered small triangles keep it (the
+/// 100,000-triangle scenes: 12-16 % slower without it).
+const NEIGHBOUR_PIXELS: i32 = 32;
 
 impl<'a> FragmentPipeline<'a> {
     pub fn new(fb: &'a mut Framebuffer, state: &'a FragmentState, textures: &'a texturing::TextureSetup<'a>) -> Self {
@@ -327,7 +340,7 @@ impl<'a> FragmentPipeline<'a> {
         let reads_compact = texture_scratch.is_none() && matches!(state.path, SpanPath::Rgba8(_));
         let plain = matches!(state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: false, blend: false }));
         let stores_runs = reads_compact && plain && state.alpha_test.is_none();
-        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs }
+        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, previous: [i32::MIN; 4] }
     }
 }
 
@@ -337,7 +350,12 @@ impl FragmentSink for FragmentPipeline<'_> {
     }
 
     fn expect(&mut self, x0: i32, x1: i32, y0: i32, y1: i32) {
-        self.fb.prefetch(x0, x1, y0, y1);
+        let [px0, px1, py0, py1] = self.previous;
+        let near = |a0: i32, a1: i32, b0: i32, b1: i32| a0 <= b1.saturating_add(NEIGHBOUR_PIXELS) && b0 <= a1.saturating_add(NEIGHBOUR_PIXELS);
+        if !(near(x0, x1, px0, px1) && near(y0, y1, py0, py1)) {
+            self.fb.prefetch(x0, x1, y0, y1);
+        }
+        self.previous = [x0, x1, y0, y1];
     }
 
     fn uniform_run(&mut self, x: i32, y: i32, len: usize) -> bool {
