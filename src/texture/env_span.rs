@@ -521,15 +521,7 @@ fn own_term<const WIDE: bool, const SNAP: bool, const KIND: u8>(t: f64, p: f64, 
 /// `PARTS` says which components `parts` are: [`OWN`] (stored red, green,
 /// blue), [`FIRST`] (stored component 0 thrice) or [`ANY`]; `SNAP`: `s > 1`.
 #[inline(always)]
-fn dot3_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const PARTS: u8>(
-    d: &Direct,
-    parts: [SourceComponent; 3],
-    texels: &[[f64; 4]],
-    s: f64,
-    len: usize,
-    color: &mut Lanes,
-    by: impl Fn(f64) -> f64,
-) {
+fn dot3_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const PARTS: u8>(d: &Direct, parts: [SourceComponent; 3], texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
     let n = len.min(texels.len()).min(SPAN_MAX);
     let alpha_dot = matches!(d.terms[3], Term::Dot3(_));
     let [r, g, b, a] = color;
