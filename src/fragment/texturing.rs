@@ -338,9 +338,8 @@ fn sample_span(a: &ActiveUnit, span: &Span, w: &mut Scratch, live: &[bool; SPAN_
     let Some(smp) = &a.fast else { return };
     let base = slot::TEX + 4 * a.unit;
     if a.lod_free {
-        // q = 1 at every fragment (it is constant over the triangle, so
-        // exactly its vertices' value): s/q = s.
-        // A constant q (compact or not) is read from fragment 0.
+        // A q constant over the triangle (exactly its vertices' value at
+        // every fragment) is read from fragment 0, compact or not.
         let q = (span.constant & (1 << (base + 3)) != 0).then_some(span.attrs[base + 3][0]);
         let (s, t) = (&span.attrs[base][..len], &span.attrs[base + 1][..len]);
         match q {

@@ -57,7 +57,7 @@ fn texture_source_span_of<const WIDE: bool, const SNAP: bool>(texels: &[[f64; 4]
     let texels = &texels[..n];
     let [r, g, b, a] = out;
     let (r, g, b, a) = (&mut r[..n], &mut g[..n], &mut b[..n], &mut a[..n]);
-    let level = |c: f64| if SNAP { env::snap_to_level_on::<WIDE>(c * s) } else { c * s };
+    let level = |c: f64| level_of::<WIDE, SNAP>(c, s);
     match base {
         BaseFormat::Rgba | BaseFormat::Rgb => {
             // The four components of a texel in one iteration, so that
@@ -367,6 +367,13 @@ impl Direct {
     }
 }
 
+/// [`env::to_levels_on`] with its test of `s` taken out of the caller's
+/// loop: `SNAP` is `s > 1`.
+#[inline(always)]
+fn level_of<const WIDE: bool, const SNAP: bool>(c: f64, s: f64) -> f64 {
+    if SNAP { env::snap_to_level_on::<WIDE>(c * s) } else { c * s }
+}
+
 /// A texture-source component of texel `t` in units of `s` (table 3.21,
 /// as [`env::texture_source`] gives it).
 #[inline(always)]
@@ -502,7 +509,7 @@ fn own_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const R
 /// with its target features).
 #[inline(always)]
 fn own_term<const WIDE: bool, const SNAP: bool, const KIND: u8>(t: f64, p: f64, s: f64, scale: f64, by: &impl Fn(f64) -> f64) -> f64 {
-    let level = if SNAP { env::snap_to_level_on::<WIDE>(t * s) } else { t * s };
+    let level = level_of::<WIDE, SNAP>(t, s);
     let x = match KIND {
         TEXEL => level,
         PRIMARY => p,
@@ -534,7 +541,7 @@ fn dot3_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const 
     let lanes = r[..n].iter_mut().zip(&mut g[..n]).zip(&mut b[..n]).zip(&mut a[..n]);
     for (t, (((r, g), b), a)) in texels[..n].iter().zip(lanes) {
         let p = if COMPACT == 2 { [first[0], first[1], first[2]] } else { [*r, *g, *b] };
-        let level = |c: f64| if SNAP { env::snap_to_level_on::<WIDE>(c * s) } else { c * s };
+        let level = |c: f64| level_of::<WIDE, SNAP>(c, s);
         let x = match PARTS {
             OWN => [level(t[0]), level(t[1]), level(t[2])],
             FIRST => [level(t[0]); 3],
