@@ -178,15 +178,18 @@ crate::cpu::multiversioned! {
 fn linear_taps_lane<const W: u8, const WIDE: bool>(s: f64, n: i32) -> ([i32; 2], f64) {
     let x = sample::scaled::<WIDE>(wrap_of(W), s, n) - 0.5;
     let f = crate::numeric::floor_on::<WIDE>(x);
-    // f lies in [−3, N + 2] (the scaled coordinate is in [−2, N + 2] and
-    // never NaN); the bounds, written as comparisons, make that local (a
-    // NaN becomes the lower one) and change no value that can occur.
-    let (lo, hi) = (-8.0, n as f64 + 8.0);
+    // f lies in [−1, N − 1]: these wrap modes put the scaled coordinate in
+    // [0, N] (never NaN), so x in [−½, N − ½]. The bounds, written as
+    // comparisons, make that local (a NaN becomes the lower one) and change
+    // no value that can occur.
+    let (lo, hi) = (-1.0, n as f64 - 1.0);
     let fc = if f > lo { f } else { lo };
     let fc = if fc < hi { fc } else { hi };
-    // SAFETY: fc is finite and within [−8, N + 8], N < 2³⁰, so it fits an i32.
+    // SAFETY: fc is finite and within [−1, N − 1], N < 2³⁰, so it fits an i32.
     let i0 = unsafe { fc.to_int_unchecked::<i32>() };
     let i1 = i0.wrapping_add(1);
+    // Both taps in [0, N − 1] for any input: i₀ ∈ [−1, N − 1] and
+    // i₁ ∈ [0, N], one add or subtract for REPEAT, a clamp for the others.
     let taps = if W == REPEAT {
         [if i0 < 0 { i0.wrapping_add(n) } else { i0 }, if i1 >= n { i1.wrapping_sub(n) } else { i1 }]
     } else {
@@ -218,7 +221,6 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
         out[..n].fill([0.0, 0.0, 0.0, 1.0]);
         return;
     }
-    let last = (lv.texels.len() - 1).min(i32::MAX as usize) as i32;
     // The taps of coordinates past the span's end, where `st` has them, up
     // to a multiple of four: computed and never read, so that the
     // vectorised loop below needs no scalar remainder (any coordinate,
@@ -232,9 +234,7 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
         let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(st[k][0]), nan0(st[k][1])], LINEAR);
         for tap in 0..4 {
-            // The clamp changes no index (the wrap keeps them in the image);
-            // it lets the sums below read without a bounds check.
-            index[tap][k].write(i[tap].max(0).min(last));
+            index[tap][k].write(i[tap]);
             weight[tap][k].write(w[tap]);
         }
     }
@@ -247,7 +247,7 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
             continue;
         }
         // SAFETY: k < n, so both were written above; the index lies in
-        // 0 ..= last < texels.len().
+        // 0 .. texels.len() ([`taps`]).
         let product = |tap: usize| -> [f64; 4] {
             let (i, w) = unsafe { (index[tap][k].assume_init(), weight[tap][k].assume_init()) };
             let t = unsafe { *lv.texels.get_unchecked(i as usize) };
@@ -276,6 +276,11 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
 /// `+0`, they give `filter`'s bits: `filter` skips a tap of weight 0, and
 /// adding `0 · t = +0` to a sum of non-negative products leaves it as it
 /// is (stored texels are finite and non-negative).
+///
+/// Every index lies in `0 .. w · h`, the level's texel count, for any
+/// coordinate: each axis's taps are in `[0, N − 1]` ([`linear_taps_lane`];
+/// `nearest_index` wraps or clamps into the image for these modes), so
+/// `j · w + i ≤ (h − 1) · w + w − 1`.
 #[inline(always)]
 fn taps<const WS: u8, const WT: u8, const WIDE: bool>(lv: &Level<'_>, st: [f64; 2], linear: bool) -> ([i32; 4], [f64; 4]) {
     // Indices are below w · h ≤ (2¹² + 2)², so the i32 products are exact.
