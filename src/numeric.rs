@@ -23,6 +23,25 @@ pub fn floor(x: f64) -> f64 {
     f.copysign(x)
 }
 
+/// `x.round()` (half-way cases away from zero), bit for bit for every
+/// number, without a
+/// libm call: no x86-64 instruction rounds that way, so `f64::round` is a
+/// call on every copy.
+///
+/// With `a = |x|` and `f = ⌊a⌋` ([`floor`]), `a − f` is exact (f = 0, or
+/// `a/2 ≤ f ≤ a` for a ≥ 1) and says whether a lies half-way or more to
+/// `f + 1`, which is exact below 2⁵². Every other f64 (|x| ≥ 2⁵², ±∞, NaN)
+/// is its own rounding: there `f = a` and the test is false (∞ − ∞ is NaN).
+/// The result has the sign of x (−0.3 gives −0.0); a NaN stays a NaN
+/// (a signalling one is not made quiet, as `f64::round` makes it).
+#[inline(always)]
+pub fn round(x: f64) -> f64 {
+    let a = x.abs();
+    let f = floor(a);
+    let r = if a - f >= 0.5 { f + 1.0 } else { f };
+    r.copysign(x)
+}
+
 /// [`floor`] where the caller may be a wide (AVX2 or AVX-512) copy of a multiversioned
 /// loop (`WIDE`, see [`crate::cpu::multiversioned`]): there `f64::floor`
 /// is one SSE4.1 round instruction, which vectorises; in the baseline copy
@@ -39,10 +58,10 @@ pub fn floor_on<const WIDE: bool>(x: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
-    use super::floor;
+    use super::{floor, round};
 
     #[test]
-    fn floor_matches_the_standard_floor_bit_for_bit() {
+    fn floor_and_round_match_the_standard_ones_bit_for_bit() {
         let mut v = vec![0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 1e-300, -1e-300, 2.5, -2.5, 4.5e15, -4.5e15, 1e300, -1e300];
         // Around 2⁵² and the halves, where rounding to an integer ties.
         for k in -64i64..64 {
@@ -61,8 +80,14 @@ mod tests {
         }
         for x in v {
             assert_eq!(floor(x).to_bits(), x.floor().to_bits(), "{x:e}");
+            if x.is_nan() {
+                assert!(round(x).is_nan());
+            } else {
+                assert_eq!(round(x).to_bits(), x.round().to_bits(), "{x:e}");
+            }
         }
         assert!(floor(f64::NAN).is_nan());
+        assert!(round(f64::NAN).is_nan());
     }
 }
 

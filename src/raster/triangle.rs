@@ -23,7 +23,8 @@ struct Fixed {
 }
 
 fn snap(v: &Corner) -> Fixed {
-    Fixed { x: (v.x * SUBPIXEL_SCALE).round() as i64, y: (v.y * SUBPIXEL_SCALE).round() as i64 }
+    let round = crate::numeric::round;
+    Fixed { x: round(v.x * SUBPIXEL_SCALE) as i64, y: round(v.y * SUBPIXEL_SCALE) as i64 }
 }
 
 /// One edge function `E(p) = (b.x − a.x)(p.y − a.y) − (b.y − a.y)(p.x − a.x)`.
