@@ -349,15 +349,18 @@ crate::cpu::multiversioned! {
         }
         // Perspective-correct weights (§3.5.1, equation 3.4).
         if it.perspective {
-            for i in 0..len {
-                let t0 = (1.0 - l1[i] - l2[i]) * it.q[0];
-                let t1 = l1[i] * it.q[1];
-                let t2 = l2[i] * it.q[2];
+            // Zipped, as above: indexed, the loop kept the bounds checks'
+            // exit and ran its last one to eight fragments one by one.
+            let weights = l1[..len].iter_mut().zip(&mut l2[..len]);
+            for ((a, b), w) in weights.zip(&mut span.inv_w[..len]) {
+                let t0 = (1.0 - *a - *b) * it.q[0];
+                let t1 = *a * it.q[1];
+                let t2 = *b * it.q[2];
                 let sum = t0 + t1 + t2;
                 let inv = 1.0 / sum;
-                span.inv_w[i] = sum;
-                l1[i] = t1 * inv;
-                l2[i] = t2 * inv;
+                *w = sum;
+                *a = t1 * inv;
+                *b = t2 * inv;
             }
         } else {
             span.inv_w[0] = it.q[0];
