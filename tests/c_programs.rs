@@ -833,6 +833,19 @@ fn every_program_renders_the_same_bytes_for_any_thread_count_and_simd_width() {
     }
 }
 
+/// A process that has drawn on the thread pool forks; parent and child
+/// both draw again, on two threads for every batch, and get the first
+/// frame's bytes. The child has none of the pool's threads, so work handed
+/// to them would never run: it must draw with threads of its own.
+#[test]
+fn a_forked_child_draws_on_threads_of_its_own_and_gets_the_same_bytes() {
+    let dir = work_dir("fork_after_threads");
+    let exe = cprog::compile(&source("process/fork_after_threads.c"), &Link::Softgl(lib_dir()), &dir).unwrap_or_else(|e| panic!("{e}"));
+    let env = [("SOFTGL_THREADS", "2"), ("SOFTGL_THREAD_MIN_PIXELS", "0")];
+    let run = cprog::run(&exe, &[] as &[&str], &env).unwrap_or_else(|e| panic!("{e}"));
+    assert!(run.stdout.contains("parent and child drew the same bytes"), "{}", run.stdout);
+}
+
 /// One 256 × 256 frame of the compiled bench scene `exe` (from `src`) under
 /// `env`, kept in `dir` as `<scene>-<tag>.pam` (so both sides of a failed
 /// comparison are on disk).

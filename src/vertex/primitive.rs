@@ -757,6 +757,26 @@ fn thread_count() -> usize {
     *THREAD_COUNT.get_or_init(|| requested_threads().unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())).min(64))
 }
 
+/// The threads that draw a batch's bands beside the calling thread
+/// ([`render`]): [`thread_count`] − 1 of them, started once, on the first
+/// batch that uses them. `None` if they cannot be started, or in a child
+/// of the process that started them (a `fork` copies none of its threads,
+/// so work handed to them would never run): the draw then starts threads
+/// of its own.
+fn pool() -> Option<&'static rayon_core::ThreadPool> {
+    static POOL: std::sync::OnceLock<Option<(rayon_core::ThreadPool, libc::pid_t)>> = std::sync::OnceLock::new();
+    // SAFETY: getpid has no preconditions and cannot fail.
+    let pid = unsafe { libc::getpid() };
+    let (pool, owner) = POOL
+        .get_or_init(|| {
+            let workers = thread_count().saturating_sub(1).max(1);
+            let pool = rayon_core::ThreadPoolBuilder::new().num_threads(workers).thread_name(|k| format!("softgl-{k}")).build().ok()?;
+            Some((pool, pid))
+        })
+        .as_ref()?;
+    (*owner == pid).then_some(pool)
+}
+
 /// [`thread_count`], once something has asked for it.
 static THREAD_COUNT: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
 
@@ -1193,12 +1213,28 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
             }
             samples
         };
-        std::thread::scope(|scope| {
-            // The calling thread draws too; the others get a thread each.
-            let handles: Vec<_> = (1..n).map(|t| scope.spawn(move || draw(t))).collect();
-            let mine = draw(0);
-            samples = mine + handles.into_iter().map(|h| h.join().unwrap_or(0)).sum::<u64>();
-        });
+        let others = std::sync::atomic::AtomicU64::new(0);
+        let draw = &draw;
+        let others_ref = &others;
+        let mine = match pool() {
+            // The calling thread draws too; the others run on the pool's
+            // threads, which outlive the draw (a thread started per draw
+            // took 50 to 200 µs to begin, against draws of about a
+            // millisecond in the DOT3 scene).
+            Some(pool) => pool.in_place_scope(|scope| {
+                for t in 1..n {
+                    scope.spawn(move |_| {
+                        others_ref.fetch_add(draw(t), std::sync::atomic::Ordering::Relaxed);
+                    });
+                }
+                draw(0)
+            }),
+            None => std::thread::scope(|scope| {
+                let handles: Vec<_> = (1..n).map(|t| scope.spawn(move || draw(t))).collect();
+                draw(0) + handles.into_iter().map(|h| h.join().unwrap_or(0)).sum::<u64>()
+            }),
+        };
+        samples = mine + others.into_inner();
     });
     if !done {
         samples = rasterize_jobs(jobs, fb, fs, textures, tri_rect, rect, all, stipple);
