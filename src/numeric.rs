@@ -24,9 +24,8 @@ pub fn floor(x: f64) -> f64 {
 }
 
 /// `x.round()` (half-way cases away from zero), bit for bit for every
-/// number, without a
-/// libm call: no x86-64 instruction rounds that way, so `f64::round` is a
-/// call on every copy.
+/// number, without a libm call: no x86-64 instruction rounds that way, so
+/// `f64::round` is a call on every copy.
 ///
 /// With `a = |x|` and `f = ⌊a⌋` ([`floor`]), `a − f` is exact (f = 0, or
 /// `a/2 ≤ f ≤ a` for a ≥ 1) and says whether a lies half-way or more to
