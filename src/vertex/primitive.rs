@@ -1213,28 +1213,30 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
             }
             samples
         };
-        let others = std::sync::atomic::AtomicU64::new(0);
         let draw = &draw;
-        let others_ref = &others;
-        let mine = match pool() {
+        samples = match pool() {
             // The calling thread draws too; the others run on the pool's
             // threads, which outlive the draw (a thread started per draw
             // took 50 to 200 µs to begin, against draws of about a
             // millisecond in the DOT3 scene).
-            Some(pool) => pool.in_place_scope(|scope| {
-                for t in 1..n {
-                    scope.spawn(move |_| {
-                        others_ref.fetch_add(draw(t), std::sync::atomic::Ordering::Relaxed);
-                    });
-                }
-                draw(0)
-            }),
+            Some(pool) => {
+                let others = std::sync::atomic::AtomicU64::new(0);
+                let others_ref = &others;
+                let mine = pool.in_place_scope(|scope| {
+                    for t in 1..n {
+                        scope.spawn(move |_| {
+                            others_ref.fetch_add(draw(t), std::sync::atomic::Ordering::Relaxed);
+                        });
+                    }
+                    draw(0)
+                });
+                mine + others.into_inner()
+            }
             None => std::thread::scope(|scope| {
                 let handles: Vec<_> = (1..n).map(|t| scope.spawn(move || draw(t))).collect();
                 draw(0) + handles.into_iter().map(|h| h.join().unwrap_or(0)).sum::<u64>()
             }),
         };
-        samples = mine + others.into_inner();
     });
     if !done {
         samples = rasterize_jobs(jobs, fb, fs, textures, tri_rect, rect, all, stipple);
