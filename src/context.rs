@@ -69,6 +69,8 @@ pub struct Context {
     pub destroyed: bool,
     /// How draws share the framebuffer's rows between two threads.
     pub band_balance: crate::vertex::primitive::BandBalance,
+    /// Vectors a draw fills and empties, kept for the next.
+    pub draw_scratch: crate::vertex::primitive::DrawScratch,
 }
 
 impl Context {
@@ -84,6 +86,7 @@ impl Context {
             derived: Default::default(),
             destroyed: false,
             band_balance: Default::default(),
+            draw_scratch: Default::default(),
         }
     }
 

@@ -1335,3 +1335,151 @@ fn draw_elements_clips_shared_vertices_as_it_clips_unshared_ones() {
     assert!(!drawn(2, 60) && !drawn(94, 60), "beyond the far and near planes nothing is drawn");
     assert!(shared == unshared, "glDrawElements clips differently from glDrawArrays on the same vertices");
 }
+
+/// An 8 × 8 two-colour checker, bound to unit `unit` and enabled there.
+fn bind_checker(unit: GLenum, a: [u8; 4], b: [u8; 4]) {
+    let texels: Vec<u8> = (0..64).flat_map(|i| if (i % 8 + i / 8) % 2 == 0 { a } else { b }).collect();
+    glActiveTextureARB(unit);
+    let mut name = 0;
+    unsafe { glGenTextures(1, &mut name) };
+    glBindTexture(GL_TEXTURE_2D, name);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32);
+    unsafe { glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA as i32, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.as_ptr().cast()) };
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE as i32);
+    glEnable(GL_TEXTURE_2D);
+    glActiveTextureARB(GL_TEXTURE0_ARB);
+}
+
+/// A pseudo-random value in [0, 1) from `i` (the same in every context).
+fn scatter(i: usize, k: usize) -> f32 {
+    (((i * 2654435761 + k * 40503) >> 7) % 1000) as f32 / 1000.0
+}
+
+/// Draws that each consume another set of attributes, along the paths a
+/// draw can take: glBegin/glEnd (recorded, and long enough to go in
+/// chunks), array draws held whole, in chunks and through indices.
+/// Each sets up and restores its own state, on a 64 × 64 pixel projection.
+const SEQUENCE_DRAWS: [(&str, fn()); 6] = [
+    ("a fogged, textured, smooth-coloured fan", || {
+        bind_checker(GL_TEXTURE0_ARB, [250, 240, 20, 255], [10, 60, 200, 255]);
+        glEnable(GL_FOG);
+        glFogi(GL_FOG_MODE, GL_LINEAR as i32);
+        glFogf(GL_FOG_START, 0.0);
+        glFogf(GL_FOG_END, 2.0);
+        glBegin(GL_TRIANGLE_FAN);
+        for k in 0..7 {
+            let a = k as f32 * 0.9;
+            let (x, y) = if k == 0 { (32.0, 32.0) } else { (32.0 + 30.0 * a.cos(), 32.0 + 30.0 * a.sin()) };
+            glColor4f(scatter(k, 0), scatter(k, 1), scatter(k, 2), 1.0);
+            glTexCoord2f(x / 20.0, y / 23.0);
+            glVertex3f(x, y, -scatter(k, 3));
+        }
+        glEnd();
+    }),
+    ("a smooth-coloured strip from arrays", || {
+        let xyz: Vec<f32> = (0..12).flat_map(|i| [4.0 + i as f32 * 5.0, if i % 2 == 0 { 5.0 } else { 58.0 }, 0.0]).collect();
+        let rgba: Vec<f32> = (0..12).flat_map(|i| [scatter(i, 4), scatter(i, 5), scatter(i, 6), 1.0]).collect();
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
+        glColorPointer(4, GL_FLOAT, 0, rgba.as_ptr().cast());
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 12);
+    }),
+    ("6,000 small triangles from arrays, in chunks", || {
+        let (mut xyz, mut rgba) = (Vec::new(), Vec::new());
+        for t in 0..2000 {
+            let (cx, cy) = (scatter(t, 7) * 60.0 + 2.0, scatter(t, 8) * 60.0 + 2.0);
+            for k in 0..3 {
+                let a = k as f32 * 2.1 + scatter(t, 9);
+                xyz.extend([cx + 3.0 * a.cos(), cy + 3.0 * a.sin(), 0.0]);
+                rgba.extend([scatter(t, k), scatter(t, k + 3), scatter(t, k + 6), 255.0].map(|c| (c * 255.0) as u8));
+            }
+        }
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
+        glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba.as_ptr().cast());
+        glDrawArrays(GL_TRIANGLES, 0, 6000);
+    }),
+    ("a smooth-coloured line loop", || {
+        glBegin(GL_LINE_LOOP);
+        for k in 0..9 {
+            let a = k as f32 * 0.7;
+            glColor3f(scatter(k, 10), scatter(k, 11), 1.0);
+            glVertex2f(32.0 + 25.0 * a.cos(), 32.0 + 20.0 * a.sin());
+        }
+        glEnd();
+    }),
+    ("an indexed grid on two texture units", || {
+        bind_checker(GL_TEXTURE0_ARB, [255, 255, 255, 255], [90, 90, 90, 255]);
+        bind_checker(GL_TEXTURE1_ARB, [255, 120, 0, 255], [0, 200, 255, 255]);
+        let (mut xyz, mut st, mut indices) = (Vec::new(), Vec::new(), Vec::new());
+        for j in 0..9 {
+            for i in 0..9 {
+                xyz.extend([i as f32 * 7.5 + 2.0, j as f32 * 7.5 + 2.0, 0.0f32]);
+                st.extend([i as f32 * 0.3, j as f32 * 0.25]);
+            }
+        }
+        for j in 0..8u32 {
+            for i in 0..8u32 {
+                let k = j * 9 + i;
+                indices.extend([k, k + 1, k + 10, k, k + 10, k + 9]);
+            }
+        }
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
+        for unit in [GL_TEXTURE0_ARB, GL_TEXTURE1_ARB] {
+            glClientActiveTextureARB(unit);
+            glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+            glTexCoordPointer(2, GL_FLOAT, 0, st.as_ptr().cast());
+        }
+        glClientActiveTextureARB(GL_TEXTURE0_ARB);
+        glColor3f(0.9, 0.8, 0.7);
+        unsafe { glDrawElements(GL_TRIANGLES, indices.len() as GLsizei, GL_UNSIGNED_INT, indices.as_ptr().cast()) };
+    }),
+    ("5,001 lit vertices from glBegin/glEnd, in chunks", || {
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as i32);
+        glBegin(GL_TRIANGLES);
+        for t in 0..1667 {
+            let (cx, cy) = (scatter(t, 12) * 60.0 + 2.0, scatter(t, 13) * 60.0 + 2.0);
+            for k in 0..3 {
+                let a = k as f32 * 2.1 * if t % 2 == 0 { 1.0 } else { -1.0 };
+                glNormal3f(scatter(t, k) - 0.5, scatter(t, k + 1) - 0.5, 1.0);
+                glVertex2f(cx + 4.0 * a.cos(), cy + 4.0 * a.sin());
+            }
+        }
+        glEnd();
+    }),
+];
+
+/// A context keeps a draw's vertex and job vectors for the next draw, which
+/// may consume other attributes and take another path: every draw of a
+/// sequence gives the bytes it gives as the first draw of a fresh context.
+#[test]
+fn each_draw_of_a_sequence_gives_the_bytes_it_gives_in_a_fresh_context() {
+    let run = |o: &Offscreen, draw: fn()| {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glPushAttrib(GL_ALL_ATTRIB_BITS);
+        glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
+        draw();
+        glPopClientAttrib();
+        glPopAttrib();
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        snapshot(o)
+    };
+    let in_sequence: Vec<Vec<u8>> = {
+        let o = Offscreen::new(64, 64);
+        o.pixel_projection();
+        SEQUENCE_DRAWS.iter().map(|&(_, draw)| run(&o, draw)).collect()
+    };
+    for (&(name, draw), after_others) in SEQUENCE_DRAWS.iter().zip(&in_sequence) {
+        let o = Offscreen::new(64, 64);
+        o.pixel_projection();
+        let first = run(&o, draw);
+        assert!(first.chunks(4).filter(|p| p[..3] != [0, 0, 0]).count() > 100, "{name} draws something");
+        assert!(first == *after_others, "{name} differs after the other draws");
+    }
+}

@@ -228,7 +228,8 @@ impl Context {
             );
             return Ok(());
         }
-        let (mut store, mut order): (Vec<Vertex>, Vec<u32>) = (Vec::new(), Vec::new());
+        let mut store = std::mem::take(&mut self.draw_scratch.vertices);
+        let mut order = std::mem::take(&mut self.draw_scratch.order);
         store.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
         if may_repeat {
             order.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
@@ -237,6 +238,7 @@ impl Context {
             // An index past the checked memory: drop the whole draw rather
             // than read outside the client's arrays.
             if !element(&self.derived, &self.state, i, 0, &mut store, &mut order) {
+                self.draw_scratch.keep(store, order);
                 return Ok(());
             }
         }
@@ -245,6 +247,7 @@ impl Context {
         } else {
             self.draw(mode, &store);
         }
+        self.draw_scratch.keep(store, order);
         Ok(())
     }
 }

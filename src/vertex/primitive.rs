@@ -227,7 +227,15 @@ impl Context {
         } else {
             &fs
         };
-        let mut jobs = JobList::new(fs.attr_mask, pixel_weight(fs, &textures));
+        let mut kept = std::mem::take(&mut self.draw_scratch);
+        let mut jobs = match kept.jobs.take() {
+            Some(mut j) => {
+                j.reset(fs.attr_mask, pixel_weight(fs, &textures));
+                j
+            }
+            None => JobList::new(fs.attr_mask, pixel_weight(fs, &textures)),
+        };
+        let (chunk, order) = (&mut kept.vertices, &mut kept.order);
         let fb = &mut self.framebuffer;
         let r = &state.rasterization;
         let stipple = r.polygon_stipple.then_some(&r.polygon_stipple_pattern);
@@ -285,9 +293,10 @@ impl Context {
                 VertexSource::All(vertices) => primitives(Sequence::new(vertices, &[]), &mut jobs, &mut batches),
                 VertexSource::Ordered(store, order) => primitives(Sequence::new(store, order), &mut jobs, &mut batches),
                 VertexSource::Chunks(mut next) => {
-                    let (mut chunk, mut order) = (Vec::new(), Vec::new());
-                    while next(derived, state, &mut chunk, &mut order) {
-                        primitives(Sequence::new(&chunk, &order), &mut jobs, &mut batches);
+                    chunk.clear();
+                    order.clear();
+                    while next(derived, state, chunk, order) {
+                        primitives(Sequence::new(chunk, order), &mut jobs, &mut batches);
                         chunk.clear();
                         order.clear();
                     }
@@ -296,6 +305,8 @@ impl Context {
             batches.submit(&mut jobs, true);
             batches.finish()
         });
+        kept.jobs = Some(jobs);
+        self.draw_scratch = kept.emptied();
         if let Some(t) = times {
             self.band_balance.update(t);
         }
@@ -617,6 +628,14 @@ struct JobList {
 
 impl JobList {
     fn new(mask: AttrMask, pixel_weight: f64) -> Self {
+        let mut list = JobList::new_empty(mask, pixel_weight);
+        list.jobs.reserve(JOB_BATCH);
+        list.attrs.reserve(JOB_BATCH * 3 * list.width);
+        list
+    }
+
+    /// A list with no memory reserved.
+    fn new_empty(mask: AttrMask, pixel_weight: f64) -> Self {
         let mut sources = [[0; slot::COUNT]; 2];
         let mut width = 0;
         for (k, s) in mask.iter().enumerate().take(slot::COUNT) {
@@ -624,7 +643,7 @@ impl JobList {
             sources[1][k] = source_slot(s, true);
             width = k + 1;
         }
-        JobList { jobs: Vec::with_capacity(JOB_BATCH), attrs: Vec::with_capacity(JOB_BATCH * 3 * width), mask, width, sources, triangle_area: 0.0, pixel_weight }
+        JobList { jobs: Vec::new(), attrs: Vec::new(), mask, width, sources, triangle_area: 0.0, pixel_weight }
     }
 
     /// Adds a triangle's job, counting its bounding box (unclipped, where
@@ -674,6 +693,56 @@ impl JobList {
         self.jobs.clear();
         self.attrs.clear();
         self.triangle_area = 0.0;
+    }
+
+    /// Empties the list for a draw of another attribute mask and pixel
+    /// weight, keeping its memory.
+    fn reset(&mut self, mask: AttrMask, pixel_weight: f64) {
+        let fresh = JobList::new_empty(mask, pixel_weight);
+        self.clear();
+        (self.mask, self.width, self.sources, self.pixel_weight) = (fresh.mask, fresh.width, fresh.sources, fresh.pixel_weight);
+    }
+}
+
+/// A draw's working vectors, kept by the context from one draw to the
+/// next, emptied but with their memory: a vertex chunk holds up to
+/// [`DRAW_CHUNK`](crate::vertex::arrays::DRAW_CHUNK) vertices of a few
+/// hundred bytes and a batch of jobs about 900 KiB, and memory the
+/// allocator takes back and hands out again is faulted in again, page by
+/// page, at every draw (about a hundred faults a frame in the billboard
+/// scene). A vertex vector that grew past [`KEPT_VERTICES`] (a large
+/// strip's vertices, drawn as one) is let go.
+#[derive(Default)]
+pub struct DrawScratch {
+    /// Transformed vertices: a chunk's, or an array draw's whole store.
+    pub vertices: Vec<Vertex>,
+    /// Their order, where the primitives read them by position.
+    pub order: Vec<u32>,
+    jobs: Option<JobList>,
+}
+
+/// The most vertices [`DrawScratch`] keeps memory for: one chunk's, as a
+/// vector grows by doubling.
+const KEPT_VERTICES: usize = crate::vertex::arrays::DRAW_CHUNK.next_power_of_two();
+
+impl DrawScratch {
+    /// Takes back an array draw's store and order.
+    pub fn keep(&mut self, vertices: Vec<Vertex>, order: Vec<u32>) {
+        (self.vertices, self.order) = (vertices, order);
+        *self = std::mem::take(self).emptied();
+    }
+
+    /// Itself emptied, its vectors kept unless they grew too large.
+    pub fn emptied(mut self) -> Self {
+        self.vertices.clear();
+        self.order.clear();
+        if self.vertices.capacity() > KEPT_VERTICES {
+            self.vertices = Vec::new();
+        }
+        if self.order.capacity() > KEPT_VERTICES {
+            self.order = Vec::new();
+        }
+        self
     }
 }
 
