@@ -49,6 +49,9 @@ impl Framebuffer {
         if let (Some((rgba, mask)), Some(cb)) = (req.color, self.color.as_mut()) {
             let channels = if cb.layout.has_alpha { 4 } else { 3 };
             if mask[..channels].iter().all(|&m| m) {
+                if (r.x1 - r.x0, r.y1 - r.y0) == (self.width, self.height) {
+                    cb.prefault();
+                }
                 let px = cb.encode(rgba);
                 let bpp = px.len();
                 for y in r.y0..r.y1 {

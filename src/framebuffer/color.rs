@@ -120,6 +120,13 @@ impl ColorBuffer {
         self.layout.channels * self.ty.bytes()
     }
 
+    /// Backs the buffer's memory with pages now if none of it has been
+    /// written yet ([`prefault`](super::prefault)): for a clear about to
+    /// write all of it.
+    pub fn prefault(&self) {
+        super::prefault::populate_if_untouched(self.mem.as_slice());
+    }
+
     pub fn as_ptr(&self) -> *mut u8 {
         self.mem.as_ptr()
     }

@@ -11,6 +11,7 @@ pub mod accum;
 pub mod clear;
 pub mod color;
 pub mod depth;
+pub mod prefault;
 pub mod stencil;
 pub mod storage;
 

@@ -30,7 +30,7 @@ impl Storage<u32> {
         let pad = HUGE_PAGE / std::mem::size_of::<u32>();
         if n.saturating_mul(std::mem::size_of::<u32>()) < 2 * HUGE_PAGE || !cfg!(target_os = "linux") {
             let vec = vec![0; n];
-            populate(&vec);
+            super::prefault::populate(&vec);
             return Storage::Owned(vec);
         }
         // Zeroed memory from the allocator is not touched until written, so
@@ -42,28 +42,6 @@ impl Storage<u32> {
         advise_huge_pages(&vec[start..start + n]);
         Storage::Aligned { vec, start, len: n }
     }
-}
-
-/// Faults in the whole pages of `s` with one system call
-/// (`MADV_POPULATE_WRITE`, Linux 5.14 and later; elsewhere, or if the kernel
-/// declines, nothing happens and the pages fault in as they are first
-/// written). A buffer the first clear will write from end to end then
-/// costs one kernel entry instead of one page fault per 4 KiB, which is
-/// most of what a one-frame process spends in its depth buffer.
-fn populate<T>(s: &[T]) {
-    #[cfg(target_os = "linux")]
-    {
-        const PAGE: usize = 4096;
-        let begin = (s.as_ptr() as usize).next_multiple_of(PAGE);
-        let end = (s.as_ptr() as usize + std::mem::size_of_val(s)) & !(PAGE - 1);
-        if end > begin {
-            // SAFETY: the range lies inside `s`'s allocation; populating
-            // backs its pages with memory and never changes their contents.
-            unsafe { libc::madvise(begin as *mut libc::c_void, end - begin, libc::MADV_POPULATE_WRITE) };
-        }
-    }
-    #[cfg(not(target_os = "linux"))]
-    let _ = s;
 }
 
 /// Asks for huge pages over the whole huge pages of `s` (no effect

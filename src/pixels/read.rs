@@ -238,6 +238,7 @@ impl Context {
             return Ok(());
         }
         self.flush()?;
+        crate::framebuffer::prefault::populate_if_untouched(&out[..l.size]);
         let fb = &self.framebuffer;
         let t = &self.state.pixel_transfer;
         match l.source {
