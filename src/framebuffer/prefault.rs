@@ -11,7 +11,8 @@
 //! hypervisor each page fault costs a trap. Populating the application's
 //! colour buffer at its first whole clear and the read-back destination,
 //! as the depth buffer already was, took the benchmark's one-frame process
-//! (768 × 256) from 5.18 to 4.87 ms, median of 150 alternating runs.
+//! (768 × 256) from 4.24 to 3.89 ms, median of 300 alternating runs (a
+//! first write of 768 KiB in a C program: 0.325 → 0.221 ms).
 
 /// Writes of fewer bytes than this are left to fault in as they go.
 pub const MIN_BYTES: usize = 64 << 10;
