@@ -158,6 +158,9 @@ impl Context {
         // repeat: a range of elements has each once). The primitives then
         // read each chunk's vertices by position (`order`) from a store
         // holding each of them once, so a vertex met again is not copied.
+        // The cache holds where a vertex is, not the vertex: in this
+        // chunk's store, or in the previous chunk's (kept while the next
+        // is made), from which it is copied once into this one's.
         let size = count.next_power_of_two().clamp(1, VERTEX_CACHE);
         let mut cache: Vec<Option<Cached>> = if may_repeat { vec![None; size] } else { Vec::new() };
         let mut cur = self.state.current.clone();
@@ -171,20 +174,24 @@ impl Context {
         // repeat its position to `order` (else the store is the order).
         // False: it does not load. Built where it is stored, not returned
         // through temporaries: a vertex is a few hundred bytes.
-        let mut element = move |derived: &Derived, state: &State, i: usize, chunk: u32, store: &mut Vec<Vertex>, order: &mut Vec<u32>| -> bool {
+        let mut element = move |derived: &Derived, state: &State, i: usize, chunk: u32, store: &mut Vec<Vertex>, order: &mut Vec<u32>, previous: &[Vertex]| -> bool {
             if !may_repeat {
                 let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
                 push_transformed_vertex(store, derived, p, &cur, &state.lighting);
                 return true;
             }
             if let Some(Some(c)) = cache.get_mut(i % size) {
-                if c.index == i {
-                    if c.chunk != chunk {
-                        (c.chunk, c.at) = (chunk, store.len() as u32);
-                        store.push(c.vertex);
-                    }
+                if c.index == i && c.chunk == chunk {
                     order.push(c.at);
                     return true;
+                }
+                if c.index == i && c.chunk.wrapping_add(1) == chunk {
+                    if let Some(v) = previous.get(c.at as usize) {
+                        (c.chunk, c.at) = (chunk, store.len() as u32);
+                        store.push(*v);
+                        order.push(c.at);
+                        return true;
+                    }
                 }
             }
             let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
@@ -194,7 +201,7 @@ impl Context {
             v.inside = Some(planes.surely_inside_polygon(v));
             order.push(at);
             if let Some(slot) = cache.get_mut(i % size) {
-                *slot = Some(Cached { index: i, vertex: *v, chunk, at });
+                *slot = Some(Cached { index: i, chunk, at });
             }
             true
         };
@@ -206,12 +213,17 @@ impl Context {
             // loads; one that did not would end the draw there.)
             let mut more = true;
             let mut chunk = 0u32;
+            // The previous chunk's vertices, which this one may copy.
+            let mut previous: Vec<Vertex> = Vec::new();
             self.draw_from(
                 mode,
                 VertexSource::Chunks(|derived: &Derived, state: &State, store: &mut Vec<Vertex>, order: &mut Vec<u32>| {
                     chunk = chunk.wrapping_add(1);
+                    std::mem::swap(store, &mut previous);
+                    store.clear();
+                    order.clear();
                     for i in indices.by_ref().take(DRAW_CHUNK) {
-                        if !element(derived, state, i, chunk, store, order) {
+                        if !element(derived, state, i, chunk, store, order, &previous) {
                             more = false;
                             break;
                         }
@@ -237,7 +249,7 @@ impl Context {
         for i in indices {
             // An index past the checked memory: drop the whole draw rather
             // than read outside the client's arrays.
-            if !element(&self.derived, &self.state, i, 0, &mut store, &mut order) {
+            if !element(&self.derived, &self.state, i, 0, &mut store, &mut order, &[]) {
                 self.draw_scratch.keep(store, order);
                 return Ok(());
             }
@@ -252,12 +264,11 @@ impl Context {
     }
 }
 
-/// A vertex in `draw_indexed`'s cache: element `index`'s, and its position
+/// A vertex in `draw_indexed`'s cache: element `index`'s is at position
 /// `at` in the store of chunk `chunk` (the last chunk that used it).
 #[derive(Clone, Copy)]
 struct Cached {
     index: usize,
-    vertex: Vertex,
     chunk: u32,
     at: u32,
 }

@@ -73,7 +73,9 @@ impl Context {
         let mut cur = self.state.current.clone();
         self.draw_from(
             mode,
-            VertexSource::Chunks(|derived: &_, state: &crate::state::State, store: &mut Vec<_>, _order: &mut Vec<u32>| {
+            VertexSource::Chunks(|derived: &_, state: &crate::state::State, store: &mut Vec<_>, order: &mut Vec<u32>| {
+                store.clear();
+                order.clear();
                 for cmd in commands.by_ref() {
                     if let VertexCommand::Vertex(obj) = cmd {
                         push_transformed_vertex(store, derived, obj, &cur, &state.lighting);

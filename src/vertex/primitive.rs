@@ -121,9 +121,10 @@ pub enum VertexSource<'v, F: FnMut(&crate::vertex::derived::Derived, &crate::sta
     All(&'v [Vertex]),
     /// The draw's vertices are `store[order[i]]`.
     Ordered(&'v [Vertex], &'v [u32]),
-    /// A producer that fills the (emptied) store and order with the next
-    /// chunk, as [`Self::Ordered`] has them or, leaving the order empty, as
-    /// [`Self::All`] does, and returns false when there is none. Only for
+    /// A producer that fills the store and order with the next chunk, as
+    /// [`Self::Ordered`] has them or, leaving the order empty, as
+    /// [`Self::All`] does, and returns false when there is none. It empties
+    /// them first: they hold the previous chunk's, which it may reuse. Only for
     /// modes whose primitives are independent (points, lines, triangles,
     /// quads), with chunks of a multiple of [`CHUNK_MULTIPLE`] vertices but
     /// the last: the primitives are then the same as from all the vertices
@@ -199,8 +200,6 @@ impl Context {
                     let (mut chunk, mut order) = (Vec::new(), Vec::new());
                     while next(&self.derived, &self.state, &mut chunk, &mut order) {
                         Sequence::new(&chunk, &order).append_to(&mut all);
-                        chunk.clear();
-                        order.clear();
                     }
                     &all
                 }
@@ -297,8 +296,6 @@ impl Context {
                     order.clear();
                     while next(derived, state, chunk, order) {
                         primitives(Sequence::new(chunk, order), &mut jobs, &mut batches);
-                        chunk.clear();
-                        order.clear();
                     }
                 }
             }
