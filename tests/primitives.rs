@@ -1340,15 +1340,18 @@ fn draw_elements_clips_shared_vertices_as_it_clips_unshared_ones() {
 fn bind_checker(unit: GLenum, a: [u8; 4], b: [u8; 4]) {
     let texels: Vec<u8> = (0..64).flat_map(|i| if (i % 8 + i / 8) % 2 == 0 { a } else { b }).collect();
     glActiveTextureARB(unit);
-    let mut name = 0;
-    unsafe { glGenTextures(1, &mut name) };
-    glBindTexture(GL_TEXTURE_2D, name);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR as i32);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32);
-    unsafe { glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA as i32, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.as_ptr().cast()) };
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE as i32);
-    glEnable(GL_TEXTURE_2D);
+    texture_2d(8, 8, &texels, GL_LINEAR, GL_MODULATE);
     glActiveTextureARB(GL_TEXTURE0_ARB);
+}
+
+/// `glDrawArrays` of `mode` over the vertices `xyz` (three floats each)
+/// with four colour components of `color_type` each at `rgba`.
+fn draw_coloured_arrays(mode: GLenum, xyz: &[f32], rgba: *const std::ffi::c_void, color_type: GLenum) {
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
+    glColorPointer(4, color_type, 0, rgba);
+    glDrawArrays(mode, 0, (xyz.len() / 3) as GLsizei);
 }
 
 /// A pseudo-random value in [0, 1) from `i` (the same in every context).
@@ -1380,11 +1383,7 @@ const SEQUENCE_DRAWS: [(&str, fn()); 6] = [
     ("a smooth-coloured strip from arrays", || {
         let xyz: Vec<f32> = (0..12).flat_map(|i| [4.0 + i as f32 * 5.0, if i % 2 == 0 { 5.0 } else { 58.0 }, 0.0]).collect();
         let rgba: Vec<f32> = (0..12).flat_map(|i| [scatter(i, 4), scatter(i, 5), scatter(i, 6), 1.0]).collect();
-        glEnableClientState(GL_VERTEX_ARRAY);
-        glEnableClientState(GL_COLOR_ARRAY);
-        glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
-        glColorPointer(4, GL_FLOAT, 0, rgba.as_ptr().cast());
-        glDrawArrays(GL_TRIANGLE_STRIP, 0, 12);
+        draw_coloured_arrays(GL_TRIANGLE_STRIP, &xyz, rgba.as_ptr().cast(), GL_FLOAT);
     }),
     ("6,000 small triangles from arrays, in chunks", || {
         let (mut xyz, mut rgba) = (Vec::new(), Vec::new());
@@ -1396,11 +1395,7 @@ const SEQUENCE_DRAWS: [(&str, fn()); 6] = [
                 rgba.extend([scatter(t, k), scatter(t, k + 3), scatter(t, k + 6), 255.0].map(|c| (c * 255.0) as u8));
             }
         }
-        glEnableClientState(GL_VERTEX_ARRAY);
-        glEnableClientState(GL_COLOR_ARRAY);
-        glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
-        glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba.as_ptr().cast());
-        glDrawArrays(GL_TRIANGLES, 0, 6000);
+        draw_coloured_arrays(GL_TRIANGLES, &xyz, rgba.as_ptr().cast(), GL_UNSIGNED_BYTE);
     }),
     ("a smooth-coloured line loop", || {
         glBegin(GL_LINE_LOOP);

@@ -8,15 +8,7 @@ use softgl::*;
 /// A 2×2 RGBA texture: red, green / blue, white (rows bottom up), NEAREST.
 fn checker() -> u32 {
     let texels: [u8; 16] = [255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255];
-    let mut name = 0;
-    unsafe { glGenTextures(1, &mut name) };
-    glBindTexture(GL_TEXTURE_2D, name);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as i32);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as i32);
-    unsafe { glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA as i32, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.as_ptr().cast()) };
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
-    glEnable(GL_TEXTURE_2D);
-    name
+    texture_2d(2, 2, &texels, GL_NEAREST, GL_REPLACE)
 }
 
 fn square(texcoords: bool) {

@@ -58,3 +58,19 @@ pub fn quad(x0: f32, y0: f32, x1: f32, y1: f32, z: f32) {
     glVertex3f(x0, y1, z);
     glEnd();
 }
+
+/// A new RGBA texture object of `width` × `height` texels (rows bottom
+/// up), bound to `GL_TEXTURE_2D` of the active unit and enabled there, with
+/// `filter` for both filters and `env_mode` as its unit's environment.
+pub fn texture_2d(width: i32, height: i32, texels: &[u8], filter: GLenum, env_mode: GLenum) -> u32 {
+    assert_eq!(texels.len(), (width * height * 4) as usize);
+    let mut name = 0;
+    unsafe { glGenTextures(1, &mut name) };
+    glBindTexture(GL_TEXTURE_2D, name);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter as i32);
+    unsafe { glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA as i32, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.as_ptr().cast()) };
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env_mode as i32);
+    glEnable(GL_TEXTURE_2D);
+    name
+}
