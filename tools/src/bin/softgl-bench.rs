@@ -120,7 +120,9 @@ impl Config {
                 sweep_counts: vec![1_000, 10_000, 100_000, 1_000_000],
                 sweep_frames: 5,
                 sweep_warmup: 1,
-                one_shot_runs: 7,
+                // A one-shot process takes 5 to 80 ms, and single runs on
+                // a busy machine move by half: 31 runs cost about 4 s.
+                one_shot_runs: 31,
                 bandwidth_mib: 256,
                 only: None,
                 sweeps: true,
