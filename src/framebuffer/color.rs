@@ -77,6 +77,9 @@ pub struct ColorBuffer {
     /// The window rows `[b0, b1)` that `mem` holds: all of them, except in a
     /// row band given to a worker thread.
     pub band: (i32, i32),
+    /// No whole clear has run on the buffer since it was bound
+    /// ([`Self::prefault`]).
+    unwritten: bool,
 }
 
 impl ColorBuffer {
@@ -93,7 +96,7 @@ impl ColorBuffer {
         if mem.len() < need {
             return None;
         }
-        Some(ColorBuffer { mem, width, height, row_length: width, layout, ty, y_up: true, clamp: false, band: (0, height) })
+        Some(ColorBuffer { mem, width, height, row_length: width, layout, ty, y_up: true, clamp: false, band: (0, height), unwritten: true })
     }
 
     /// Sets the row length (`OSMESA_ROW_LENGTH`; 0 means the width), with
@@ -122,9 +125,12 @@ impl ColorBuffer {
 
     /// Backs the buffer's memory with pages now if none of it has been
     /// written yet ([`prefault`](super::prefault)): for a clear about to
-    /// write all of it.
-    pub fn prefault(&self) {
-        super::prefault::populate_if_untouched(self.mem.as_slice());
+    /// write all of it. Asked at the buffer's first whole clear only; a
+    /// buffer cleared every frame is in use from then on.
+    pub fn prefault(&mut self) {
+        if std::mem::take(&mut self.unwritten) {
+            super::prefault::populate_if_untouched(self.mem.as_slice());
+        }
     }
 
     pub fn as_ptr(&self) -> *mut u8 {

@@ -214,7 +214,7 @@ impl Context {
             let mut more = true;
             let mut chunk = 0u32;
             // The previous chunk's vertices, which this one may copy.
-            let mut previous: Vec<Vertex> = Vec::new();
+            let mut previous = std::mem::take(&mut self.draw_scratch.previous);
             self.draw_from(
                 mode,
                 VertexSource::Chunks(|derived: &Derived, state: &State, store: &mut Vec<Vertex>, order: &mut Vec<u32>| {
@@ -238,6 +238,7 @@ impl Context {
                     produced
                 }),
             );
+            self.draw_scratch.keep_previous(previous);
             return Ok(());
         }
         let mut store = std::mem::take(&mut self.draw_scratch.vertices);

@@ -652,8 +652,7 @@ impl JobList {
     /// of 1000 small indexed draws.
     #[inline(always)]
     fn push_triangle(&mut self, t: [Packed; 3]) {
-        let (x0, x1) = (t[0].x.min(t[1].x).min(t[2].x), t[0].x.max(t[1].x).max(t[2].x));
-        let (y0, y1) = (t[0].y.min(t[1].y).min(t[2].y), t[0].y.max(t[1].y).max(t[2].y));
+        let (x0, x1, y0, y1) = triangle_bounds(&t);
         let area = (x1 - x0) * (y1 - y0);
         if area.is_finite() {
             self.triangle_area += area;
@@ -699,9 +698,9 @@ impl JobList {
     /// Empties the list for a draw of another attribute mask and pixel
     /// weight, keeping its memory.
     fn reset(&mut self, mask: AttrMask, pixel_weight: f64) {
-        let fresh = JobList::new_empty(mask, pixel_weight);
         self.clear();
-        (self.mask, self.width, self.sources, self.pixel_weight) = (fresh.mask, fresh.width, fresh.sources, fresh.pixel_weight);
+        let (jobs, attrs) = (std::mem::take(&mut self.jobs), std::mem::take(&mut self.attrs));
+        *self = JobList { jobs, attrs, ..JobList::new_empty(mask, pixel_weight) };
     }
 }
 
@@ -719,6 +718,9 @@ pub struct DrawScratch {
     pub vertices: Vec<Vertex>,
     /// Their order, where the primitives read them by position.
     pub order: Vec<u32>,
+    /// The previous chunk's vertices, which an indexed draw's next chunk
+    /// may copy (`Context::draw_indexed`).
+    pub previous: Vec<Vertex>,
     jobs: Option<JobList>,
 }
 
@@ -729,21 +731,27 @@ const KEPT_VERTICES: usize = crate::vertex::arrays::DRAW_CHUNK.next_power_of_two
 impl DrawScratch {
     /// Takes back an array draw's store and order.
     pub fn keep(&mut self, vertices: Vec<Vertex>, order: Vec<u32>) {
-        (self.vertices, self.order) = (vertices, order);
-        *self = std::mem::take(self).emptied();
+        (self.vertices, self.order) = (kept(vertices), kept(order));
+    }
+
+    /// Takes back an indexed draw's previous-chunk store.
+    pub fn keep_previous(&mut self, previous: Vec<Vertex>) {
+        self.previous = kept(previous);
     }
 
     /// Itself emptied, its vectors kept unless they grew too large.
-    pub fn emptied(mut self) -> Self {
-        self.vertices.clear();
-        self.order.clear();
-        if self.vertices.capacity() > KEPT_VERTICES {
-            self.vertices = Vec::new();
-        }
-        if self.order.capacity() > KEPT_VERTICES {
-            self.order = Vec::new();
-        }
-        self
+    pub fn emptied(self) -> Self {
+        DrawScratch { vertices: kept(self.vertices), order: kept(self.order), previous: kept(self.previous), jobs: self.jobs }
+    }
+}
+
+/// `v` emptied, or a new vector if it grew past [`KEPT_VERTICES`].
+fn kept<T>(mut v: Vec<T>) -> Vec<T> {
+    v.clear();
+    if v.capacity() > KEPT_VERTICES {
+        Vec::new()
+    } else {
+        v
     }
 }
 
@@ -868,13 +876,19 @@ fn job_bounds(job: &Job) -> (f64, f64, f64, f64) {
     match job {
         Job::Point(v, s) => (v.x - *s as f64, v.x + *s as f64, v.y - *s as f64, v.y + *s as f64),
         Job::Line(a, b, w, _) => (a.x.min(b.x), a.x.max(b.x) + *w as f64, a.y.min(b.y), a.y.max(b.y) + *w as f64),
-        Job::Triangle(t) => (
-            t.iter().map(|v| v.x).fold(f64::INFINITY, f64::min),
-            t.iter().map(|v| v.x).fold(f64::NEG_INFINITY, f64::max),
-            t.iter().map(|v| v.y).fold(f64::INFINITY, f64::min),
-            t.iter().map(|v| v.y).fold(f64::NEG_INFINITY, f64::max),
-        ),
+        Job::Triangle(t) => triangle_bounds(t),
     }
+}
+
+/// A triangle's bounding box, `(x0, x1, y0, y1)`.
+#[inline(always)]
+fn triangle_bounds(t: &[Packed; 3]) -> (f64, f64, f64, f64) {
+    (
+        t.iter().map(|v| v.x).fold(f64::INFINITY, f64::min),
+        t.iter().map(|v| v.x).fold(f64::NEG_INFINITY, f64::max),
+        t.iter().map(|v| v.y).fold(f64::INFINITY, f64::min),
+        t.iter().map(|v| v.y).fold(f64::NEG_INFINITY, f64::max),
+    )
 }
 
 /// The pixels a job's bounding box covers within `rect` (a cost estimate).
