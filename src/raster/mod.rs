@@ -10,6 +10,7 @@
 //! covered by exact integer edge functions with one tie-break rule, so
 //! triangles that share an edge cover each pixel on it exactly once.
 
+pub mod crew;
 pub mod line;
 pub mod point;
 pub mod triangle;

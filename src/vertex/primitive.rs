@@ -20,6 +20,7 @@ use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentSink as _, FragmentPipeline, FragmentState};
 use crate::framebuffer::Band;
 use crate::framebuffer::clear::PixelRect;
+use crate::raster::crew::Crew;
 use crate::raster::{self, AttrMask, Corner, WindowVertex};
 use crate::state::rasterization::RasterizationState;
 use crate::vertex::derived::ViewportMap;
@@ -789,11 +790,12 @@ const TEXTURED_PIXEL_WEIGHT: f64 = 3.0;
 /// What a plain write costs against an untextured pixel with a test or a
 /// blend, for the thread threshold: the flat fullscreen quad wrote 3.5
 /// Gpixel/s on one thread, the depth-tested one 0.47. Such a fill runs at
-/// memory speed, which a second thread raises little: at 1024² it drew
-/// slower on two threads than on one (median 0.43 against 0.31 ms), the
-/// cost of starting the thread, and at 2048² faster (0.59 against 0.90
-/// ms, fastest of 80). With 1/16, a quad's two triangles, whose bounding
-/// boxes each cover it, thread from about 1448² up.
+/// memory speed, which a second thread raises less: with the thread pool
+/// before the crew, at 1024² it drew slower on two threads than on one
+/// (median 0.43 against 0.31 ms), and at 2048² faster (0.59 against 0.90
+/// ms, fastest of 80); with the crew, at 1024², 0.32 ms on two threads
+/// against 0.65 ms on one (median of 180 frames). With 1/16, a quad's two
+/// triangles, whose bounding boxes each cover it, thread from 512² up.
 const PLAIN_PIXEL_WEIGHT: f64 = 0.0625;
 
 /// Bands a batch drawn on threads is cut into, per thread ([`render`]).
@@ -809,15 +811,21 @@ const SMALL_JOB_PIXELS: f64 = 256.0;
 
 /// Pixels of work (bounding boxes, a textured pixel counting
 /// `1 + 3 × units`) below which one thread draws a batch:
-/// `SOFTGL_THREAD_MIN_PIXELS`, by default 262,144, a 512² quad (starting
-/// threads costs tens of microseconds, and on two cores the lecture's
-/// blend examples, quads of under 100,000 pixels, took 5.5 ms a frame on
-/// two threads at 65,536 and 2.4 ms at this default; 0 threads every
-/// batch, which the tests use).
+/// `SOFTGL_THREAD_MIN_PIXELS`, by default 32,768, a 181² quad; 0 threads
+/// every batch, which the tests use. Handing a batch to the crew
+/// ([`Crew::run`]) costs the calling thread a few microseconds, and a
+/// crew thread that is still spinning joins at once. With the crew, on two
+/// cores (alternating runs, median of 180–240 frames): the lecture's blend
+/// examples at 1024², six quads of 87,000 pixels, 4.79 ms a frame at the
+/// earlier 262,144 (which kept them on one thread) and 3.99 ms at this
+/// default; at 256², quads of 5,500 pixels, 0.23 ms at this default and
+/// 0.36 ms threading every batch. (With the thread pool before the crew,
+/// whose scope waited for its helper to wake, the blend examples at 256²
+/// took 0.81 ms threading every batch.)
 fn thread_threshold() -> f64 {
     static T: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
     *T.get_or_init(|| {
-        std::env::var("SOFTGL_THREAD_MIN_PIXELS").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(262_144.0)
+        std::env::var("SOFTGL_THREAD_MIN_PIXELS").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(32_768.0)
     })
 }
 
@@ -841,18 +849,12 @@ fn thread_count() -> usize {
 /// of the process that started them (a `fork` copies none of its threads,
 /// so work handed to them would never run): the draw then starts threads
 /// of its own.
-fn pool() -> Option<&'static rayon_core::ThreadPool> {
-    static POOL: std::sync::OnceLock<Option<(rayon_core::ThreadPool, libc::pid_t)>> = std::sync::OnceLock::new();
+fn crew() -> Option<&'static Crew> {
+    static CREW: std::sync::OnceLock<Option<(Crew, libc::pid_t)>> = std::sync::OnceLock::new();
     // SAFETY: getpid has no preconditions and cannot fail.
     let pid = unsafe { libc::getpid() };
-    let (pool, owner) = POOL
-        .get_or_init(|| {
-            let workers = thread_count().saturating_sub(1).max(1);
-            let pool = rayon_core::ThreadPoolBuilder::new().num_threads(workers).thread_name(|k| format!("softgl-{k}")).build().ok()?;
-            Some((pool, pid))
-        })
-        .as_ref()?;
-    (*owner == pid).then_some(pool)
+    let (crew, owner) = CREW.get_or_init(|| Some((Crew::start(thread_count().saturating_sub(1).max(1))?, pid))).as_ref()?;
+    (*owner == pid).then_some(crew)
 }
 
 /// [`thread_count`], once something has asked for it.
@@ -1298,23 +1300,20 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
             samples
         };
         let draw = &draw;
-        samples = match pool() {
-            // The calling thread draws too; the others run on the pool's
+        samples = match crew() {
+            // The calling thread draws too; the others are the crew's
             // threads, which outlive the draw (a thread started per draw
             // took 50 to 200 µs to begin, against draws of about a
-            // millisecond in the DOT3 scene).
-            Some(pool) => {
-                let others = std::sync::atomic::AtomicU64::new(0);
-                let others_ref = &others;
-                let mine = pool.in_place_scope(|scope| {
-                    for t in 1..n {
-                        scope.spawn(move |_| {
-                            others_ref.fetch_add(draw(t), std::sync::atomic::Ordering::Relaxed);
-                        });
+            // millisecond in the DOT3 scene) and join it only if they come
+            // before the calling thread has claimed every band.
+            Some(crew) => {
+                let total = std::sync::atomic::AtomicU64::new(0);
+                crew.run(&|t| {
+                    if t < n {
+                        total.fetch_add(draw(t), std::sync::atomic::Ordering::Relaxed);
                     }
-                    draw(0)
                 });
-                mine + others.into_inner()
+                total.into_inner()
             }
             None => std::thread::scope(|scope| {
                 let handles: Vec<_> = (1..n).map(|t| scope.spawn(move || draw(t))).collect();

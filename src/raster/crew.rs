@@ -1,0 +1,309 @@
+//! The threads that rasterize beside the calling thread: a crew started
+//! once, which runs one piece of work at a time, shared by whichever of its
+//! threads come in time.
+//!
+//! Contract:
+//!
+//! * **Takes** a piece of work, `work(t)` for thread index `t` (0 on the
+//!   calling thread, 1 ..= helpers on the crew's), written so that the
+//!   calling thread alone can do all of it: its parts are claimed through
+//!   shared counters, and a thread that comes late finds nothing left.
+//!   (The band renderer's bands are such parts, [`crate::vertex`].)
+//! * **Hands on** nothing: [`Crew::run`] returns once the calling thread
+//!   has done `work(0)` and no crew thread is still inside `work`; a crew
+//!   thread that had not begun by then never begins. So the calling
+//!   thread never waits for a thread to wake up, only for parts already
+//!   being drawn. A panic on a crew thread is raised again on the calling
+//!   thread, after the others have stopped.
+//! * Crew threads that have just finished spin for a while (about
+//!   [`SPIN`]) before they sleep: a frame's draws follow one another
+//!   closely, and waking a sleeping thread costs tens of microseconds on a
+//!   virtual machine, more than splitting a small draw saves. This is why
+//!   the crew is its own: a scope of a general thread pool waits until
+//!   every task it spawned has run, and so for every helper to wake.
+//! * Output never depends on which threads did which part (the parts
+//!   write disjoint rows).
+
+use std::cell::UnsafeCell;
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering::*};
+use std::sync::{Arc, Condvar, Mutex};
+use std::time::{Duration, Instant};
+
+/// How long a crew thread keeps looking for the next piece of work before
+/// it sleeps.
+pub const SPIN: Duration = Duration::from_micros(300);
+
+/// Set in [`Shared::active`] while a piece of work may still be joined.
+const OPEN: usize = 1 << (usize::BITS - 1);
+
+/// The work as the crew threads see it: its lifetime erased; only called
+/// between [`Crew::run`] opening and the end of its wait (see there).
+type Work = *const (dyn Fn(usize) + Sync + 'static);
+
+struct Shared {
+    /// Incremented for every piece of work posted.
+    posted: AtomicU64,
+    /// [`OPEN`] while the current work may be joined, and the number of
+    /// crew threads inside it.
+    active: AtomicUsize,
+    /// The current work; written by [`Crew::run`] only while no crew
+    /// thread is inside any work and none can join.
+    work: UnsafeCell<Option<Work>>,
+    /// A crew thread panicked inside the current work.
+    panicked: AtomicBool,
+    /// Crew threads asleep (or about to be) on `wake`.
+    sleepers: AtomicUsize,
+    lock: Mutex<()>,
+    wake: Condvar,
+}
+
+// SAFETY: `work` is written only by the one thread inside `Crew::run` (the
+// crew is used from one run at a time: `Crew::run` takes `busy`), while no
+// crew thread can read it (the protocol in `Crew::run`); every other field
+// is an atomic or a lock.
+unsafe impl Sync for Shared {}
+// SAFETY: as above; the raw pointer is only dereferenced under the protocol.
+unsafe impl Send for Shared {}
+
+/// A crew of threads; see the module contract.
+pub struct Crew {
+    shared: Arc<Shared>,
+    helpers: usize,
+    /// Held by the run in progress: one piece of work at a time.
+    busy: Mutex<()>,
+}
+
+impl Crew {
+    /// A crew of `helpers` threads named `softgl-1`…, or `None` if they
+    /// cannot all be started (those that were then sleep for good).
+    pub fn start(helpers: usize) -> Option<Crew> {
+        let shared = Arc::new(Shared {
+            posted: AtomicU64::new(0),
+            active: AtomicUsize::new(0),
+            work: UnsafeCell::new(None),
+            panicked: AtomicBool::new(false),
+            sleepers: AtomicUsize::new(0),
+            lock: Mutex::new(()),
+            wake: Condvar::new(),
+        });
+        for t in 1..=helpers {
+            let s = Arc::clone(&shared);
+            std::thread::Builder::new().name(format!("softgl-{t}")).spawn(move || helper(&s, t)).ok()?;
+        }
+        Some(Crew { shared, helpers, busy: Mutex::new(()) })
+    }
+
+    /// Crew threads besides the caller.
+    pub fn helpers(&self) -> usize {
+        self.helpers
+    }
+
+    /// Runs `work(0)` here and `work(t)` on each crew thread `t` that
+    /// comes before this thread has finished `work(0)`; returns when none
+    /// is inside `work` any more.
+    pub fn run(&self, work: &(dyn Fn(usize) + Sync)) {
+        let _busy = self.busy.lock().unwrap_or_else(|e| e.into_inner());
+        let s = &*self.shared;
+        // SAFETY: only the lifetime is erased. The pointer is read by crew
+        // threads only after they join (below, while OPEN is set), and
+        // `Closed::drop` does not return, on success or unwinding, until
+        // OPEN is clear and no crew thread is inside: so no crew thread
+        // calls it after this function returns and `work` is still alive.
+        let erased: Work = unsafe { std::mem::transmute::<*const (dyn Fn(usize) + Sync + '_), Work>(work as *const _) };
+        // SAFETY: no crew thread is inside any work (the previous run
+        // waited for that) and none can join (OPEN is clear), so none
+        // reads `work` now; `busy` keeps other runs out.
+        unsafe { *s.work.get() = Some(erased) };
+        s.panicked.store(false, Relaxed);
+        s.active.store(OPEN, Release);
+        s.posted.fetch_add(1, SeqCst);
+        if s.sleepers.load(SeqCst) > 0 {
+            let _g = s.lock.lock().unwrap_or_else(|e| e.into_inner());
+            s.wake.notify_all();
+        }
+        {
+            let _closed = Closed(s);
+            work(0);
+        }
+        if s.panicked.load(Acquire) {
+            panic!("a rasterizing thread panicked");
+        }
+    }
+}
+
+/// Closes the current work and waits until no crew thread is inside it;
+/// on drop, so that an unwinding caller waits too.
+struct Closed<'a>(&'a Shared);
+
+impl Drop for Closed<'_> {
+    fn drop(&mut self) {
+        let s = self.0;
+        s.active.fetch_and(!OPEN, AcqRel);
+        let mut spins = 0u32;
+        while s.active.load(Acquire) != 0 {
+            // Only threads drawing a part they claimed are waited for.
+            spins += 1;
+            if spins < 1 << 12 {
+                std::hint::spin_loop();
+            } else {
+                std::thread::yield_now();
+            }
+        }
+    }
+}
+
+/// A crew thread's life: wait for work, join it while it is open, repeat.
+fn helper(s: &Shared, t: usize) {
+    // Nothing was posted before the crew started: a thread that begins
+    // after the first run opened still joins it.
+    let mut seen = 0;
+    loop {
+        seen = next_posting(s, seen);
+        let mut a = s.active.load(Acquire);
+        let joined = loop {
+            if a & OPEN == 0 {
+                break false;
+            }
+            match s.active.compare_exchange_weak(a, a + 1, AcqRel, Acquire) {
+                Ok(_) => break true,
+                Err(now) => a = now,
+            }
+        };
+        if !joined {
+            continue;
+        }
+        // SAFETY: joined while OPEN: the run that set `work` is waiting for
+        // this thread before it returns (see `Crew::run`), so the work is
+        // alive and `work` is not being written.
+        let work = unsafe { *s.work.get() };
+        if let Some(work) = work {
+            // SAFETY: as above: the work outlives this call.
+            let work = unsafe { &*work };
+            if std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(t))).is_err() {
+                s.panicked.store(true, Release);
+            }
+        }
+        s.active.fetch_sub(1, Release);
+    }
+}
+
+/// Waits until `posted` moves past `seen` and returns its new value:
+/// spinning for [`SPIN`], then asleep until woken.
+fn next_posting(s: &Shared, seen: u64) -> u64 {
+    let start = Instant::now();
+    let mut spins = 0u32;
+    loop {
+        let now = s.posted.load(Acquire);
+        if now != seen {
+            return now;
+        }
+        spins = spins.wrapping_add(1);
+        if spins % 64 == 0 && start.elapsed() > SPIN {
+            break;
+        }
+        std::hint::spin_loop();
+    }
+    let mut g = s.lock.lock().unwrap_or_else(|e| e.into_inner());
+    s.sleepers.fetch_add(1, SeqCst);
+    loop {
+        let now = s.posted.load(SeqCst);
+        if now != seen {
+            s.sleepers.fetch_sub(1, SeqCst);
+            return now;
+        }
+        g = s.wake.wait(g).unwrap_or_else(|e| e.into_inner());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::AtomicU32;
+
+    /// Parts claimed through a counter, as the band renderer claims bands.
+    fn parts_done(crew: &Crew, parts: usize) -> (Vec<u32>, usize) {
+        let next = AtomicUsize::new(0);
+        let done: Vec<AtomicU32> = (0..parts).map(|_| AtomicU32::new(0)).collect();
+        let helpers_joined = AtomicUsize::new(0);
+        crew.run(&|t| {
+            if t > 0 {
+                helpers_joined.fetch_add(1, Relaxed);
+            }
+            loop {
+                let k = next.fetch_add(1, Relaxed);
+                let Some(d) = done.get(k) else { break };
+                std::thread::sleep(Duration::from_micros(50));
+                d.fetch_add(1, Relaxed);
+            }
+        });
+        (done.iter().map(|d| d.load(Relaxed)).collect(), helpers_joined.load(Relaxed))
+    }
+
+    #[test]
+    fn every_part_is_done_exactly_once_and_helpers_take_some() {
+        let crew = Crew::start(2).expect("threads");
+        let mut joined = 0;
+        for _ in 0..50 {
+            let (done, j) = parts_done(&crew, 64);
+            assert!(done.iter().all(|&d| d == 1), "{done:?}");
+            joined += j;
+        }
+        assert!(joined > 0, "no crew thread ever joined");
+    }
+
+    #[test]
+    fn a_run_returns_with_no_crew_thread_inside_the_work() {
+        let crew = Crew::start(3).expect("threads");
+        for _ in 0..200 {
+            let inside = AtomicUsize::new(0);
+            let alive = AtomicBool::new(true);
+            crew.run(&|t| {
+                inside.fetch_add(1, SeqCst);
+                if t > 0 {
+                    // A crew thread inside: the run must wait for it.
+                    std::thread::sleep(Duration::from_micros(20));
+                    assert!(alive.load(SeqCst));
+                }
+                inside.fetch_sub(1, SeqCst);
+            });
+            alive.store(false, SeqCst);
+            assert_eq!(inside.load(SeqCst), 0);
+        }
+    }
+
+    #[test]
+    fn a_panic_on_a_crew_thread_reaches_the_caller_and_the_crew_goes_on() {
+        let crew = Crew::start(1).expect("threads");
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            crew.run(&|t| {
+                if t == 0 {
+                    // Give the crew thread time to join.
+                    std::thread::sleep(Duration::from_millis(20));
+                } else {
+                    panic!("crew thread");
+                }
+            })
+        }));
+        assert!(result.is_err());
+        let (done, _) = parts_done(&crew, 8);
+        assert!(done.iter().all(|&d| d == 1));
+    }
+
+    #[test]
+    fn sleeping_crew_threads_are_woken_by_the_next_run() {
+        let crew = Crew::start(1).expect("threads");
+        std::thread::sleep(SPIN * 4);
+        let joined = AtomicBool::new(false);
+        crew.run(&|t| {
+            if t == 0 {
+                let start = Instant::now();
+                while !joined.load(SeqCst) && start.elapsed() < Duration::from_secs(5) {
+                    std::thread::yield_now();
+                }
+            } else {
+                joined.store(true, SeqCst);
+            }
+        });
+        assert!(joined.load(SeqCst), "the sleeping thread was not woken");
+    }
+}
