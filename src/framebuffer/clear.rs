@@ -4,6 +4,8 @@
 //! mask in the way a fill is a row copy of one encoded pixel (memset speed).
 
 use super::Framebuffer;
+use crate::raster::crew;
+use crate::vertex::primitive::{BANDS_PER_THREAD, PLAIN_PIXEL_WEIGHT};
 
 /// The pixel rectangle `[x0, x1) × [y0, y1)` that a clear or draw may touch.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -40,16 +42,29 @@ pub struct ClearRequest {
 }
 
 impl Framebuffer {
+    /// The request's rectangle within the framebuffer.
+    fn clear_rect(&self, req: &ClearRequest) -> PixelRect {
+        req.rect.intersect(&PixelRect { x0: 0, y0: 0, x1: self.width, y1: self.height })
+    }
+
+    /// Whether the request overwrites every channel of the colour buffer.
+    fn fills_color(&self, req: &ClearRequest) -> bool {
+        match (req.color, self.color.as_ref()) {
+            (Some((_, mask)), Some(cb)) => mask[..if cb.layout.has_alpha { 4 } else { 3 }].iter().all(|&m| m),
+            _ => false,
+        }
+    }
+
     pub fn clear(&mut self, req: &ClearRequest) {
-        let r = req.rect.intersect(&PixelRect { x0: 0, y0: 0, x1: self.width, y1: self.height });
+        let r = self.clear_rect(req);
         if r.is_empty() {
             return;
         }
         let (x0, x1) = (r.x0 as usize, r.x1 as usize);
+        let (whole, fills) = ((r.x1 - r.x0, r.y1 - r.y0) == (self.width, self.height), self.fills_color(req));
         if let (Some((rgba, mask)), Some(cb)) = (req.color, self.color.as_mut()) {
-            let channels = if cb.layout.has_alpha { 4 } else { 3 };
-            if mask[..channels].iter().all(|&m| m) {
-                if (r.x1 - r.x0, r.y1 - r.y0) == (self.width, self.height) {
+            if fills {
+                if whole {
                     cb.prefault();
                 }
                 let px = cb.encode(rgba);
@@ -92,7 +107,66 @@ impl Framebuffer {
             }
         }
     }
+
+    /// [`Self::clear`] with the request's rows cut into `count` bands (of
+    /// at least [`MIN_CLEAR_BAND_ROWS`]) that `run` has threads clear: it
+    /// is handed the work, `work(t)` for any thread index, which claims
+    /// bands through a counter until none is left, so the calling thread
+    /// alone may do it all. What bands do not hold is done first, here:
+    /// the accumulation buffer, and populating the colour buffer at its
+    /// first whole clear. The same bytes as [`Self::clear`], for any count
+    /// and any threads (each band is the whole clear of its rows).
+    pub fn clear_in_bands(&mut self, req: &ClearRequest, count: usize, run: impl FnOnce(&(dyn Fn(usize) + Sync))) {
+        let r = self.clear_rect(req);
+        let count = count.min(((r.y1 - r.y0) / MIN_CLEAR_BAND_ROWS).max(0) as usize);
+        if r.is_empty() || count < 2 {
+            return self.clear(req);
+        }
+        if (r.x1 - r.x0, r.y1 - r.y0) == (self.width, self.height) && self.fills_color(req) {
+            if let Some(cb) = self.color.as_mut() {
+                cb.prefault();
+            }
+        }
+        if let (Some(value), Some(ab)) = (req.accum, self.accum.as_mut()) {
+            ab.clear(r, value);
+        }
+        let rows = (r.y1 - r.y0) as usize;
+        let mut bands: Vec<(i32, i32)> = Vec::with_capacity(count + 2);
+        if r.y0 > 0 {
+            bands.push((0, r.y0));
+        }
+        let first = bands.len();
+        bands.extend((0..count).map(|k| (r.y0 + (rows * k / count) as i32, r.y0 + (rows * (k + 1) / count) as i32)));
+        if r.y1 < self.height {
+            bands.push((r.y1, self.height));
+        }
+        let done = self.with_bands(&bands, |parts| {
+            let work: Vec<(PixelRect, std::sync::Mutex<&mut super::Band>)> = parts
+                .iter_mut()
+                .enumerate()
+                .skip(first)
+                .take(count)
+                .map(|(k, part)| (PixelRect { y0: bands[k].0, y1: bands[k].1, ..r }, std::sync::Mutex::new(part)))
+                .collect();
+            let next = std::sync::atomic::AtomicUsize::new(0);
+            run(&|_| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some((rows, part)) = work.get(k) else { break };
+                // Claimed once, so never waited for; a band whose thread
+                // panicked is left as it is.
+                if let Ok(mut part) = part.lock() {
+                    part.clear(&ClearRequest { rect: *rows, accum: None, ..*req });
+                }
+            });
+        });
+        if !done {
+            self.clear(&ClearRequest { accum: None, ..*req });
+        }
+    }
 }
+
+/// Rows a band of [`Framebuffer::clear_in_bands`] has at least.
+pub const MIN_CLEAR_BAND_ROWS: i32 = 16;
 
 impl crate::context::Context {
     /// `glClear(mask)`: `GL_INVALID_VALUE` for bits other than the four
@@ -120,7 +194,96 @@ impl crate::context::Context {
                 .then_some(((pf.clear_stencil & 0xFF) as u8, pf.stencil.write_mask as u8)),
             accum: (mask & GL_ACCUM_BUFFER_BIT != 0).then_some(pf.clear_accum),
         };
-        self.framebuffer.clear(&req);
+        // A large fill is shared with the crew's threads, as a draw's
+        // batch of plain writes of as many pixels would be.
+        let r = self.framebuffer.clear_rect(&req);
+        let pixels = (r.x1 - r.x0).max(0) as f64 * (r.y1 - r.y0).max(0) as f64;
+        let threaded = !crew::one_thread() && pixels * PLAIN_PIXEL_WEIGHT >= crew::thread_threshold() && crew::thread_count() > 1;
+        match crew::crew().filter(|_| threaded) {
+            Some(c) => self.framebuffer.clear_in_bands(&req, crew::thread_count() * BANDS_PER_THREAD, |work| c.run(work)),
+            None => self.framebuffer.clear(&req),
+        }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::boundary::ExternalBuffer;
+    use crate::framebuffer::{AccumBuffer, ChannelType, ColorBuffer, DepthBuffer, PixelLayout, StencilBuffer};
+
+    const W: i32 = 37;
+    const H: i32 = 150;
+
+    /// A framebuffer of every kind of buffer over `mem`, with contents
+    /// that differ from pixel to pixel.
+    fn framebuffer(mem: &mut [u8]) -> Framebuffer {
+        for (i, b) in mem.iter_mut().enumerate() {
+            *b = (i * 7 % 251) as u8;
+        }
+        // SAFETY: `mem` outlives the framebuffer in each test.
+        let ext = unsafe { ExternalBuffer::new(mem.as_mut_ptr(), mem.len()) }.expect("buffer");
+        let mut fb = Framebuffer {
+            color: ColorBuffer::new(ext, W, H, PixelLayout::RGBA, ChannelType::U8),
+            depth: Some(DepthBuffer::new(24, W, H)),
+            stencil: Some(StencilBuffer::new(W, H)),
+            accum: AccumBuffer::new(W, H),
+            width: W,
+            height: H,
+        };
+        for (i, d) in fb.depth.as_mut().expect("depth").data.iter_mut().enumerate() {
+            *d = i as u32 * 977 % 0x100_0000;
+        }
+        for (i, s) in fb.stencil.as_mut().expect("stencil").data.iter_mut().enumerate() {
+            *s = (i * 13) as u8;
+        }
+        fb
+    }
+
+    fn contents(fb: &Framebuffer, mem: &[u8]) -> (Vec<u8>, Vec<u32>, Vec<u8>, String) {
+        let depth = fb.depth.as_ref().map_or(Vec::new(), |d| d.data.to_vec());
+        let stencil = fb.stencil.as_ref().map_or(Vec::new(), |s| s.data.to_vec());
+        (mem.to_vec(), depth, stencil, format!("{:?}", fb.accum))
+    }
+
+    #[test]
+    fn a_clear_in_bands_on_threads_gives_the_bytes_of_one_clear() {
+        let rects = [
+            PixelRect { x0: 0, y0: 0, x1: W, y1: H },
+            PixelRect { x0: 3, y0: 17, x1: 30, y1: 140 },
+            PixelRect { x0: -5, y0: -9, x1: 1000, y1: 99 },
+            PixelRect { x0: 2, y0: 60, x1: 5, y1: 61 },
+        ];
+        let masks = [[true; 4], [true, false, true, true]];
+        for rect in rects {
+            for mask in masks {
+                let req = ClearRequest {
+                    rect,
+                    color: Some(([0.2, 0.4, 0.6, 0.8], mask)),
+                    depth: Some(0.3),
+                    stencil: Some((0xA5, 0x3C)),
+                    accum: Some([0.1, 0.2, 0.3, 0.4]),
+                };
+                let mut one = vec![0u8; (4 * W * H) as usize];
+                let mut fb = framebuffer(&mut one);
+                fb.clear(&req);
+                let want = contents(&fb, &one);
+                for count in [2, 3, 8, 64] {
+                    let mut banded = vec![0u8; (4 * W * H) as usize];
+                    let mut fb = framebuffer(&mut banded);
+                    // Three threads, each taking bands until none is left.
+                    fb.clear_in_bands(&req, count, |work| {
+                        std::thread::scope(|s| {
+                            for t in 1..3 {
+                                s.spawn(move || work(t));
+                            }
+                            work(0);
+                        })
+                    });
+                    assert!(contents(&fb, &banded) == want, "rect {rect:?}, mask {mask:?}, {count} bands");
+                }
+            }
+        }
     }
 }

@@ -110,7 +110,7 @@ impl Context {
             return Some(Err(GL_INVALID_ENUM));
         }
         record.push(cmd);
-        if record.len() == ONE_THREAD_CHECK && !super::primitive::threads_available() {
+        if record.len() == ONE_THREAD_CHECK && !crate::raster::crew::threads_available() {
             self.execute_record();
         } else if record.len() >= RECORD_LIMIT {
             self.draw_recorded_primitives();

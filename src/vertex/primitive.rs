@@ -20,7 +20,7 @@ use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentSink as _, FragmentPipeline, FragmentState};
 use crate::framebuffer::Band;
 use crate::framebuffer::clear::PixelRect;
-use crate::raster::crew::Crew;
+use crate::raster::crew::{crew, one_thread, thread_count, thread_threshold};
 use crate::raster::{self, AttrMask, Corner, WindowVertex};
 use crate::state::rasterization::RasterizationState;
 use crate::vertex::derived::ViewportMap;
@@ -796,10 +796,10 @@ const TEXTURED_PIXEL_WEIGHT: f64 = 3.0;
 /// ms, fastest of 80); with the crew, at 1024², 0.32 ms on two threads
 /// against 0.65 ms on one (median of 180 frames). With 1/16, a quad's two
 /// triangles, whose bounding boxes each cover it, thread from 512² up.
-const PLAIN_PIXEL_WEIGHT: f64 = 0.0625;
+pub(crate) const PLAIN_PIXEL_WEIGHT: f64 = 0.0625;
 
 /// Bands a batch drawn on threads is cut into, per thread ([`render`]).
-const BANDS_PER_THREAD: usize = 4;
+pub(crate) const BANDS_PER_THREAD: usize = 4;
 
 /// Rows a band of [`render`] has at least (fewer bands when the batch
 /// reaches fewer rows).
@@ -809,68 +809,6 @@ const MIN_BAND_ROWS: i32 = 16;
 /// thread (unless `SOFTGL_THREAD_MIN_PIXELS=0` asks for threads always).
 const SMALL_JOB_PIXELS: f64 = 256.0;
 
-/// Pixels of work (bounding boxes, a textured pixel counting
-/// `1 + 3 × units`) below which one thread draws a batch:
-/// `SOFTGL_THREAD_MIN_PIXELS`, by default 32,768, a 181² quad; 0 threads
-/// every batch, which the tests use. Handing a batch to the crew
-/// ([`Crew::run`]) costs the calling thread a few microseconds, and a
-/// crew thread that is still spinning joins at once. With the crew, on two
-/// cores (alternating runs, median of 180–240 frames): the lecture's blend
-/// examples at 1024², six quads of 87,000 pixels, 4.79 ms a frame at the
-/// earlier 262,144 (which kept them on one thread) and 3.99 ms at this
-/// default; at 256², quads of 5,500 pixels, 0.23 ms at this default and
-/// 0.36 ms threading every batch. (With the thread pool before the crew,
-/// whose scope waited for its helper to wake, the blend examples at 256²
-/// took 0.81 ms threading every batch.)
-fn thread_threshold() -> f64 {
-    static T: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
-    *T.get_or_init(|| {
-        std::env::var("SOFTGL_THREAD_MIN_PIXELS").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(32_768.0)
-    })
-}
-
-/// `SOFTGL_THREADS=N` as set (read once; `None` when unset or not a
-/// positive number).
-fn requested_threads() -> Option<usize> {
-    static N: std::sync::OnceLock<Option<usize>> = std::sync::OnceLock::new();
-    *N.get_or_init(|| std::env::var("SOFTGL_THREADS").ok().and_then(|v| v.parse::<usize>().ok()).filter(|&n| n >= 1))
-}
-
-/// `SOFTGL_THREADS=N` (default: every core). Counting the cores reads the
-/// process's cgroup files, a dozen system calls, so it is done only once a
-/// batch could use a second thread ([`one_thread`] answers before that).
-fn thread_count() -> usize {
-    *THREAD_COUNT.get_or_init(|| requested_threads().unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())).min(64))
-}
-
-/// The threads that draw a batch's bands beside the calling thread
-/// ([`render`]): [`thread_count`] − 1 of them, started once, on the first
-/// batch that uses them. `None` if they cannot be started, or in a child
-/// of the process that started them (a `fork` copies none of its threads,
-/// so work handed to them would never run): the draw then starts threads
-/// of its own.
-fn crew() -> Option<&'static Crew> {
-    static CREW: std::sync::OnceLock<Option<(Crew, libc::pid_t)>> = std::sync::OnceLock::new();
-    // SAFETY: getpid has no preconditions and cannot fail.
-    let pid = unsafe { libc::getpid() };
-    let (crew, owner) = CREW.get_or_init(|| Some((Crew::start(thread_count().saturating_sub(1).max(1))?, pid))).as_ref()?;
-    (*owner == pid).then_some(crew)
-}
-
-/// [`thread_count`], once something has asked for it.
-static THREAD_COUNT: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-
-/// Whether draws may use more than one thread (counting the cores, if
-/// not yet counted).
-pub fn threads_available() -> bool {
-    !one_thread() && thread_count() > 1
-}
-
-/// Known to be one thread without counting cores: `SOFTGL_THREADS=1`, or
-/// a count already taken that came to one.
-fn one_thread() -> bool {
-    requested_threads() == Some(1) || THREAD_COUNT.get() == Some(&1)
-}
 
 /// A job's bounding box `(x0, x1, y0, y1)` in window coordinates (a cost
 /// estimate: it decides nothing but how work is shared).
