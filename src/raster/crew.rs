@@ -23,6 +23,11 @@
 //!   every task it spawned has run, and so for every helper to wake.
 //! * Output never depends on which threads did which part (the parts
 //!   write disjoint rows).
+//! * **Also here**, the policy every user of the crew shares: how many
+//!   threads (`SOFTGL_THREADS`, default every core; [`thread_count`]),
+//!   from how much work a batch or a clear is shared
+//!   (`SOFTGL_THREAD_MIN_PIXELS`; [`thread_threshold`]), and the crew
+//!   itself, started once per process ([`crew`]).
 
 use std::cell::UnsafeCell;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering::*};
