@@ -199,7 +199,8 @@ impl crate::context::Context {
         let r = self.framebuffer.clear_rect(&req);
         let pixels = (r.x1 - r.x0).max(0) as f64 * (r.y1 - r.y0).max(0) as f64;
         let threaded = !crew::one_thread() && pixels * PLAIN_PIXEL_WEIGHT >= crew::thread_threshold() && crew::thread_count() > 1;
-        match crew::crew().filter(|_| threaded) {
+        // The crew is started only for a clear that uses it.
+        match if threaded { crew::crew() } else { None } {
             Some(c) => self.framebuffer.clear_in_bands(&req, crew::thread_count() * BANDS_PER_THREAD, |work| c.run(work)),
             None => self.framebuffer.clear(&req),
         }

@@ -47,21 +47,25 @@ type Work = *const (dyn Fn(usize) + Sync + 'static);
 
 /// Pixels of work (bounding boxes, a textured pixel counting
 /// `1 + 3 × units`) below which one thread draws a batch:
-/// `SOFTGL_THREAD_MIN_PIXELS`, by default 32,768, a 181² quad; 0 threads
-/// every batch, which the tests use. Handing a batch to the crew
-/// ([`Crew::run`]) costs the calling thread a few microseconds, and a
-/// crew thread that is still spinning joins at once. With the crew, on two
-/// cores (alternating runs, median of 180–240 frames): the lecture's blend
-/// examples at 1024², six quads of 87,000 pixels, 4.79 ms a frame at the
-/// earlier 262,144 (which kept them on one thread) and 3.99 ms at this
-/// default; at 256², quads of 5,500 pixels, 0.23 ms at this default and
-/// 0.36 ms threading every batch. (With the thread pool before the crew,
+/// `SOFTGL_THREAD_MIN_PIXELS`, by default 65,536 (a quad's two triangles
+/// each count the quad's box, so a quad of 181² and up); 0 threads every
+/// batch, which the tests use. Handing a batch to the crew ([`Crew::run`])
+/// costs the calling thread a few microseconds, and a crew thread that is
+/// still spinning joins at once. With the crew, on two cores (alternating
+/// runs, median of 180–240 frames): the lecture's blend examples at 1024²,
+/// six quads of 87,000 pixels, 4.79 ms a frame at the earlier 262,144
+/// (which kept them on one thread), 3.99 ms at 32,768 and 3.61 ms at this
+/// default (3.86 ms at 32,768 in the same run); at 256², quads of 5,500
+/// pixels, 0.22 ms at either and 0.36 ms threading every batch. At
+/// 32,768 the one-frame process of the benchmark (768 × 256, quads of
+/// 16,384 pixels) started a thread for its draws; at this default it
+/// starts none. (With the thread pool before the crew,
 /// whose scope waited for its helper to wake, the blend examples at 256²
 /// took 0.81 ms threading every batch.)
 pub(crate) fn thread_threshold() -> f64 {
     static T: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
     *T.get_or_init(|| {
-        std::env::var("SOFTGL_THREAD_MIN_PIXELS").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(32_768.0)
+        std::env::var("SOFTGL_THREAD_MIN_PIXELS").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(65_536.0)
     })
 }
 
