@@ -899,6 +899,12 @@ fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: 
         bounds[k % BOUNDS_RING] = job_bounds(job);
     }
     for (k, job) in list.jobs.iter().enumerate() {
+        // The jobs themselves, further on: a batch drawn on another thread
+        // than the one that wrote it comes from that core's cache, line by
+        // line (a job is two lines).
+        let ahead = list.jobs.as_ptr().wrapping_add(k + JOBS_FETCHED_AHEAD);
+        crate::cpu::prefetch(ahead);
+        crate::cpu::prefetch(ahead.cast::<u8>().wrapping_add(64));
         // The memory of the primitive a few jobs on is fetched while this
         // one is drawn (small primitives are otherwise bound by cache misses).
         if let Some(next) = list.jobs.get(k + PREFETCH_AHEAD) {
@@ -925,6 +931,16 @@ fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: 
     }
     sink.samples_passed
 }
+
+/// How many jobs ahead of the one being drawn the job list is fetched. On
+/// two threads the rasterizing thread reads batches the calling thread
+/// has just written, from the other core's cache: the loads of the job
+/// [`PREFETCH_AHEAD`] on were 11 % of the per-vertex-colour mesh's samples,
+/// 5 % with this (16 and 32 alike). Median of 120 alternating frames,
+/// 1024², two threads: that mesh 25.49 → 23.99 ms, 100,000 triangles from
+/// arrays 129.07 → 113.56 ms; on one thread within noise (the fastest
+/// frame of the triangles 142.87 → 135.56 ms).
+const JOBS_FETCHED_AHEAD: usize = 16;
 
 /// Entries of [`rasterize_jobs`]'s ring of bounding boxes: a power of two
 /// above [`PREFETCH_AHEAD`].
