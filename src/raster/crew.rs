@@ -141,7 +141,6 @@ unsafe impl Send for Shared {}
 /// A crew of threads; see the module contract.
 pub struct Crew {
     shared: Arc<Shared>,
-    helpers: usize,
     /// Held by the run in progress: one piece of work at a time.
     busy: Mutex<()>,
 }
@@ -163,19 +162,20 @@ impl Crew {
             let s = Arc::clone(&shared);
             std::thread::Builder::new().name(format!("softgl-{t}")).spawn(move || helper(&s, t)).ok()?;
         }
-        Some(Crew { shared, helpers, busy: Mutex::new(()) })
-    }
-
-    /// Crew threads besides the caller.
-    pub fn helpers(&self) -> usize {
-        self.helpers
+        Some(Crew { shared, busy: Mutex::new(()) })
     }
 
     /// Runs `work(0)` here and `work(t)` on each crew thread `t` that
     /// comes before this thread has finished `work(0)`; returns when none
-    /// is inside `work` any more.
+    /// is inside `work` any more. While another thread's run holds the
+    /// crew (a second context drawing on a thread of its own), this one
+    /// does its work alone rather than wait.
     pub fn run(&self, work: &(dyn Fn(usize) + Sync)) {
-        let _busy = self.busy.lock().unwrap_or_else(|e| e.into_inner());
+        let _busy = match self.busy.try_lock() {
+            Ok(g) => g,
+            Err(std::sync::TryLockError::Poisoned(e)) => e.into_inner(),
+            Err(std::sync::TryLockError::WouldBlock) => return work(0),
+        };
         let s = &*self.shared;
         // SAFETY: only the lifetime is erased. The pointer is read by crew
         // threads only after they join (below, while OPEN is set), and
@@ -360,6 +360,36 @@ mod tests {
         assert!(result.is_err());
         let (done, _) = parts_done(&crew, 8);
         assert!(done.iter().all(|&d| d == 1));
+    }
+
+    #[test]
+    fn a_run_while_another_holds_the_crew_does_its_work_alone_without_waiting() {
+        let crew = Crew::start(1).expect("threads");
+        let (started, second_done, first_done) = (AtomicBool::new(false), AtomicBool::new(false), AtomicBool::new(false));
+        std::thread::scope(|s| {
+            s.spawn(|| {
+                crew.run(&|t| {
+                    if t == 0 {
+                        started.store(true, SeqCst);
+                        // Hold the crew until the second run has finished.
+                        let start = Instant::now();
+                        while !second_done.load(SeqCst) && start.elapsed() < Duration::from_secs(5) {
+                            std::thread::yield_now();
+                        }
+                    }
+                });
+                first_done.store(true, SeqCst);
+            });
+            while !started.load(SeqCst) {
+                std::thread::yield_now();
+            }
+            let threads = Mutex::new(Vec::new());
+            crew.run(&|t| threads.lock().expect("lock").push(t));
+            // It did not wait for the first run to end.
+            assert!(!first_done.load(SeqCst));
+            second_done.store(true, SeqCst);
+            assert_eq!(threads.into_inner().expect("lock"), vec![0]);
+        });
     }
 
     #[test]

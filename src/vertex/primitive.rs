@@ -809,7 +809,6 @@ const MIN_BAND_ROWS: i32 = 16;
 /// thread (unless `SOFTGL_THREAD_MIN_PIXELS=0` asks for threads always).
 const SMALL_JOB_PIXELS: f64 = 256.0;
 
-
 /// A job's bounding box `(x0, x1, y0, y1)` in window coordinates (a cost
 /// estimate: it decides nothing but how work is shared).
 fn job_bounds(job: &Job) -> (f64, f64, f64, f64) {
