@@ -47,6 +47,11 @@ impl Framebuffer {
         req.rect.intersect(&PixelRect { x0: 0, y0: 0, x1: self.width, y1: self.height })
     }
 
+    /// Whether `r` is the whole framebuffer.
+    fn is_whole(&self, r: &PixelRect) -> bool {
+        (r.x1 - r.x0, r.y1 - r.y0) == (self.width, self.height)
+    }
+
     /// Whether the request overwrites every channel of the colour buffer.
     fn fills_color(&self, req: &ClearRequest) -> bool {
         match (req.color, self.color.as_ref()) {
@@ -61,7 +66,7 @@ impl Framebuffer {
             return;
         }
         let (x0, x1) = (r.x0 as usize, r.x1 as usize);
-        let (whole, fills) = ((r.x1 - r.x0, r.y1 - r.y0) == (self.width, self.height), self.fills_color(req));
+        let (whole, fills) = (self.is_whole(&r), self.fills_color(req));
         if let (Some((rgba, mask)), Some(cb)) = (req.color, self.color.as_mut()) {
             if fills {
                 if whole {
@@ -122,7 +127,7 @@ impl Framebuffer {
         if r.is_empty() || count < 2 {
             return self.clear(req);
         }
-        if (r.x1 - r.x0, r.y1 - r.y0) == (self.width, self.height) && self.fills_color(req) {
+        if self.is_whole(&r) && self.fills_color(req) {
             if let Some(cb) = self.color.as_mut() {
                 cb.prefault();
             }
