@@ -833,9 +833,9 @@ fn every_program_renders_the_same_bytes_for_any_thread_count_and_simd_width() {
     }
 }
 
-/// A process that has drawn on the thread pool forks; parent and child
+/// A process that has drawn on the crew's threads forks; parent and child
 /// both draw again, on two threads for every batch, and get the first
-/// frame's bytes. The child has none of the pool's threads, so work handed
+/// frame's bytes. The child has none of the crew's threads, so work handed
 /// to them would never run: it must draw with threads of its own.
 #[test]
 fn a_forked_child_draws_on_threads_of_its_own_and_gets_the_same_bytes() {

@@ -5,7 +5,6 @@
 
 use super::Framebuffer;
 use crate::raster::crew;
-use crate::vertex::primitive::{BANDS_PER_THREAD, PLAIN_PIXEL_WEIGHT};
 
 /// The pixel rectangle `[x0, x1) × [y0, y1)` that a clear or draw may touch.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -203,10 +202,10 @@ impl crate::context::Context {
         // batch of plain writes of as many pixels would be.
         let r = self.framebuffer.clear_rect(&req);
         let pixels = (r.x1 - r.x0).max(0) as f64 * (r.y1 - r.y0).max(0) as f64;
-        let threaded = !crew::one_thread() && pixels * PLAIN_PIXEL_WEIGHT >= crew::thread_threshold() && crew::thread_count() > 1;
+        let n = crew::threads_for(pixels * crew::PLAIN_PIXEL_WEIGHT);
         // The crew is started only for a clear that uses it.
-        match if threaded { crew::crew() } else { None } {
-            Some(c) => self.framebuffer.clear_in_bands(&req, crew::thread_count() * BANDS_PER_THREAD, |work| c.run(work)),
+        match if n > 1 { crew::crew() } else { None } {
+            Some(c) => self.framebuffer.clear_in_bands(&req, n * crew::BANDS_PER_THREAD, |work| c.run(work)),
             None => self.framebuffer.clear(&req),
         }
         Ok(())

@@ -26,8 +26,10 @@
 //! * **Also here**, the policy every user of the crew shares: how many
 //!   threads (`SOFTGL_THREADS`, default every core; [`thread_count`]),
 //!   from how much work a batch or a clear is shared
-//!   (`SOFTGL_THREAD_MIN_PIXELS`; [`thread_threshold`]), and the crew
-//!   itself, started once per process ([`crew`]).
+//!   (`SOFTGL_THREAD_MIN_PIXELS`; [`thread_threshold`], [`threads_for`],
+//!   with what a plain write counts, [`PLAIN_PIXEL_WEIGHT`]), into how many
+//!   bands ([`BANDS_PER_THREAD`]), and the crew itself, started once per
+//!   process ([`crew`]).
 
 use std::cell::UnsafeCell;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering::*};
@@ -67,6 +69,35 @@ pub(crate) fn thread_threshold() -> f64 {
     *T.get_or_init(|| {
         std::env::var("SOFTGL_THREAD_MIN_PIXELS").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(65_536.0)
     })
+}
+
+/// What a plain write costs against an untextured pixel with a test or a
+/// blend, for the thread threshold: the flat fullscreen quad wrote 3.5
+/// Gpixel/s on one thread, the depth-tested one 0.47. Such a fill runs at
+/// memory speed, which a second thread raises less: with the thread pool
+/// before the crew, at 1024² it drew slower on two threads than on one
+/// (median 0.43 against 0.31 ms), and at 2048² faster (0.59 against 0.90
+/// ms, fastest of 80); with the crew, at 1024², 0.32 ms on two threads
+/// against 0.65 ms on one (median of 180 frames). With 1/16, a quad's two
+/// triangles, whose bounding boxes each cover it, thread from 512² up.
+pub(crate) const PLAIN_PIXEL_WEIGHT: f64 = 0.0625;
+
+/// Bands per thread that shared work is cut into: a batch's rows
+/// (`vertex/primitive.rs`) or a clear's
+/// ([`Framebuffer::clear_in_bands`](crate::framebuffer::Framebuffer::clear_in_bands)).
+pub(crate) const BANDS_PER_THREAD: usize = 4;
+
+/// The threads to share `work` pixels of work between (a textured pixel
+/// counting as the batch's weight says, a plain write as
+/// [`PLAIN_PIXEL_WEIGHT`]): one below [`thread_threshold`] or where one
+/// thread is asked for, else [`thread_count`] (the cores are counted only
+/// then).
+pub(crate) fn threads_for(work: f64) -> usize {
+    if one_thread() || work < thread_threshold() {
+        1
+    } else {
+        thread_count()
+    }
 }
 
 /// `SOFTGL_THREADS=N` as set (read once; `None` when unset or not a

@@ -20,7 +20,7 @@ use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentSink as _, FragmentPipeline, FragmentState};
 use crate::framebuffer::Band;
 use crate::framebuffer::clear::PixelRect;
-use crate::raster::crew::{crew, one_thread, thread_count, thread_threshold};
+use crate::raster::crew::{crew, one_thread, thread_count, thread_threshold, threads_for, BANDS_PER_THREAD, PLAIN_PIXEL_WEIGHT};
 use crate::raster::{self, AttrMask, Corner, WindowVertex};
 use crate::state::rasterization::RasterizationState;
 use crate::vertex::derived::ViewportMap;
@@ -787,19 +787,7 @@ const PREFETCH_AHEAD: usize = 4;
 /// times what the rest of a fragment does).
 const TEXTURED_PIXEL_WEIGHT: f64 = 3.0;
 
-/// What a plain write costs against an untextured pixel with a test or a
-/// blend, for the thread threshold: the flat fullscreen quad wrote 3.5
-/// Gpixel/s on one thread, the depth-tested one 0.47. Such a fill runs at
-/// memory speed, which a second thread raises less: with the thread pool
-/// before the crew, at 1024² it drew slower on two threads than on one
-/// (median 0.43 against 0.31 ms), and at 2048² faster (0.59 against 0.90
-/// ms, fastest of 80); with the crew, at 1024², 0.32 ms on two threads
-/// against 0.65 ms on one (median of 180 frames). With 1/16, a quad's two
-/// triangles, whose bounding boxes each cover it, thread from 512² up.
-pub(crate) const PLAIN_PIXEL_WEIGHT: f64 = 0.0625;
 
-/// Bands a batch drawn on threads is cut into, per thread ([`render`]).
-pub(crate) const BANDS_PER_THREAD: usize = 4;
 
 /// Rows a band of [`render`] has at least (fewer bands when the batch
 /// reaches fewer rows).
@@ -1191,14 +1179,12 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
     let (y0, y1) = (rect.y0.max(0), rect.y1.min(fb.height));
     // The weight the batch was gathered with, taken once per draw.
     let weight = jobs.pixel_weight;
-    let one_thread = one_thread();
-    let work: f64 = if one_thread { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
+    let work: f64 = if one_thread() { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
     // Batches of small primitives stay on one thread: their cost is mostly
     // per primitive (set-up, which every band repeats), and measured on
     // two cores they drew slower on two threads than on one.
     let small_jobs = work < SMALL_JOB_PIXELS * jobs.len() as f64 && thread_threshold() > 0.0;
-    // The thread count is asked for only once a batch could use it.
-    let n = if one_thread || work < thread_threshold() || small_jobs { 1 } else { thread_count() };
+    let n = if small_jobs { 1 } else { threads_for(work) };
     // More bands than threads, taken in turn by whichever thread is free,
     // so that a thread slowed down (by the machine, or by costlier pixels
     // than the estimate knew) holds up the others by one band at most.

@@ -1,9 +1,9 @@
 //! Several application threads, each with a context of its own, drawing at
 //! once while every batch is shared between threads: their draws hand
-//! bands to the one pool the process keeps, and each must finish with the
-//! bytes the same frame has when drawn alone. (This file is a process of
-//! its own, so the thread settings made at its start hold for every draw
-//! in it.)
+//! bands to the one crew of threads the process keeps (a draw made while
+//! another holds it draws alone), and each must finish with the bytes the
+//! same frame has when drawn alone. (This file is a process of its own, so
+//! the thread settings made at its start hold for every draw in it.)
 
 mod common;
 use common::*;
@@ -37,7 +37,7 @@ fn frame(off: &Offscreen, shade: f32) -> Vec<u8> {
 }
 
 #[test]
-fn contexts_drawing_at_once_on_several_threads_share_the_pool_and_keep_their_bytes() {
+fn contexts_drawing_at_once_on_several_threads_share_the_crew_and_keep_their_bytes() {
     std::env::set_var("SOFTGL_THREADS", "2");
     std::env::set_var("SOFTGL_THREAD_MIN_PIXELS", "0");
     let shades = [0.0f32, 0.3, 0.6, 0.9];
@@ -58,11 +58,11 @@ fn contexts_drawing_at_once_on_several_threads_share_the_pool_and_keep_their_byt
             })
         })
         .collect();
-    // The draws above shared their batches, so the pool's thread runs.
+    // The draws above shared their batches, so the crew's thread runs.
     let names: Vec<String> = std::fs::read_dir("/proc/self/task")
         .map(|tasks| tasks.flatten().filter_map(|t| std::fs::read_to_string(t.path().join("comm")).ok()).collect())
         .unwrap_or_default();
-    assert!(names.iter().any(|n| n.starts_with("softgl-")), "no pool thread among {names:?}");
+    assert!(names.iter().any(|n| n.starts_with("softgl-")), "no crew thread among {names:?}");
     for ((worker, expected), shade) in workers.into_iter().zip(&alone).zip(shades) {
         let frames = worker.join().expect("a drawing thread panicked");
         for (k, got) in frames.iter().enumerate() {
