@@ -891,6 +891,46 @@ fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_a
     });
 }
 
+/// The bench scenes under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`
+/// (`BENCH_PERSPECTIVE_HINT=fastest`): the fixed-point texturing it allows
+/// gives the same bytes on two threads and at every SIMD width, as every
+/// path must. It is live on the scenes with one unlayered texture (the
+/// textured fill and the billboards differ from the default somewhere) and
+/// changes nothing else; where it does, the textured fill (four blended
+/// layers, each textured within one step) stays within three steps, and
+/// the billboards differ only at the few pixels whose alpha the step moves
+/// across the alpha test's reference.
+#[test]
+fn every_bench_scene_under_gl_fastest_renders_the_same_bytes_on_two_threads_and_at_every_simd_width() {
+    for_each_bench_scene("bench_fastest", |src, frame| {
+        let hint = ("BENCH_PERSPECTIVE_HINT", "fastest");
+        let base = frame("fastest", &[("SOFTGL_THREADS", "1"), hint]);
+        let variants: [(&str, &[(&str, &str)]); 3] = [
+            ("fastest-threads", &[("SOFTGL_THREADS", "2"), ("SOFTGL_THREAD_MIN_PIXELS", "0"), hint]),
+            ("fastest-avx2", &[("SOFTGL_THREADS", "1"), ("SOFTGL_SIMD", "avx2"), hint]),
+            ("fastest-scalar", &[("SOFTGL_THREADS", "1"), ("SOFTGL_SIMD", "0"), hint]),
+        ];
+        for (tag, env) in variants {
+            let d = images::compare(&base, &frame(tag, env), 0);
+            assert_eq!(d.differing, 0, "{}: {} pixels differ with {tag}", stem(src), d.differing);
+        }
+        let default = frame("default", &[("SOFTGL_THREADS", "1")]);
+        let exact = images::compare(&default, &base, 0);
+        let within = |steps| images::compare(&default, &base, steps).differing;
+        match stem(src).as_str() {
+            "textured_fill" => {
+                assert!(exact.differing > 0, "textured_fill: GL_FASTEST changed nothing");
+                assert_eq!(within(3), 0, "textured_fill: GL_FASTEST moved some pixel by more than three steps");
+            }
+            "billboard" => {
+                assert!(exact.differing > 0, "billboard: GL_FASTEST changed nothing");
+                assert!(within(1) < 32, "billboard: {} pixels moved by more than a step", within(1));
+            }
+            other => assert_eq!(exact.differing, 0, "{other}: GL_FASTEST changed {} pixels", exact.differing),
+        }
+    });
+}
+
 /// The f64 reference mode (`SOFTGL_REFERENCE=1`) against the default at
 /// 256 × 256: every stage computes in `f64` in both, so the scenes are the
 /// same bytes, except where the default takes the one approximation the

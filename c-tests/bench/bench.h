@@ -30,6 +30,10 @@
  * "peak_rss_kib <KiB>", the process's peak resident memory (VmHWM; -1 where
  * the system does not tell). Exit status 0 means
  * every step held; anything else is explained on stderr.
+ *
+ * With BENCH_PERSPECTIVE_HINT=fastest (or nicest) in the environment, the
+ * program calls glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST) (or
+ * GL_NICEST) before scene_init: the quality setting GL itself offers.
  */
 #ifndef BENCH_H
 #define BENCH_H
@@ -134,6 +138,7 @@ int main(int argc, char **argv)
     size_t size;
     int frames, warmup, i, status = 0;
     GLenum err;
+    const char *hint;
 
     if (argc < 6) {
         fprintf(stderr, "usage: %s OUT.pam|- WIDTH HEIGHT FRAMES WARMUP [PARAM]\n",
@@ -170,6 +175,12 @@ int main(int argc, char **argv)
     printf("renderer: %s\n", (const char *)glGetString(GL_RENDERER));
     printf("version: %s\n", (const char *)glGetString(GL_VERSION));
     glViewport(0, 0, b.width, b.height);
+    hint = getenv("BENCH_PERSPECTIVE_HINT");
+    if (hint && strcmp(hint, "fastest") == 0) {
+        glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
+    } else if (hint && strcmp(hint, "nicest") == 0) {
+        glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
+    }
     if (!scene_init(&b)) {
         fprintf(stderr, "scene_init failed\n");
         return 1;

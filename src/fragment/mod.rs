@@ -319,6 +319,9 @@ pub struct FragmentPipeline<'a> {
     /// Uniform runs are stored at once: the 8-bit path with no test, blend
     /// or texture.
     stores_runs: bool,
+    /// Spans are textured in fixed point straight into the 8-bit path's
+    /// colours (`GL_FASTEST`, [`texturing::TextureSetup::apply_fixed`]).
+    fixed: bool,
     /// The pixels of the primitive before this one, `[x0, x1, y0, y1]`
     /// inclusive ([`FragmentSink::expect`]).
     previous: [i32; 4],
@@ -340,7 +343,8 @@ impl<'a> FragmentPipeline<'a> {
         let reads_compact = texture_scratch.is_none() && matches!(state.path, SpanPath::Rgba8(_));
         let plain = matches!(state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: false, blend: false }));
         let stores_runs = reads_compact && plain && state.alpha_test.is_none();
-        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, previous: [i32::MIN; 4] }
+        let fixed = textures.fixed.is_some() && matches!(state.path, SpanPath::Rgba8(_));
+        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, fixed, previous: [i32::MIN; 4] }
     }
 }
 
@@ -368,6 +372,19 @@ impl FragmentSink for FragmentPipeline<'_> {
     }
 
     fn flush_scratch(&mut self) {
+        if self.fixed {
+            if let Some(scratch) = self.texture_scratch.as_deref_mut() {
+                // The fixed-point unit reads a constant colour and q from
+                // fragment 0, and every other slot lane by lane. No early
+                // depth test: texturing costs less than it would save.
+                let q = self.textures.fixed.as_ref().map_or(0, |f| 1u64 << (f.slot() + 3));
+                self.span.expand_compact_keeping((0xF << slot::COLOR) | q, true);
+                self.textures.apply_fixed(&self.span, scratch, self.work.colour_mut());
+                let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
+                self.samples_passed += process_converted(fb, fs, span, &mut self.work) as u64;
+                return;
+            }
+        }
         if !self.reads_compact {
             // Texturing takes the slots it reads compact as they are (a
             // compact colour for the direct combiner, the constant
@@ -422,6 +439,20 @@ pub fn process_span(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work:
         SpanPath::Rgba8(Rgba8Path { depth: true, blend: false }) => rgba8::process_span::<true, false>(fb, fs, span, work),
         SpanPath::Rgba8(Rgba8Path { depth: false, blend: true }) => rgba8::process_span::<false, true>(fb, fs, span, work),
         SpanPath::Rgba8(Rgba8Path { depth: true, blend: true }) => rgba8::process_span::<true, true>(fb, fs, span, work),
+    }
+}
+
+/// [`process_span`] for a span whose colours are already 8-bit, in the
+/// 8-bit path's working memory ([`rgba8::process_converted`]); a state on
+/// the generic path stores nothing.
+fn process_converted(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work) -> u32 {
+    use rgba8::Rgba8Path;
+    match fs.path {
+        SpanPath::Generic => 0,
+        SpanPath::Rgba8(Rgba8Path { depth: false, blend: false }) => rgba8::process_converted::<false, false>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: true, blend: false }) => rgba8::process_converted::<true, false>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: false, blend: true }) => rgba8::process_converted::<false, true>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: true, blend: true }) => rgba8::process_converted::<true, true>(fb, fs, span, work),
     }
 }
 

@@ -16,7 +16,15 @@
 //! sampler and then through the combiners lane by lane
 //! ([`crate::texture::env_span`]). `SOFTGL_GENERIC=1` keeps every draw on
 //! the first (the tests below compare the two over random states).
+//!
+//! Under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`, a draw with one
+//! unit that [`FixedUnit`] accepts (one level, REPLACE or MODULATE) into an
+//! 8-bit colour buffer is textured in fixed point instead, within one step
+//! of the exact result ([`crate::texture::sample_fixed`]); never in the
+//! reference mode or under `SOFTGL_GENERIC=1`.
 
+use crate::ffi::enums::GL_FASTEST;
+use crate::ffi::types::GLenum;
 use crate::state::texture::TextureState;
 use crate::state::transform::MAX_TEXTURE_UNITS;
 use crate::texture::env::{self, CombineInputs, Combiner};
@@ -24,6 +32,7 @@ use crate::texture::env_span::{self, Direct, Lanes};
 use crate::texture::object::TextureObject;
 use crate::texture::lod::{self, CoordDerivatives, LodEvaluation, Plane};
 use crate::texture::sample_fast::Sampler2D;
+use crate::texture::sample_fixed::{self, FixedUnit};
 use crate::texture::{sample, BaseFormat};
 use crate::vertex::slot;
 
@@ -62,6 +71,8 @@ pub struct Scratch {
     results: [Lanes; 2],
     /// Computed combiner operands.
     args: [env_span::Lane; 6],
+    /// The fixed-point path's texel indices and weights.
+    taps: sample_fixed::Taps,
 }
 
 impl Scratch {
@@ -74,6 +85,7 @@ impl Scratch {
             textures: [lanes; MAX_TEXTURE_UNITS],
             results: [lanes; 2],
             args: [[0.0; SPAN_MAX]; 6],
+            taps: sample_fixed::Taps::new(),
         })
     }
 }
@@ -103,22 +115,38 @@ pub struct TextureSetup<'a> {
     compact_slots: u64,
     /// What [`Self::reads_inv_w_compact`] answers.
     inv_w_compact: bool,
+    /// The one unit, textured in fixed point (`GL_FASTEST`), where it can
+    /// be: spans into an 8-bit colour buffer take [`FixedUnit::shade_span`].
+    pub fixed: Option<FixedUnit<'a>>,
 }
 
 impl<'a> TextureSetup<'a> {
     /// The units that apply a texture: enabled, and with a complete texture
     /// object bound to the enabled target of highest precedence (§3.8.10,
     /// §3.8.15). Specialised samplers are used where they apply, except
-    /// under `SOFTGL_GENERIC=1`. λ is evaluated as `lod_eval` says (from
-    /// `GL_PERSPECTIVE_CORRECTION_HINT`, [`LodEvaluation::from_hint`]), or
-    /// exactly per fragment in the reference mode ([`super::reference`]),
-    /// which also has the combiners divide exactly ([`env::Rescale`]).
-    pub fn new(state: &'a TextureState, lod_eval: LodEvaluation) -> Self {
-        // The reference mode takes the exact λ whatever the hint.
-        let lod_eval = if super::reference() { LodEvaluation::PerFragment } else { lod_eval };
-        let mut setup = Self::with_fast_paths(state, lod_eval, !super::force_generic());
-        setup.exact_rescale = super::reference();
+    /// under `SOFTGL_GENERIC=1`. `hint` is `GL_PERSPECTIVE_CORRECTION_HINT`'s
+    /// mode: λ is evaluated as it says ([`LodEvaluation::from_hint`]), and
+    /// `GL_FASTEST` allows the fixed-point path. The reference mode
+    /// ([`super::reference`]) takes the exact λ per fragment whatever the
+    /// hint, and has the combiners divide exactly ([`env::Rescale`]).
+    pub fn new(state: &'a TextureState, hint: GLenum) -> Self {
+        let (reference, fast) = (super::reference(), !super::force_generic());
+        let lod_eval = if reference { LodEvaluation::PerFragment } else { LodEvaluation::from_hint(hint) };
+        let mut setup = Self::with_fast_paths(state, lod_eval, fast);
+        setup.exact_rescale = reference;
+        if hint == GL_FASTEST && fast && !reference {
+            setup.fixed = setup.fixed_unit(state);
+        }
         setup
+    }
+
+    /// The fixed-point unit, where there is one unit and [`FixedUnit`]
+    /// accepts its texture and environment.
+    fn fixed_unit(&self, state: &'a TextureState) -> Option<FixedUnit<'a>> {
+        match self.units.as_slice() {
+            [a] if a.blends && a.lod_free => FixedUnit::new(a.object, state.units.get(a.unit)?.env.mode, a.unit),
+            _ => None,
+        }
     }
 
     /// [`Self::new`], with the specialised samplers only when `fast`.
@@ -177,7 +205,7 @@ impl<'a> TextureSetup<'a> {
         let lod_free_coords = units.iter().filter(|a| a.lod_free).fold(0u64, |m, a| m | (0b1100 << (slot::TEX + 4 * a.unit)));
         let compact_slots = if all_fast { colour | lod_free_coords } else { 0 };
         let inv_w_compact = all_fast && units.iter().all(|a| a.lod_free);
-        TextureSetup { units, all_fast, exact_rescale: false, direct, chain, compact_slots, inv_w_compact }
+        TextureSetup { units, all_fast, exact_rescale: false, direct, chain, compact_slots, inv_w_compact, fixed: None }
     }
 
     pub fn is_active(&self) -> bool {
@@ -285,6 +313,16 @@ impl<'a> TextureSetup<'a> {
         if let Some((_, d)) = direct {
             direct_into_colour(span, d, &texels[..len], s, rescale, len);
         }
+    }
+
+    /// Under `GL_FASTEST`, for an 8-bit colour buffer: textures `span` in
+    /// fixed point ([`FixedUnit::shade_span`]) into `out`, 8-bit colour
+    /// lanes for [`crate::fragment::rgba8::process_converted`]; `false`
+    /// (and `out` untouched) where the draw has no fixed-point unit.
+    pub fn apply_fixed(&self, span: &Span, scratch: &mut Scratch, out: &mut [[u32; SPAN_MAX]; 4]) -> bool {
+        let Some(f) = &self.fixed else { return false };
+        f.shade_span(span, &mut scratch.taps, out);
+        true
     }
 
     /// Textures fragment `i` of `span`: `primary` in units of `s` levels.
@@ -934,7 +972,7 @@ mod tests {
             pf.set_blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA).unwrap();
         }
         let fs = FragmentState::new(&state, &fb);
-        let textures = TextureSetup::new(&state.texture, LodEvaluation::PerQuad);
+        let textures = TextureSetup::new(&state.texture, crate::ffi::enums::GL_DONT_CARE);
         let mut samples = 0;
         for (z, colors, st) in &c.spans {
             let mut pipe = FragmentPipeline::new(&mut fb, &fs, &textures);

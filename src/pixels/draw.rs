@@ -15,7 +15,6 @@ use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
 use crate::fragment::texturing::TextureSetup;
-use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentPipeline, FragmentSink, FragmentState, SPAN_MAX};
 use crate::state::GlResult;
 use crate::vertex::slot;
@@ -40,7 +39,7 @@ impl Context {
     fn draw_pixel_rows(&mut self, rows: &[PixelRow]) {
         self.validate();
         let Some(fs) = self.derived.fragment.clone() else { return };
-        let textures = TextureSetup::new(&self.state.texture, LodEvaluation::from_hint(self.state.hints.perspective_correction));
+        let textures = TextureSetup::new(&self.state.texture, self.state.hints.perspective_correction);
         let mut f: FragmentState = (*fs).clone();
         for r in textures.slots() {
             f.attr_mask.add(r);

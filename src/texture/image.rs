@@ -219,6 +219,7 @@ impl Spec {
             internal_format: self.internal_format,
             base: self.format.base,
             texels: Vec::new(),
+            packed: Default::default(),
         }
     }
 
@@ -400,7 +401,7 @@ impl Context {
         let Some(data) = data else { return Ok(()) };
         let fmt = InternalFormat::parse(img.internal_format).ok_or(GL_INVALID_OPERATION)?;
         let stored = img.stored_size();
-        let texels = &mut img.texels;
+        let texels = img.texels_mut();
         unpack::for_each_group(&l, size[0], size[1], size[2], data, &self.state.pixel_transfer, |i, j, k, v| {
             texels[index(stored, start[0] + i, start[1] + j, start[2] + k)] = fmt.texel(v);
         })?;
@@ -487,10 +488,11 @@ impl Context {
         }
         let obj = self.state.texture.image_object_mut(unit, it);
         if let Some(img) = obj.faces[it.face][level].as_mut() {
+            let texels = img.texels_mut();
             for j in 0..h {
                 for i in 0..w {
                     if let Some(v) = values[j * w + i] {
-                        img.texels[index(stored, start[0] + i, start[1] + j, start[2])] = fmt.texel(v);
+                        texels[index(stored, start[0] + i, start[1] + j, start[2])] = fmt.texel(v);
                     }
                 }
             }

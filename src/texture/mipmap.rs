@@ -96,6 +96,7 @@ impl Image {
             internal_format: self.internal_format,
             base: self.base,
             texels: Vec::new(),
+            packed: Default::default(),
         }
     }
 }
@@ -137,6 +138,7 @@ mod tests {
             internal_format: GL_RGBA,
             base: BaseFormat::Rgba,
             texels,
+            packed: Default::default(),
         }
     }
 

@@ -10,6 +10,9 @@
 //!   level of detail (§3.8.8–3.8.9): wrap modes, filters, mipmaps, cube faces.
 //! * [`sample_fast`]: the same for the common borderless 2D texture, with
 //!   the per-fragment decisions taken once per draw (bit-identical).
+//! * [`sample_fixed`]: under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`,
+//!   one-level filtering with REPLACE or MODULATE in 8-bit fixed point
+//!   (within one step of the exact result, not bit-identical).
 //! * [`lod`]: the level of detail λ from the derivatives of the texture
 //!   coordinates (§3.8.8), for [`sample`].
 //! * [`env`]: texture environments and combiners (§3.8.13).
@@ -31,6 +34,7 @@ pub mod mipmap;
 pub mod object;
 pub mod sample;
 pub mod sample_fast;
+pub mod sample_fixed;
 #[cfg(test)]
 pub(crate) mod test_support;
 
@@ -79,10 +83,75 @@ pub struct Image {
     pub base: BaseFormat,
     /// `(width + 2·border) · (height + 2·border) · (depth + 2·border)`
     /// texels (height and depth without border for 1D, depth for 2D).
+    /// Changed only through [`Self::texels_mut`] once the image is made,
+    /// so that [`Self::packed`] never outlives the texels it was made from.
     pub texels: Vec<[f32; 4]>,
+    /// The texels as 8-bit words, made when first asked for.
+    pub packed: PackedTexels,
+}
+
+/// An image's texels as 8-bit RGBA words, `r | g << 8 | b << 16 | a << 24`
+/// with each channel `round(255 · c)` (alpha 255 for a base format other
+/// than RGBA, where the stored alpha means nothing), made
+/// the first time a draw samples the image in fixed point
+/// ([`sample_fixed`]) and kept until its texels change. It is derived
+/// from the texels, not part of the image's value: every two of them
+/// compare equal, and a clone starts empty (it is made again if needed).
+#[derive(Default)]
+pub struct PackedTexels(std::sync::OnceLock<Vec<u32>>);
+
+impl Clone for PackedTexels {
+    fn clone(&self) -> Self {
+        PackedTexels::default()
+    }
+}
+
+impl PartialEq for PackedTexels {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for PackedTexels {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.get().is_some() { "PackedTexels(made)" } else { "PackedTexels(none)" })
+    }
 }
 
 impl Image {
+    /// The texels for writing: drops the packed copy, which is made again
+    /// from the new values when next asked for.
+    pub fn texels_mut(&mut self) -> &mut Vec<[f32; 4]> {
+        self.packed = PackedTexels::default();
+        &mut self.texels
+    }
+
+    /// The texels as 8-bit words ([`PackedTexels`]), made on the first
+    /// call; `None` when their memory cannot be had (the caller then
+    /// samples the `f32` texels).
+    pub fn packed(&self) -> Option<&[u32]> {
+        let words = self.packed.0.get_or_init(|| {
+            let mut words = Vec::new();
+            if words.try_reserve_exact(self.texels.len()).is_err() {
+                return words;
+            }
+            let alpha = self.base != BaseFormat::Rgba;
+            words.extend(self.texels.iter().map(|t| {
+                let c = |k: usize, v: f32| -> u32 {
+                    // Stored texels lie in [0, 1]; a comparison keeps any
+                    // other value in range (a NaN becomes 0).
+                    let v = if v > 0.0 { v } else { 0.0 };
+                    let v = if v < 1.0 { v } else { 1.0 };
+                    ((v * 255.0 + 0.5) as u32) << (8 * k)
+                };
+                let a = if alpha { 255 << 24 } else { c(3, t[3]) };
+                c(0, t[0]) | c(1, t[1]) | c(2, t[2]) | a
+            }));
+            words
+        });
+        (words.len() == self.texels.len() && !words.is_empty()).then_some(words.as_slice())
+    }
+
     /// Stored texels along each axis, border included where the axis exists.
     pub fn stored_size(&self) -> [i32; 3] {
         let b = 2 * self.border;

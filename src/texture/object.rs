@@ -633,6 +633,7 @@ mod tests {
             internal_format,
             base: BaseFormat::Rgba,
             texels: vec![[0.0; 4]; (w * h * d) as usize],
+            packed: Default::default(),
         })
     }
 

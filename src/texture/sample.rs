@@ -858,7 +858,7 @@ mod tests {
                 }
             }
         }
-        Image { dims, width: w, height: h, depth: d, border, internal_format: 0, base, texels }
+        Image { dims, width: w, height: h, depth: d, border, internal_format: 0, base, texels, packed: Default::default() }
     }
 
     fn random_texel(rng: &mut Rng) -> [f32; 4] {

@@ -45,12 +45,12 @@ struct Level<'a> {
 }
 
 /// Wrap modes as const-generic parameters of the span functions.
-const REPEAT: u8 = 0;
-const CLAMP_TO_EDGE: u8 = 1;
-const MIRRORED_REPEAT: u8 = 2;
+pub(super) const REPEAT: u8 = 0;
+pub(super) const CLAMP_TO_EDGE: u8 = 1;
+pub(super) const MIRRORED_REPEAT: u8 = 2;
 
 #[inline(always)]
-const fn wrap_of(k: u8) -> Wrap {
+pub(super) const fn wrap_of(k: u8) -> Wrap {
     match k {
         REPEAT => Wrap::Repeat,
         CLAMP_TO_EDGE => Wrap::ClampToEdge,
@@ -77,7 +77,7 @@ pub struct Sampler2D<'a> {
     span: SpanFn,
 }
 
-fn wrap_kind(e: GLenum) -> Option<u8> {
+pub(super) fn wrap_kind(e: GLenum) -> Option<u8> {
     match e {
         GL_REPEAT => Some(REPEAT),
         GL_CLAMP_TO_EDGE => Some(CLAMP_TO_EDGE),
@@ -175,7 +175,7 @@ crate::cpu::multiversioned! {
 /// `mod N`; the other modes clamp. (The property tests below compare every
 /// result with the generic sampler's.)
 #[inline(always)]
-fn linear_taps_lane<const W: u8, const WIDE: bool>(s: f64, n: i32) -> ([i32; 2], f64) {
+pub(super) fn linear_taps_lane<const W: u8, const WIDE: bool>(s: f64, n: i32) -> ([i32; 2], f64) {
     let x = sample::scaled::<WIDE>(wrap_of(W), s, n) - 0.5;
     let f = crate::numeric::floor_on::<WIDE>(x);
     // f lies in [−1, N − 1]: these wrap modes put the scaled coordinate in

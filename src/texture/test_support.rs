@@ -46,7 +46,7 @@ pub fn pyramid(name: u32, (w, h): (i32, i32), base: BaseFormat, seed: u64, fine:
                 }
             })
             .collect();
-        let img = Image { dims: 2, width: lw, height: lh, depth: 1, border: 0, internal_format: GL_RGBA8, base, texels };
+        let img = Image { dims: 2, width: lw, height: lh, depth: 1, border: 0, internal_format: GL_RGBA8, base, texels, packed: Default::default() };
         if let Some(slot) = tex.faces[0].get_mut(level) {
             *slot = Some(img);
         }

@@ -16,7 +16,6 @@ use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::feedback::{FeedbackVertex, Reported};
 use crate::fragment::texturing::TextureSetup;
-use crate::texture::lod::LodEvaluation;
 use crate::fragment::{FragmentSink as _, FragmentPipeline, FragmentState};
 use crate::framebuffer::Band;
 use crate::framebuffer::clear::PixelRect;
@@ -215,7 +214,7 @@ impl Context {
         }
         let (state, derived) = (&self.state, &self.derived);
         let setup = DrawSetup::new(state, derived, depth_step);
-        let textures = TextureSetup::new(&state.texture, LodEvaluation::from_hint(state.hints.perspective_correction));
+        let textures = TextureSetup::new(&state.texture, state.hints.perspective_correction);
         let textured;
         let fs: &FragmentState = if textures.is_active() {
             let mut f = (*fs).clone();
