@@ -216,6 +216,24 @@ impl Imp {
         }
     }
 
+    /// softgl under `glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST)`,
+    /// which the scene program calls when `BENCH_PERSPECTIVE_HINT=fastest`:
+    /// the quality setting GL itself offers (softgl then textures in fixed
+    /// point where it can).
+    fn softgl_fastest(threads: usize) -> Imp {
+        Imp {
+            key: format!("softgl-{threads}t-fastest"),
+            label: format!("softgl {threads}T FASTEST"),
+            family: Family::Softgl,
+            threads: Some(threads),
+            env: vec![
+                ("SOFTGL_THREADS".into(), threads.to_string()),
+                ("BENCH_PERSPECTIVE_HINT".into(), "fastest".into()),
+            ],
+            slow: false,
+        }
+    }
+
     /// The reference: softgl's f64 reference mode (`SOFTGL_REFERENCE=1`:
     /// the generic path, exact per-fragment λ), single-threaded.
     fn reference() -> Imp {
@@ -493,6 +511,8 @@ fn run_all(config: &Config) -> cprog::Result<()> {
         imps.extend(threads.iter().map(|&t| Imp::llvmpipe(t)));
         imps.push(Imp::softpipe());
     }
+    // The quality setting, timed in the same rounds but reported apart.
+    let fastest: Vec<Imp> = threads.iter().map(|&t| Imp::softgl_fastest(t)).collect();
     let reference = Imp::reference();
     let mut runner = Runner {
         renderers: BTreeMap::new(),
@@ -507,7 +527,7 @@ fn run_all(config: &Config) -> cprog::Result<()> {
     let mut cells: Cells = BTreeMap::new();
     for round in 0..config.rounds {
         for scene in &scenes {
-            for imp in &imps {
+            for imp in imps.iter().chain(&fastest) {
                 let Some(exe) = scene.exe(imp) else { continue };
                 let cell = cells
                     .entry((scene.stem.clone(), imp.key.clone()))
@@ -582,7 +602,7 @@ fn run_all(config: &Config) -> cprog::Result<()> {
         if let Some(r) = &reference_image {
             let _ = images::save_png(r, &image_dir.join(format!("{}-reference.png", scene.stem)));
         }
-        for imp in &imps {
+        for imp in imps.iter().chain(&fastest) {
             let Some(cell) = cells.get_mut(&(scene.stem.clone(), imp.key.clone())) else {
                 continue;
             };
@@ -608,26 +628,31 @@ fn run_all(config: &Config) -> cprog::Result<()> {
             }
         }
     }
-    // softgl's images at each thread count, byte for byte.
-    let mut identical_across_threads: BTreeMap<String, Option<bool>> = BTreeMap::new();
-    for scene in &scenes {
-        let imgs: Vec<Option<RgbaImage>> = imps
-            .iter()
-            .filter(|i| i.family == Family::Softgl)
-            .map(|i| {
-                cells
-                    .get(&(scene.stem.clone(), i.key.clone()))
-                    .and_then(|c| c.image.as_deref())
-                    .and_then(|p| images::read_netpbm(p).ok())
-            })
-            .collect();
-        let same = if imgs.iter().all(Option::is_some) && imgs.len() > 1 {
-            Some(imgs.windows(2).all(|w| w[0] == w[1]))
-        } else {
-            None
-        };
-        identical_across_threads.insert(scene.stem.clone(), same);
-    }
+    // softgl's images at each thread count, byte for byte, per setting.
+    let identical = |set: &[Imp]| -> BTreeMap<String, Option<bool>> {
+        let mut same_bytes = BTreeMap::new();
+        for scene in &scenes {
+            let imgs: Vec<Option<RgbaImage>> = set
+                .iter()
+                .filter(|i| i.family == Family::Softgl)
+                .map(|i| {
+                    cells
+                        .get(&(scene.stem.clone(), i.key.clone()))
+                        .and_then(|c| c.image.as_deref())
+                        .and_then(|p| images::read_netpbm(p).ok())
+                })
+                .collect();
+            let same = if imgs.iter().all(Option::is_some) && imgs.len() > 1 {
+                Some(imgs.windows(2).all(|w| w[0] == w[1]))
+            } else {
+                None
+            };
+            same_bytes.insert(scene.stem.clone(), same);
+        }
+        same_bytes
+    };
+    let identical_across_threads = identical(&imps);
+    let fastest_identical = identical(&fastest);
 
     // Growth: resolution and triangle count.
     let sweep_imps: Vec<Imp> = imps.iter().filter(|i| !i.slow).cloned().collect();
@@ -734,6 +759,8 @@ fn run_all(config: &Config) -> cprog::Result<()> {
         reference: &reference,
         scenes: &scenes,
         imps: &imps,
+        fastest: &fastest,
+        fastest_identical: &fastest_identical,
         cells: &cells,
         ref_cells: &ref_cells,
         identical_across_threads: &identical_across_threads,
@@ -811,6 +838,9 @@ struct Report<'a> {
     reference: &'a Imp,
     scenes: &'a [Scene],
     imps: &'a [Imp],
+    /// softgl under `GL_FASTEST`, at the same thread counts.
+    fastest: &'a [Imp],
+    fastest_identical: &'a BTreeMap<String, Option<bool>>,
     cells: &'a Cells,
     ref_cells: &'a BTreeMap<String, Cell>,
     identical_across_threads: &'a BTreeMap<String, Option<bool>>,
@@ -862,6 +892,99 @@ impl Report<'_> {
         self.imps
             .iter()
             .find(|i| i.family == family && (threads.is_none() || i.threads == threads))
+    }
+
+    /// "3/0 · 120 · 51.4" for a cell: max |Δ| RGB / A, pixels off by more
+    /// than 1, PSNR.
+    fn error_cell(&self, scene: &str, imp: &Imp) -> String {
+        match self.cell(scene, imp) {
+            Some(Cell { error: Some(e), .. }) => format!(
+                "{}/{} · {} · {}",
+                e.max_rgb,
+                e.max_alpha,
+                e.pixels_over_1,
+                if e.psnr_db.is_finite() {
+                    format!("{:.1}", e.psnr_db)
+                } else {
+                    "∞".into()
+                }
+            ),
+            Some(Cell {
+                failure: Some(_), ..
+            }) => "failed".into(),
+            _ => "–".into(),
+        }
+    }
+
+    /// The `GL_FASTEST` section: softgl under the hint against softgl's
+    /// default, against llvmpipe at the same thread count, and its error.
+    fn fastest_section(&self, md: &mut String) {
+        if self.fastest.is_empty() {
+            return;
+        }
+        md.push_str("## GL_FASTEST: softgl's faster, less exact setting
+
+");
+        md.push_str(
+            "The same scene programs with `glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST)` \
+             (`BENCH_PERSPECTIVE_HINT=fastest`), timed in the same rounds as the tables above. \
+             Under it softgl textures in 8-bit fixed point where a draw has one texture unit \
+             with one level under REPLACE or MODULATE (each texel within one step of the exact \
+             filter); every other draw is unchanged, so the other scenes should match the \
+             default. Mesa's drivers are not rerun: their times and errors above are those of \
+             the default hint. \"same bytes\": softgl's images under the hint at each thread \
+             count are identical.\n\n",
+        );
+        let mut header: Vec<String> = vec!["scene".into()];
+        header.extend(self.fastest.iter().map(|i| i.label.clone()));
+        let defaults: Vec<Option<&Imp>> =
+            self.fastest.iter().map(|f| self.imp_of(Family::Softgl, f.threads)).collect();
+        let mesas: Vec<Option<&Imp>> =
+            self.fastest.iter().map(|f| self.imp_of(Family::Llvmpipe, f.threads)).collect();
+        for f in self.fastest {
+            header.push(format!("vs softgl {}T default", f.threads.unwrap_or(1)));
+        }
+        for (f, m) in self.fastest.iter().zip(&mesas) {
+            if m.is_some() {
+                header.push(format!("vs llvmpipe {}T", f.threads.unwrap_or(1)));
+            }
+        }
+        header.push(format!("error, {}", self.fastest[0].label));
+        if let Some(m) = mesas.iter().flatten().next() {
+            header.push(format!("error, {}", m.label));
+        }
+        header.push("same bytes".into());
+        let mut t = Table::new(header);
+        let speed = |scene: &str, ours: &Imp, theirs: Option<&Imp>| -> String {
+            match (self.ms(scene, ours), theirs.and_then(|i| self.ms(scene, i))) {
+                (Some(o), Some(t)) => ratio(t / o),
+                _ => "–".into(),
+            }
+        };
+        for s in self.scenes {
+            let mut row = vec![s.title.clone()];
+            row.extend(self.fastest.iter().map(|i| self.time_cell(&s.stem, i)));
+            for (f, d) in self.fastest.iter().zip(&defaults) {
+                row.push(speed(&s.stem, f, *d));
+            }
+            for (f, m) in self.fastest.iter().zip(&mesas) {
+                if m.is_some() {
+                    row.push(speed(&s.stem, f, *m));
+                }
+            }
+            row.push(self.error_cell(&s.stem, &self.fastest[0]));
+            if let Some(m) = mesas.iter().flatten().next() {
+                row.push(self.error_cell(&s.stem, m));
+            }
+            row.push(match self.fastest_identical.get(&s.stem) {
+                Some(Some(true)) => "yes".into(),
+                Some(Some(false)) => "NO".into(),
+                _ => "–".into(),
+            });
+            t.row(row);
+        }
+        md.push_str(&t.render());
+        md.push('\n');
     }
 
     /// "12.6 ms · 83.2 Mpx/s" for a cell.
@@ -1001,28 +1124,14 @@ impl Report<'_> {
         for s in self.scenes {
             let mut row = vec![s.title.clone(), format!("{}²", c.size)];
             for i in self.imps {
-                row.push(match self.cell(&s.stem, i) {
-                    Some(Cell { error: Some(e), .. }) => format!(
-                        "{}/{} · {} · {}",
-                        e.max_rgb,
-                        e.max_alpha,
-                        e.pixels_over_1,
-                        if e.psnr_db.is_finite() {
-                            format!("{:.1}", e.psnr_db)
-                        } else {
-                            "∞".into()
-                        }
-                    ),
-                    Some(Cell {
-                        failure: Some(_), ..
-                    }) => "failed".into(),
-                    _ => "–".into(),
-                });
+                row.push(self.error_cell(&s.stem, i));
             }
             t.row(row);
         }
         md.push_str(&t.render());
         md.push('\n');
+
+        self.fastest_section(&mut md);
 
         // Memory.
         md.push_str("## Peak memory\n\n");
@@ -1464,9 +1573,12 @@ fn plot(r: &Report, path: &Path) -> Result<Option<String>, String> {
         scene: String,
         imp: usize,
     }
+    // Every implementation and setting: the default ones, then softgl
+    // under GL_FASTEST.
+    let plotted: Vec<&Imp> = r.imps.iter().chain(r.fastest).collect();
     let mut points = Vec::new();
     for s in r.scenes {
-        for (k, imp) in r.imps.iter().enumerate() {
+        for (k, imp) in plotted.iter().enumerate() {
             let Some(c) = r.cell(&s.stem, imp) else {
                 continue;
             };
@@ -1491,7 +1603,7 @@ fn plot(r: &Report, path: &Path) -> Result<Option<String>, String> {
                 max: 0.0,
                 psnr_gap: 0.0,
                 scene: s.stem.clone(),
-                imp: r.imps.len(),
+                imp: plotted.len(),
             });
         }
     }
@@ -1520,10 +1632,10 @@ fn plot(r: &Report, path: &Path) -> Result<Option<String>, String> {
         RGBColor(148, 103, 189),
         RGBColor(140, 86, 75),
     ];
-    let mut labels: Vec<String> = r.imps.iter().map(|i| i.label.clone()).collect();
+    let mut labels: Vec<String> = plotted.iter().map(|i| i.label.clone()).collect();
     labels.push(r.reference.label.clone());
     let colour = |k: usize| {
-        if k == r.imps.len() {
+        if k == plotted.len() {
             RGBColor(90, 90, 90)
         } else {
             palette[k % palette.len()]
