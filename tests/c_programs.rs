@@ -894,12 +894,12 @@ fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_a
 /// The bench scenes under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`
 /// (`BENCH_PERSPECTIVE_HINT=fastest`): the fixed-point texturing it allows
 /// gives the same bytes on two threads and at every SIMD width, as every
-/// path must. It is live on the scenes with one unlayered texture (the
-/// textured fill and the billboards differ from the default somewhere) and
-/// changes nothing else; where it does, the textured fill (four blended
-/// layers, each textured within one step) stays within three steps, and
-/// the billboards differ only at the few pixels whose alpha the step moves
-/// across the alpha test's reference.
+/// path must. It is live on the scenes whose units have one level each
+/// (the textured fill, the billboards, the DOT3 scene differ from the
+/// default somewhere) and changes nothing else. Where it does, no pixel of
+/// the textured fill or the DOT3 scene moves by more than a step, and the
+/// billboards only at the few pixels whose alpha the step moves across the
+/// alpha test's reference.
 #[test]
 fn every_bench_scene_under_gl_fastest_renders_the_same_bytes_on_two_threads_and_at_every_simd_width() {
     for_each_bench_scene("bench_fastest", |src, frame| {
@@ -918,9 +918,9 @@ fn every_bench_scene_under_gl_fastest_renders_the_same_bytes_on_two_threads_and_
         let exact = images::compare(&default, &base, 0);
         let within = |steps| images::compare(&default, &base, steps).differing;
         match stem(src).as_str() {
-            "textured_fill" => {
-                assert!(exact.differing > 0, "textured_fill: GL_FASTEST changed nothing");
-                assert_eq!(within(3), 0, "textured_fill: GL_FASTEST moved some pixel by more than three steps");
+            scene @ ("textured_fill" | "dot3_bump") => {
+                assert!(exact.differing > 0, "{scene}: GL_FASTEST changed nothing");
+                assert_eq!(within(1), 0, "{scene}: GL_FASTEST moved some pixel by more than a step");
             }
             "billboard" => {
                 assert!(exact.differing > 0, "billboard: GL_FASTEST changed nothing");

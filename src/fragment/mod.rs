@@ -343,7 +343,7 @@ impl<'a> FragmentPipeline<'a> {
         let reads_compact = texture_scratch.is_none() && matches!(state.path, SpanPath::Rgba8(_));
         let plain = matches!(state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: false, blend: false }));
         let stores_runs = reads_compact && plain && state.alpha_test.is_none();
-        let fixed = textures.fixed.is_some() && matches!(state.path, SpanPath::Rgba8(_));
+        let fixed = !textures.fixed.is_empty() && matches!(state.path, SpanPath::Rgba8(_));
         FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, fixed, previous: [i32::MIN; 4] }
     }
 }
@@ -374,10 +374,10 @@ impl FragmentSink for FragmentPipeline<'_> {
     fn flush_scratch(&mut self) {
         if self.fixed {
             if let Some(scratch) = self.texture_scratch.as_deref_mut() {
-                // The fixed-point unit reads a constant colour and q from
+                // The fixed-point units read a constant colour and q from
                 // fragment 0, and every other slot lane by lane. No early
                 // depth test: texturing costs less than it would save.
-                let q = self.textures.fixed.as_ref().map_or(0, |f| 1u64 << (f.slot() + 3));
+                let q = self.textures.fixed.iter().fold(0u64, |m, (f, _)| m | 1 << (f.slot() + 3));
                 self.span.expand_compact_keeping((0xF << slot::COLOR) | q, true);
                 self.textures.apply_fixed(&self.span, scratch, self.work.colour_mut());
                 let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);

@@ -17,11 +17,13 @@
 //! ([`crate::texture::env_span`]). `SOFTGL_GENERIC=1` keeps every draw on
 //! the first (the tests below compare the two over random states).
 //!
-//! Under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`, a draw with one
-//! unit that [`FixedUnit`] accepts (one level, REPLACE or MODULATE) into an
-//! 8-bit colour buffer is textured in fixed point instead, within one step
-//! of the exact result ([`crate::texture::sample_fixed`]); never in the
-//! reference mode or under `SOFTGL_GENERIC=1`.
+//! Under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`, a draw into an
+//! 8-bit colour buffer whose blending units all have a direct form
+//! ([`Direct`]) and textures that [`FixedUnit`] accepts (one level, 8-bit
+//! components) is textured from 8-bit texels with fixed-point taps and
+//! `f32` combiners instead ([`crate::texture::sample_fixed`],
+//! [`crate::texture::env_fixed`]), straight into the 8-bit path's
+//! colours; never in the reference mode or under `SOFTGL_GENERIC=1`.
 
 use crate::ffi::enums::GL_FASTEST;
 use crate::ffi::types::GLenum;
@@ -32,7 +34,8 @@ use crate::texture::env_span::{self, Direct, Lanes};
 use crate::texture::object::TextureObject;
 use crate::texture::lod::{self, CoordDerivatives, LodEvaluation, Plane};
 use crate::texture::sample_fast::Sampler2D;
-use crate::texture::sample_fixed::{self, FixedUnit};
+use crate::texture::env_fixed;
+use crate::texture::sample_fixed::{self, FixedUnit, Lanes32};
 use crate::texture::{sample, BaseFormat};
 use crate::vertex::slot;
 
@@ -71,8 +74,11 @@ pub struct Scratch {
     results: [Lanes; 2],
     /// Computed combiner operands.
     args: [env_span::Lane; 6],
-    /// The fixed-point path's texel indices and weights.
+    /// The fixed-point path's texel indices and fractions, filtered
+    /// texels, and two colour buffers used in turn.
     taps: sample_fixed::Taps,
+    fixed_texels: Lanes32,
+    fixed_colour: [Lanes32; 2],
 }
 
 impl Scratch {
@@ -86,6 +92,8 @@ impl Scratch {
             results: [lanes; 2],
             args: [[0.0; SPAN_MAX]; 6],
             taps: sample_fixed::Taps::new(),
+            fixed_texels: [[0.0; SPAN_MAX]; 4],
+            fixed_colour: [[[0.0; SPAN_MAX]; 4]; 2],
         })
     }
 }
@@ -115,9 +123,10 @@ pub struct TextureSetup<'a> {
     compact_slots: u64,
     /// What [`Self::reads_inv_w_compact`] answers.
     inv_w_compact: bool,
-    /// The one unit, textured in fixed point (`GL_FASTEST`), where it can
-    /// be: spans into an 8-bit colour buffer take [`FixedUnit::shade_span`].
-    pub fixed: Option<FixedUnit<'a>>,
+    /// Under `GL_FASTEST`, the blending units in order with their direct
+    /// forms, where every one can be textured so: spans into an 8-bit
+    /// colour buffer then take [`Self::apply_fixed`]. Empty otherwise.
+    pub fixed: Vec<(FixedUnit<'a>, Direct)>,
 }
 
 impl<'a> TextureSetup<'a> {
@@ -135,18 +144,21 @@ impl<'a> TextureSetup<'a> {
         let mut setup = Self::with_fast_paths(state, lod_eval, fast);
         setup.exact_rescale = reference;
         if hint == GL_FASTEST && fast && !reference {
-            setup.fixed = setup.fixed_unit(state);
+            setup.fixed = setup.fixed_chain().unwrap_or_default();
         }
         setup
     }
 
-    /// The fixed-point unit, where there is one unit and [`FixedUnit`]
-    /// accepts its texture and environment.
-    fn fixed_unit(&self, state: &'a TextureState) -> Option<FixedUnit<'a>> {
-        match self.units.as_slice() {
-            [a] if a.blends && a.lod_free => FixedUnit::new(a.object, state.units.get(a.unit)?.env.mode, a.unit),
-            _ => None,
-        }
+    /// The chain's units for the fixed-point path, where every one has no
+    /// level of detail and [`FixedUnit`] accepts its texture.
+    fn fixed_chain(&self) -> Option<Vec<(FixedUnit<'a>, Direct)>> {
+        self.chain
+            .iter()
+            .map(|&(i, d)| {
+                let a = self.units.get(i)?;
+                a.lod_free.then(|| FixedUnit::new(a.object, a.unit))?.map(|f| (f, d))
+            })
+            .collect()
     }
 
     /// [`Self::new`], with the specialised samplers only when `fast`.
@@ -205,7 +217,7 @@ impl<'a> TextureSetup<'a> {
         let lod_free_coords = units.iter().filter(|a| a.lod_free).fold(0u64, |m, a| m | (0b1100 << (slot::TEX + 4 * a.unit)));
         let compact_slots = if all_fast { colour | lod_free_coords } else { 0 };
         let inv_w_compact = all_fast && units.iter().all(|a| a.lod_free);
-        TextureSetup { units, all_fast, exact_rescale: false, direct, chain, compact_slots, inv_w_compact, fixed: None }
+        TextureSetup { units, all_fast, exact_rescale: false, direct, chain, compact_slots, inv_w_compact, fixed: Vec::new() }
     }
 
     pub fn is_active(&self) -> bool {
@@ -315,13 +327,26 @@ impl<'a> TextureSetup<'a> {
         }
     }
 
-    /// Under `GL_FASTEST`, for an 8-bit colour buffer: textures `span` in
-    /// fixed point ([`FixedUnit::shade_span`]) into `out`, 8-bit colour
-    /// lanes for [`crate::fragment::rgba8::process_converted`]; `false`
-    /// (and `out` untouched) where the draw has no fixed-point unit.
+    /// Under `GL_FASTEST`, for an 8-bit colour buffer: textures `span`
+    /// unit by unit ([`FixedUnit::filter_span`], [`env_fixed::combine_span`])
+    /// into `out`, 8-bit colour lanes for
+    /// [`crate::fragment::rgba8::process_converted`]; `false` (and `out`
+    /// untouched) where the draw has no fixed-point chain.
     pub fn apply_fixed(&self, span: &Span, scratch: &mut Scratch, out: &mut [[u32; SPAN_MAX]; 4]) -> bool {
-        let Some(f) = &self.fixed else { return false };
-        f.shade_span(span, &mut scratch.taps, out);
+        if self.fixed.is_empty() {
+            return false;
+        }
+        let n = span.len.next_multiple_of(16).min(SPAN_MAX);
+        let Scratch { taps, fixed_texels, fixed_colour, .. } = scratch;
+        let [a, b] = fixed_colour;
+        env_fixed::primary_span(span, n, a);
+        let (mut prev, mut next) = (a, b);
+        for (unit, d) in &self.fixed {
+            unit.filter_span(span, taps, fixed_texels);
+            env_fixed::combine_span(d, fixed_texels, prev, next, n);
+            std::mem::swap(&mut prev, &mut next);
+        }
+        env_fixed::to_u8_span(prev, out, n);
         true
     }
 

@@ -270,7 +270,7 @@ fn dot3_lanes(a: [&[f64]; 3], b: [&[f64]; 3], s: f64, len: usize, out: &mut Lane
 /// the colour before the unit. A texel component is one the base format
 /// stores, or one of table 3.21's constants (`Fixed`, `FixedProduct`).
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Term {
+pub(crate) enum Term {
     /// REPLACE of the texel's stored component `k` (as a level).
     Texel(usize),
     /// REPLACE of a constant texture-source component (0 or full intensity).
@@ -304,6 +304,12 @@ pub struct Direct {
 }
 
 impl Direct {
+    /// The term of each channel (R, G, B, A) and its scale, for
+    /// [`super::env_fixed`].
+    pub(crate) fn terms(&self) -> ([Term; 4], [f64; 4]) {
+        (self.terms, self.scale)
+    }
+
     /// The direct form of `k` on unit `unit` with a texture of base format
     /// `base`, when it has one: every argument the functions read is
     /// `TEXTURE` (this unit's) or `PREVIOUS` (and `PRIMARY_COLOR` where

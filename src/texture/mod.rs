@@ -11,13 +11,15 @@
 //! * [`sample_fast`]: the same for the common borderless 2D texture, with
 //!   the per-fragment decisions taken once per draw (bit-identical).
 //! * [`sample_fixed`]: under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`,
-//!   one-level filtering with REPLACE or MODULATE in 8-bit fixed point
-//!   (within one step of the exact result, not bit-identical).
+//!   one-level filtering of 8-bit texels with coordinates and taps in fixed
+//!   point (within 0.01 steps of the exact filter, not bit-identical).
 //! * [`lod`]: the level of detail λ from the derivatives of the texture
 //!   coordinates (§3.8.8), for [`sample`].
 //! * [`env`]: texture environments and combiners (§3.8.13).
 //! * [`env_span`]: the same combiners evaluated over a span, lane by lane
 //!   (bit-identical to [`env`](mod@env)).
+//! * [`env_fixed`]: under `GL_FASTEST`, chains of REPLACE, MODULATE and
+//!   DOT3 units in `f32` over [`sample_fixed`]'s texels, to 8-bit colours.
 //!
 //! Stored texels are normalised `[f32; 4]` with the components the base
 //! format has in fixed places ([`BaseFormat`]): R, G, B, A for RGB(A); L in
@@ -27,6 +29,7 @@
 
 pub mod compressed;
 pub mod env;
+pub mod env_fixed;
 pub mod env_span;
 pub mod image;
 pub mod lod;
@@ -90,9 +93,9 @@ pub struct Image {
     pub packed: PackedTexels,
 }
 
-/// An image's texels as 8-bit RGBA words, `r | g << 8 | b << 16 | a << 24`
-/// with each channel `round(255 · c)` (alpha 255 for a base format other
-/// than RGBA, where the stored alpha means nothing), made
+/// An image's texels as 8-bit words, stored components 0 to 3 at bits 0,
+/// 8, 16 and 24, each `round(255 · c)` (which component a base format
+/// reads is table 3.21's, [`env::source_component`]), made
 /// the first time a draw samples the image in fixed point
 /// ([`sample_fixed`]) and kept until its texels change. It is derived
 /// from the texels, not part of the image's value: every two of them
@@ -135,7 +138,6 @@ impl Image {
             if words.try_reserve_exact(self.texels.len()).is_err() {
                 return words;
             }
-            let alpha = self.base != BaseFormat::Rgba;
             words.extend(self.texels.iter().map(|t| {
                 let c = |k: usize, v: f32| -> u32 {
                     // Stored texels lie in [0, 1]; a comparison keeps any
@@ -144,8 +146,7 @@ impl Image {
                     let v = if v < 1.0 { v } else { 1.0 };
                     ((v * 255.0 + 0.5) as u32) << (8 * k)
                 };
-                let a = if alpha { 255 << 24 } else { c(3, t[3]) };
-                c(0, t[0]) | c(1, t[1]) | c(2, t[2]) | a
+                c(0, t[0]) | c(1, t[1]) | c(2, t[2]) | c(3, t[3])
             }));
             words
         });

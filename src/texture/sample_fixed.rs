@@ -1,44 +1,33 @@
-//! Texturing in 8-bit fixed point, the faster and less exact choice that
-//! `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST` allows (§5.6): one level
-//! filtered (§3.8.8) and combined by REPLACE or MODULATE (§3.8.13, table
-//! 3.22) in integers, straight into the 8-bit colours of
-//! [`crate::fragment::rgba8`].
+//! The sampler of `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`, the
+//! faster and less exact choice the hint allows (§5.6): one level filtered
+//! (§3.8.8) from 8-bit texels with coordinates and taps in fixed point,
+//! for [`super::env_fixed`], which combines the result.
 //!
 //! Contract:
 //!
 //! * **Takes** ([`FixedUnit::new`]) a texture that [`Sampler2D`] accepts,
 //!   with no mipmaps and the same filter (LINEAR or NEAREST) for
 //!   minification and magnification, so that the level of detail cannot
-//!   matter; base format RGBA or RGB, stored with at most 8 bits a
-//!   component (so that the 8-bit words of [`super::PackedTexels`] hold
-//!   the stored values exactly); environment mode REPLACE or MODULATE.
-//!   Per span ([`FixedUnit::shade_span`]): the unit's interpolated `s, t,
-//!   q` and the primary colour (in units of 1/255) from the [`Span`], whose
-//!   compact slots it reads from fragment 0.
-//! * **Hands on** the textured colour as four lanes of 8-bit values, R, G,
-//!   B, A, in the layout [`crate::fragment::rgba8::Work::colour_mut`]
-//!   holds, for [`crate::fragment::rgba8::process_converted`]: no `f64`
-//!   colour is written back and converted again.
+//!   matter, and components of at most 8 bits (an 8-bit component's stored
+//!   value is exactly its level in the words of [`super::PackedTexels`]; one
+//!   of fewer bits is taken at the nearest 8-bit level). Per span
+//!   ([`FixedUnit::filter_span`]): the unit's interpolated `s, t, q` from
+//!   the [`Span`] (q read from fragment 0 where it is constant).
+//! * **Hands on** the filtered texel's four stored components in `f32`
+//!   lanes, in units of 1/255 (0 to 255), unrounded.
 //! * **Arithmetic.** Each coordinate is divided by q, wrapped (REPEAT: its
 //!   fraction; CLAMP_TO_EDGE: clamped to [0, 1]; MIRRORED_REPEAT: mirrored
 //!   into [0, 1]) and scaled to texels in 16.16 fixed point, rounded down:
 //!   within 2^−16 texel of the exact `u = N·s`. LINEAR's taps are
 //!   `⌊u − ½⌋` and the next, their indices wrapped or clamped as the
-//!   generic sampler's are, and its two fractions are rounded to multiples
-//!   of 2^−[`WEIGHT_BITS`]: each within 2^−11 + 2^−16 of the exact one.
-//!   The texels are weighted and summed in integers and the sum rounded
-//!   once to 8 bits. A bilinear value moves by at most 255 per texel of
-//!   either fraction, so the sum is within 255 · 2 · (2^−11 + 2^−16) <
-//!   0.26 steps of the exact filter, and after the rounding every channel
-//!   is within one step of the exact filter's rounded value. NEAREST reads
-//!   the texel of `⌊u⌋`, which differs from the exact one only where u lies
-//!   within 2^−16 texel below a texel edge. The fragment's colour is
-//!   converted to 8 bits as the fragment operations convert it, and
-//!   MODULATE is then the exact `round(c · t / 255)` of the two 8-bit
-//!   values, which is within one step of the spec's real-number product of
-//!   the unrounded values. (The generic path stays the truth for every
-//!   other hint; the tests below hold this path to the one-step bound
-//!   against it.)
+//!   generic sampler's are, and its two fractions the 16 bits below the
+//!   point. The texels are weighted in `f32` (two interpolations across,
+//!   one between). A bilinear value moves by at most 255 per texel of
+//!   either fraction, so the coordinates move it by less than 255 · 2 ·
+//!   2^−16 < 0.008 steps, and the `f32` arithmetic by less than 0.0001:
+//!   every component is within 0.01 steps of the exact filter. NEAREST
+//!   reads the texel of `⌊u⌋`, which differs from the exact one only where
+//!   u lies within 2^−16 texel below a texel edge.
 //! * Never panics (texel indices are clamped into the image, and every
 //!   coordinate, NaN and ±∞ included, is brought into range before it is
 //!   converted) and allocates nothing once the packed texels exist.
@@ -46,39 +35,29 @@
 use super::image::InternalFormat;
 use super::object::{TextureObject, MAX_TEXTURE_SIZE};
 use super::sample_fast::{self, Sampler2D, CLAMP_TO_EDGE, MIRRORED_REPEAT, REPEAT};
-use super::BaseFormat;
 use crate::ffi::*;
-use crate::fragment::rgba8::{round255, to_u8};
 use crate::fragment::{Span, SPAN_MAX};
 use crate::vertex::slot;
 
-/// Fraction bits of LINEAR's weights.
-pub const WEIGHT_BITS: u32 = 10;
-const ONE: i32 = 1 << WEIGHT_BITS;
 /// Fraction bits of a coordinate in texels.
 const COORD_BITS: u32 = 16;
 
-/// Which combination: MODULATE (an RGB texture's words carry alpha 255,
-/// so the fragment's alpha comes through unchanged), REPLACE of an RGBA
-/// texture, REPLACE of an RGB one (the fragment keeps its alpha).
-const MODULATE: u8 = 0;
-const REPLACE: u8 = 1;
-const REPLACE_RGB: u8 = 2;
+/// Four lanes of `f32` values, one per component (R, G, B, A).
+pub type Lanes32 = [[f32; SPAN_MAX]; 4];
 
 /// Per-span working memory, each pass writing what the next reads: the
-/// coordinates in 16.16 texels, the texel indices and LINEAR's weights,
-/// the texels they index, one channel of the filtered texels.
+/// coordinates in 16.16 texels, the texel indices and LINEAR's fractions,
+/// the texels they index.
 pub struct Taps {
     coord: [[i32; SPAN_MAX]; 2],
     index: [[u32; SPAN_MAX]; 4],
-    weight: [[i32; SPAN_MAX]; 2],
+    fraction: [[f32; SPAN_MAX]; 2],
     texel: [[u32; SPAN_MAX]; 4],
-    filtered: [i32; SPAN_MAX],
 }
 
 impl Taps {
     pub fn new() -> Taps {
-        Taps { coord: [[0; SPAN_MAX]; 2], index: [[0; SPAN_MAX]; 4], weight: [[0; SPAN_MAX]; 2], texel: [[0; SPAN_MAX]; 4], filtered: [0; SPAN_MAX] }
+        Taps { coord: [[0; SPAN_MAX]; 2], index: [[0; SPAN_MAX]; 4], fraction: [[0.0; SPAN_MAX]; 2], texel: [[0; SPAN_MAX]; 4] }
     }
 }
 
@@ -88,9 +67,10 @@ impl Default for Taps {
     }
 }
 
-type ShadeFn = fn(&FixedUnit<'_>, &Span, &mut Taps, &mut [[u32; SPAN_MAX]; 4]);
+type FilterFn = fn(&FixedUnit<'_>, &Span, &mut Taps, &mut Lanes32);
 
-/// A texture unit prepared for fixed-point texturing over a draw.
+/// A texture unit's texture prepared for the fixed-point sampler over a
+/// draw.
 #[derive(Clone, Debug)]
 pub struct FixedUnit<'a> {
     texels: &'a [u32],
@@ -98,13 +78,13 @@ pub struct FixedUnit<'a> {
     height: i32,
     /// The unit's first coordinate slot (s; then t, r, q).
     slot: usize,
-    shade: ShadeFn,
+    filter: FilterFn,
 }
 
 impl<'a> FixedUnit<'a> {
-    /// Unit `unit`'s texture `tex` under environment mode `mode`, or `None`
-    /// where the module contract does not accept it.
-    pub fn new(tex: &'a TextureObject, mode: GLenum, unit: usize) -> Option<FixedUnit<'a>> {
+    /// Unit `unit`'s texture `tex`, or `None` where the module contract
+    /// does not accept it.
+    pub fn new(tex: &'a TextureObject, unit: usize) -> Option<FixedUnit<'a>> {
         Sampler2D::new(tex)?;
         let p = &tex.params;
         if tex.uses_mipmaps() || p.min_filter != p.mag_filter {
@@ -115,12 +95,6 @@ impl<'a> FixedUnit<'a> {
         if format.bits.iter().any(|&b| b > 8) || img.width > MAX_TEXTURE_SIZE || img.height > MAX_TEXTURE_SIZE {
             return None;
         }
-        let combine = match (mode, img.base) {
-            (GL_MODULATE, BaseFormat::Rgba | BaseFormat::Rgb) => MODULATE,
-            (GL_REPLACE, BaseFormat::Rgba) => REPLACE,
-            (GL_REPLACE, BaseFormat::Rgb) => REPLACE_RGB,
-            _ => return None,
-        };
         let slot = slot::TEX + 4 * unit;
         if slot + 3 >= slot::COUNT {
             return None;
@@ -128,7 +102,7 @@ impl<'a> FixedUnit<'a> {
         let n = img.width as usize * img.height as usize;
         let texels = img.packed()?.get(..n)?;
         let wrap = [sample_fast::wrap_kind(p.wrap[0])?, sample_fast::wrap_kind(p.wrap[1])?];
-        Some(FixedUnit { texels, width: img.width, height: img.height, slot, shade: shade_fn(wrap, p.min_filter == GL_LINEAR, combine) })
+        Some(FixedUnit { texels, width: img.width, height: img.height, slot, filter: filter_fn(wrap, p.min_filter == GL_LINEAR) })
     }
 
     /// The unit's first coordinate slot (its q is three after it).
@@ -136,37 +110,34 @@ impl<'a> FixedUnit<'a> {
         self.slot
     }
 
-    /// Textures the fragments of `span` into `out`: lanes `..span.len` of
-    /// each channel get the textured colour (lanes past it, up to a
-    /// multiple of 16, are overwritten with values that mean nothing).
-    pub fn shade_span(&self, span: &Span, taps: &mut Taps, out: &mut [[u32; SPAN_MAX]; 4]) {
-        (self.shade)(self, span, taps, out);
+    /// The filtered texels of the fragments of `span` into `out`: lanes
+    /// `..span.len` of each component (lanes past it, up to a multiple of
+    /// 16, are overwritten with values that mean nothing).
+    pub fn filter_span(&self, span: &Span, taps: &mut Taps, out: &mut Lanes32) {
+        (self.filter)(self, span, taps, out);
     }
 }
 
-/// The span function for wrap modes `wrap`, the filter and the combination.
-fn shade_fn(wrap: [u8; 2], linear: bool, combine: u8) -> ShadeFn {
-    fn pick<const WS: u8, const WT: u8>(linear: bool, combine: u8) -> ShadeFn {
-        match (linear, combine) {
-            (true, MODULATE) => shade::<WS, WT, true, MODULATE>,
-            (true, REPLACE) => shade::<WS, WT, true, REPLACE>,
-            (true, _) => shade::<WS, WT, true, REPLACE_RGB>,
-            (false, MODULATE) => shade::<WS, WT, false, MODULATE>,
-            (false, REPLACE) => shade::<WS, WT, false, REPLACE>,
-            (false, _) => shade::<WS, WT, false, REPLACE_RGB>,
+/// The span function for wrap modes `wrap` and the filter.
+fn filter_fn(wrap: [u8; 2], linear: bool) -> FilterFn {
+    fn pick<const WS: u8, const WT: u8>(linear: bool) -> FilterFn {
+        if linear {
+            filter::<WS, WT, true>
+        } else {
+            filter::<WS, WT, false>
         }
     }
-    fn with_s<const WS: u8>(wt: u8, linear: bool, combine: u8) -> ShadeFn {
+    fn with_s<const WS: u8>(wt: u8, linear: bool) -> FilterFn {
         match wt {
-            REPEAT => pick::<WS, REPEAT>(linear, combine),
-            CLAMP_TO_EDGE => pick::<WS, CLAMP_TO_EDGE>(linear, combine),
-            _ => pick::<WS, MIRRORED_REPEAT>(linear, combine),
+            REPEAT => pick::<WS, REPEAT>(linear),
+            CLAMP_TO_EDGE => pick::<WS, CLAMP_TO_EDGE>(linear),
+            _ => pick::<WS, MIRRORED_REPEAT>(linear),
         }
     }
     match wrap[0] {
-        REPEAT => with_s::<REPEAT>(wrap[1], linear, combine),
-        CLAMP_TO_EDGE => with_s::<CLAMP_TO_EDGE>(wrap[1], linear, combine),
-        _ => with_s::<MIRRORED_REPEAT>(wrap[1], linear, combine),
+        REPEAT => with_s::<REPEAT>(wrap[1], linear),
+        CLAMP_TO_EDGE => with_s::<CLAMP_TO_EDGE>(wrap[1], linear),
+        _ => with_s::<MIRRORED_REPEAT>(wrap[1], linear),
     }
 }
 
@@ -215,30 +186,16 @@ fn wrap_index<const W: u8>(i: i32, n: i32) -> i32 {
     }
 }
 
-/// The fraction bits below a 16.16 coordinate's integer part as a weight
-/// in [0, 2^WEIGHT_BITS], rounded to nearest.
+/// The 16 bits below a 16.16 coordinate's point as a fraction in [0, 1).
 #[inline(always)]
-fn weight(u: i32) -> i32 {
-    let f = u & ((1 << COORD_BITS) - 1);
-    (f + (1 << (COORD_BITS - WEIGHT_BITS - 1))) >> (COORD_BITS - WEIGHT_BITS)
+fn fraction(u: i32) -> f32 {
+    (u & ((1 << COORD_BITS) - 1)) as f32 * (1.0 / (1u32 << COORD_BITS) as f32)
 }
 
-/// Channel `c` (0 = R … 3 = A) of a packed texel.
+/// Component `c` (0 to 3) of a packed texel, as an `f32` level.
 #[inline(always)]
-fn channel(t: u32, c: usize) -> i32 {
-    ((t >> (8 * c)) & 0xFF) as i32
-}
-
-/// The filtered channel from the four taps' values (`t00, t10, t01, t11`)
-/// and the weights: `Σ wᵢ·tᵢ` with weights in units of 2^−WEIGHT_BITS per
-/// axis, rounded to 8 bits. Written as two interpolations across and one
-/// between them, three products instead of six, with the same integer
-/// result (at most 255 · 2^20 + 2^19 before the shift).
-#[inline(always)]
-fn bilinear(t: [i32; 4], wa: i32, wb: i32) -> i32 {
-    let top = t[0] * ONE + (t[1] - t[0]) * wa;
-    let bottom = t[2] * ONE + (t[3] - t[2]) * wa;
-    (top * ONE + (bottom - top) * wb + (1 << (2 * WEIGHT_BITS - 1))) >> (2 * WEIGHT_BITS)
+fn component(t: u32, c: usize) -> f32 {
+    ((t >> (8 * c)) & 0xFF) as f32
 }
 
 /// `out[k] = texels[min(index[k], last)]` for every lane: one load each.
@@ -284,10 +241,9 @@ unsafe fn gather_avx2(texels: &[u32], index: &[u32], out: &mut [u32], last: u32)
 
 crate::cpu::multiversioned! {
     avx512 if span.len >= crate::cpu::WIDE_SPAN;
-    /// [`FixedUnit::shade_span`] for wrap modes `WS`, `WT`, LINEAR or
-    /// NEAREST, and combination `MODE`, in passes over the span that each
-    /// run across its fragments.
-    fn shade<const WS: u8, const WT: u8, const LINEAR: bool, const MODE: u8>(u: &FixedUnit<'_>, span: &Span, taps: &mut Taps, out: &mut [[u32; SPAN_MAX]; 4]) {
+    /// [`FixedUnit::filter_span`] for wrap modes `WS`, `WT`, LINEAR or
+    /// NEAREST, in passes over the span that each run across its fragments.
+    fn filter<const WS: u8, const WT: u8, const LINEAR: bool>(u: &FixedUnit<'_>, span: &Span, taps: &mut Taps, out: &mut Lanes32) {
         // Every pass runs to a multiple of 16 lanes, without a remainder
         // loop: lanes past the span's end hold earlier values, which every
         // step brings into range like any other.
@@ -329,8 +285,8 @@ crate::cpu::multiversioned! {
             }
         }
 
-        // Texel indices (row-major) and, for LINEAR, the two weights.
-        let Taps { coord, index, weight: weights, texel, filtered } = taps;
+        // Texel indices (row-major) and, for LINEAR, the two fractions.
+        let Taps { coord, index, fraction: fractions, texel } = taps;
         let half = 1 << (COORD_BITS - 1);
         for k in 0..n {
             let (x, y) = (coord[0][k], coord[1][k]);
@@ -344,8 +300,8 @@ crate::cpu::multiversioned! {
                 index[1][k] = (r0 + i1) as u32;
                 index[2][k] = (r1 + i0) as u32;
                 index[3][k] = (r1 + i1) as u32;
-                weights[0][k] = weight(x);
-                weights[1][k] = weight(y);
+                fractions[0][k] = fraction(x);
+                fractions[1][k] = fraction(y);
             } else {
                 let (i, j) = (wrap_index::<WS>(x >> COORD_BITS, w), wrap_index::<WT>(y >> COORD_BITS, h));
                 index[0][k] = (j * w + i) as u32;
@@ -358,40 +314,21 @@ crate::cpu::multiversioned! {
             fetch::<WIDE>(u.texels, &index[tap][..n], &mut texel[tap][..n]);
         }
 
-        // Channel by channel: the filter in integers, and the combination
-        // with the fragment's 8-bit colour.
-        for c in 0..4 {
+        // Component by component: two interpolations across, one between.
+        for (c, o) in out.iter_mut().enumerate() {
+            let o = &mut o[..n];
             let (t0, t1, t2, t3) = (&texel[0][..n], &texel[1][..n], &texel[2][..n], &texel[3][..n]);
-            let (wa, wb) = (&weights[0][..n], &weights[1][..n]);
-            let f = &mut filtered[..n];
-            if MODE == REPLACE_RGB && c == 3 {
-                // The fragment keeps its alpha.
-                f.fill(255);
-            } else if LINEAR {
-                for k in 0..f.len().min(t0.len()).min(t1.len()).min(t2.len()).min(t3.len()).min(wa.len()).min(wb.len()) {
-                    let t = [t0[k], t1[k], t2[k], t3[k]].map(|x| channel(x, c));
-                    f[k] = bilinear(t, wa[k], wb[k]);
+            if LINEAR {
+                let (fa, fb) = (&fractions[0][..n], &fractions[1][..n]);
+                for k in 0..o.len().min(t0.len()).min(t1.len()).min(t2.len()).min(t3.len()).min(fa.len()).min(fb.len()) {
+                    let [a, b, c0, d] = [t0[k], t1[k], t2[k], t3[k]].map(|x| component(x, c));
+                    let top = a + (b - a) * fa[k];
+                    let bottom = c0 + (d - c0) * fa[k];
+                    o[k] = top + (bottom - top) * fb[k];
                 }
             } else {
-                for (o, &t) in f.iter_mut().zip(t0) {
-                    *o = channel(t, c);
-                }
-            }
-            let o = &mut out[c][..n];
-            let colour = &span.attrs[slot::COLOR + c][..n];
-            let reads_colour = MODE == MODULATE || (MODE == REPLACE_RGB && c == 3);
-            if !reads_colour {
-                for (o, &v) in o.iter_mut().zip(&*f) {
-                    *o = v as u32;
-                }
-            } else if span.is_constant(slot::COLOR + c) {
-                let k = to_u8(colour[0]) as i32;
-                for (o, &v) in o.iter_mut().zip(&*f) {
-                    *o = round255(k * v) as u32;
-                }
-            } else {
-                for ((o, &v), &k) in o.iter_mut().zip(&*f).zip(colour) {
-                    *o = round255(to_u8(k) as i32 * v) as u32;
+                for (o, &t) in o.iter_mut().zip(t0) {
+                    *o = component(t, c);
                 }
             }
         }
@@ -403,6 +340,7 @@ mod tests {
     use super::*;
     use crate::texture::sample::sample;
     use crate::texture::test_support::pyramid;
+    use crate::texture::BaseFormat;
     use proptest::prelude::*;
 
     /// A one-level RGBA8 texture of random texels with these parameters.
@@ -417,20 +355,9 @@ mod tests {
         tex
     }
 
-    /// The exact path's 8-bit result for one fragment: the generic
-    /// sampler's texel, and REPLACE or MODULATE in real numbers, rounded.
-    fn exact(tex: &TextureObject, st: [f64; 2], colour: [u8; 4], mode: GLenum) -> [i32; 4] {
-        let t = sample(tex, [st[0], st[1], 0.0], 0.0);
-        std::array::from_fn(|c| {
-            let tc = t[c] as f64 * 255.0;
-            let v = if mode == GL_MODULATE { tc * colour[c] as f64 / 255.0 } else { tc };
-            (v + 0.5).floor() as i32
-        })
-    }
-
     /// A span of `coords.len()` fragments on unit 0 with these coordinates
-    /// (q per fragment, or the constant `q` if given) and colours.
-    fn span_of(coords: &[(f64, f64, f64)], q: Option<f64>, colours: &[[u8; 4]]) -> Span {
+    /// (s/q, t/q, q; q the constant `q` if given).
+    fn span_of(coords: &[(f64, f64, f64)], q: Option<f64>) -> Span {
         let mut span = Span::new();
         span.begin(0, 0, coords.len());
         let base = slot::TEX;
@@ -439,9 +366,6 @@ mod tests {
             span.attrs[base][k] = s * q;
             span.attrs[base + 1][k] = t * q;
             span.attrs[base + 3][k] = q;
-            for c in 0..4 {
-                span.attrs[slot::COLOR + c][k] = colours[k][c] as f64;
-            }
         }
         if q.is_some() {
             span.constant |= 1 << (base + 3);
@@ -461,105 +385,74 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(300))]
         #[test]
-        fn fixed_point_texturing_is_within_one_step_of_the_exact_result(
+        fn fixed_point_filtering_is_within_a_hundredth_of_a_step_of_the_exact_filter(
             w in 1i32..40, h in 1i32..40, seed in any::<u64>(), linear in any::<bool>(),
-            ws in 0usize..3, wt in 0usize..3, modulate in any::<bool>(), constant_q in any::<bool>(),
+            ws in 0usize..3, wt in 0usize..3, constant_q in any::<bool>(),
             coords in proptest::collection::vec((-3.0f64..3.0, -3.0f64..3.0, 0.25f64..4.0), 1..=SPAN_MAX),
-            colours in proptest::collection::vec(any::<[u8; 4]>(), SPAN_MAX),
         ) {
             let filter = if linear { GL_LINEAR } else { GL_NEAREST };
             let tex = texture(w, h, seed, filter, [WRAPS[ws], WRAPS[wt]]);
-            let mode = if modulate { GL_MODULATE } else { GL_REPLACE };
-            let unit = FixedUnit::new(&tex, mode, 0).expect("an accepted texture");
-            let span = span_of(&coords, constant_q.then_some(1.0), &colours);
-            let mut out = [[0u32; SPAN_MAX]; 4];
-            unit.shade_span(&span, &mut Taps::new(), &mut out);
+            let unit = FixedUnit::new(&tex, 0).expect("an accepted texture");
+            let span = span_of(&coords, constant_q.then_some(1.0));
+            let mut out = [[0.0f32; SPAN_MAX]; 4];
+            unit.filter_span(&span, &mut Taps::new(), &mut out);
             for k in 0..coords.len() {
                 let st = divided(&span, k);
-                let want = exact(&tex, st, colours[k], mode);
+                let want = sample(&tex, [st[0], st[1], 0.0], 0.0);
+                // NEAREST may take the neighbouring texel where u lies
+                // within 2^-16 texel below an edge; elsewhere it is exact.
+                let near_edge = [st[0] * w as f64, st[1] * h as f64].iter().any(|u| (u - u.round()).abs() < 1e-4);
+                let bound = if linear { 0.01 } else if near_edge { 255.0 } else { 1e-4 };
                 for c in 0..4 {
-                    let got = out[c][k] as i32;
-                    let d = (got - want[c]).abs();
-                    // NEAREST may take the neighbouring texel where u lies
-                    // within 2^-16 texel below an edge; elsewhere it is exact.
-                    let near_edge = [st[0] * w as f64, st[1] * h as f64].iter().any(|u| (u - u.round()).abs() < 1e-4);
-                    let bound = if linear { 1 } else if near_edge { 255 } else { 0 };
-                    prop_assert!(d <= bound, "fragment {} channel {}: {} against {} (st {:?})", k, c, got, want[c], st);
+                    let (got, exact) = (out[c][k] as f64, want[c] as f64 * 255.0);
+                    prop_assert!((got - exact).abs() <= bound, "fragment {} component {}: {} against {} (st {:?})", k, c, got, exact, st);
                 }
             }
         }
     }
 
     #[test]
-    fn fixed_point_linear_filtering_is_off_somewhere_but_never_by_more_than_one_step() {
-        // A texture of extreme neighbours, sampled between texel centres:
-        // the bound is met, and the quantised weights do differ from the
-        // exact ones somewhere (so the test above measures something).
-        let mut tex = texture(2, 2, 0, GL_LINEAR, [GL_REPEAT, GL_REPEAT]);
-        let img = tex.faces[0][0].as_mut().expect("level 0");
-        *img.texels_mut() = vec![[0.0; 4], [1.0; 4], [1.0; 4], [0.0; 4]];
-        let unit = FixedUnit::new(&tex, GL_REPLACE, 0).expect("accepted");
-        let coords: Vec<(f64, f64, f64)> = (0..SPAN_MAX).map(|k| (0.25 + k as f64 * 0.0013, 0.3 + k as f64 * 0.0007, 1.0)).collect();
-        let span = span_of(&coords, Some(1.0), &[[0; 4]; SPAN_MAX]);
-        let mut out = [[0u32; SPAN_MAX]; 4];
-        unit.shade_span(&span, &mut Taps::new(), &mut out);
-        let mut off = 0;
-        for (k, &(s, t, _)) in coords.iter().enumerate() {
-            let want = exact(&tex, [s, t], [0; 4], GL_REPLACE);
-            let d = (out[0][k] as i32 - want[0]).abs();
-            assert!(d <= 1, "fragment {k}: {} against {}", out[0][k], want[0]);
-            off += d;
-        }
-        assert!(off > 0, "no fragment differs: the weights are not quantised");
-    }
-
-    #[test]
     fn fixed_point_coordinates_of_nan_infinity_and_1e30_stay_in_the_image() {
         let tex = texture(5, 3, 9, GL_LINEAR, [GL_REPEAT, GL_CLAMP_TO_EDGE]);
-        let unit = FixedUnit::new(&tex, GL_MODULATE, 0).expect("accepted");
+        let unit = FixedUnit::new(&tex, 0).expect("accepted");
         let bad = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e30, -1e30, 1e7 + 0.3, -0.0];
         let coords: Vec<(f64, f64, f64)> = bad.iter().flat_map(|&s| bad.iter().map(move |&t| (s, t, 1.0))).take(SPAN_MAX).collect();
-        let mut span = span_of(&coords, None, &[[200; 4]; SPAN_MAX]);
+        let mut span = span_of(&coords, None);
         // q of 0, NaN and ∞ as well.
         span.attrs[slot::TEX + 3][0] = 0.0;
         span.attrs[slot::TEX + 3][1] = f64::NAN;
         span.attrs[slot::TEX + 3][2] = f64::INFINITY;
-        let mut out = [[0u32; SPAN_MAX]; 4];
-        unit.shade_span(&span, &mut Taps::new(), &mut out);
-        assert!(out.iter().all(|c| c[..coords.len()].iter().all(|&v| v <= 255)));
+        let mut out = [[-1.0f32; SPAN_MAX]; 4];
+        unit.filter_span(&span, &mut Taps::new(), &mut out);
+        assert!(out.iter().all(|c| c[..coords.len()].iter().all(|&v| (0.0..=255.0).contains(&v))), "{out:?}");
     }
 
     #[test]
-    fn only_one_level_8_bit_rgba_or_rgb_under_replace_or_modulate_is_accepted() {
+    fn only_one_level_of_at_most_8_bits_a_component_is_accepted() {
         let tex = texture(8, 8, 1, GL_LINEAR, [GL_REPEAT, GL_REPEAT]);
-        assert!(FixedUnit::new(&tex, GL_MODULATE, 0).is_some());
-        assert!(FixedUnit::new(&tex, GL_REPLACE, 3).is_some());
-        assert!(FixedUnit::new(&tex, GL_DECAL, 0).is_none());
-        assert!(FixedUnit::new(&tex, GL_COMBINE, 0).is_none());
+        assert!(FixedUnit::new(&tex, 0).is_some());
+        assert!(FixedUnit::new(&tex, 3).is_some());
         let mut mixed = tex.clone();
         mixed.params.mag_filter = GL_NEAREST;
-        assert!(FixedUnit::new(&mixed, GL_MODULATE, 0).is_none());
+        assert!(FixedUnit::new(&mixed, 0).is_none());
         let mut mipmapped = pyramid(1, (8, 8), BaseFormat::Rgba, 1, false);
         mipmapped.params.min_filter = GL_LINEAR_MIPMAP_LINEAR;
-        assert!(FixedUnit::new(&mipmapped, GL_MODULATE, 0).is_none());
+        assert!(FixedUnit::new(&mipmapped, 0).is_none());
         let mut deep = tex.clone();
         deep.faces[0][0].as_mut().expect("level 0").internal_format = GL_RGBA16;
-        assert!(FixedUnit::new(&deep, GL_MODULATE, 0).is_none());
+        assert!(FixedUnit::new(&deep, 0).is_none());
         let mut border = tex.clone();
         border.params.wrap[0] = GL_CLAMP_TO_BORDER;
-        assert!(FixedUnit::new(&border, GL_MODULATE, 0).is_none());
+        assert!(FixedUnit::new(&border, 0).is_none());
     }
 
     #[test]
-    fn packed_texels_follow_a_change_of_the_texels() {
+    fn packed_texels_hold_the_stored_components_and_follow_a_change_of_them() {
         let mut tex = texture(2, 1, 3, GL_NEAREST, [GL_REPEAT, GL_REPEAT]);
         let img = tex.faces[0][0].as_mut().expect("level 0");
         *img.texels_mut() = vec![[1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.5]];
         assert_eq!(img.packed(), Some(&[0xFF00_00FF, 0x80FF_0000][..]));
         img.texels_mut()[0] = [0.0, 1.0, 0.0, 0.0];
         assert_eq!(img.packed(), Some(&[0x0000_FF00, 0x80FF_0000][..]));
-        img.base = BaseFormat::Rgb;
-        img.texels_mut();
-        assert_eq!(img.packed(), Some(&[0xFF00_FF00, 0xFFFF_0000][..]));
     }
 }

@@ -928,10 +928,11 @@ impl Report<'_> {
         md.push_str(
             "The same scene programs with `glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST)` \
              (`BENCH_PERSPECTIVE_HINT=fastest`), timed in the same rounds as the tables above. \
-             Under it softgl textures in 8-bit fixed point where a draw has one texture unit \
-             with one level under REPLACE or MODULATE (each texel within one step of the exact \
-             filter); every other draw is unchanged, so the other scenes should match the \
-             default. Mesa's drivers are not rerun: their times and errors above are those of \
+             Under it softgl textures from 8-bit texels with fixed-point taps and `f32` \
+             filters and combiners where every unit of a draw has one level and REPLACE, \
+             MODULATE or DOT3 (each filtered texel within 0.01 steps of the exact one, \
+             nothing rounded between units); every other draw is unchanged, so the other \
+             scenes should match the default. Mesa's drivers are not rerun: their times and errors above are those of \
              the default hint. \"same bytes\": softgl's images under the hint at each thread \
              count are identical.\n\n",
         );
