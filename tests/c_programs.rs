@@ -894,12 +894,12 @@ fn every_bench_scene_renders_the_same_bytes_on_the_generic_path_on_two_threads_a
 /// The bench scenes under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`
 /// (`BENCH_PERSPECTIVE_HINT=fastest`): the fixed-point texturing it allows
 /// gives the same bytes on two threads and at every SIMD width, as every
-/// path must. It is live on the scenes whose units have one level each
-/// (the textured fill, the billboards, the DOT3 scene differ from the
+/// path must. It is live on every textured scene (the textured fill, the
+/// billboards, the DOT3 scene and the mipmapped plane differ from the
 /// default somewhere) and changes nothing else. Where it does, no pixel of
-/// the textured fill or the DOT3 scene moves by more than a step, and the
-/// billboards only at the few pixels whose alpha the step moves across the
-/// alpha test's reference.
+/// the textured fill, the DOT3 scene or the mipmapped plane moves by more
+/// than a step, and the billboards only at the few pixels whose alpha the
+/// step moves across the alpha test's reference.
 #[test]
 fn every_bench_scene_under_gl_fastest_renders_the_same_bytes_on_two_threads_and_at_every_simd_width() {
     for_each_bench_scene("bench_fastest", |src, frame| {
@@ -918,7 +918,7 @@ fn every_bench_scene_under_gl_fastest_renders_the_same_bytes_on_two_threads_and_
         let exact = images::compare(&default, &base, 0);
         let within = |steps| images::compare(&default, &base, steps).differing;
         match stem(src).as_str() {
-            scene @ ("textured_fill" | "dot3_bump") => {
+            scene @ ("textured_fill" | "dot3_bump" | "mipmap_plane") => {
                 assert!(exact.differing > 0, "{scene}: GL_FASTEST changed nothing");
                 assert_eq!(within(1), 0, "{scene}: GL_FASTEST moved some pixel by more than a step");
             }

@@ -374,11 +374,10 @@ impl FragmentSink for FragmentPipeline<'_> {
     fn flush_scratch(&mut self) {
         if self.fixed {
             if let Some(scratch) = self.texture_scratch.as_deref_mut() {
-                // The fixed-point units read a constant colour and q from
-                // fragment 0, and every other slot lane by lane. No early
-                // depth test: texturing costs less than it would save.
-                let q = self.textures.fixed.iter().fold(0u64, |m, (f, _)| m | 1 << (f.slot() + 3));
-                self.span.expand_compact_keeping((0xF << slot::COLOR) | q, true);
+                // No early depth test: texturing costs less than it
+                // would save.
+                let (keep, keep_inv_w) = self.textures.fixed_compact_slots();
+                self.span.expand_compact_keeping(keep, keep_inv_w);
                 self.textures.apply_fixed(&self.span, scratch, self.work.colour_mut());
                 let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
                 self.samples_passed += process_converted(fb, fs, span, &mut self.work) as u64;

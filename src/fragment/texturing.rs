@@ -124,9 +124,10 @@ pub struct TextureSetup<'a> {
     /// What [`Self::reads_inv_w_compact`] answers.
     inv_w_compact: bool,
     /// Under `GL_FASTEST`, the blending units in order with their direct
-    /// forms, where every one can be textured so: spans into an 8-bit
-    /// colour buffer then take [`Self::apply_fixed`]. Empty otherwise.
-    pub fixed: Vec<(FixedUnit<'a>, Direct)>,
+    /// forms and positions in `units`, where every one can be textured so:
+    /// spans into an 8-bit colour buffer then take [`Self::apply_fixed`].
+    /// Empty otherwise.
+    pub fixed: Vec<(FixedUnit<'a>, Direct, usize)>,
 }
 
 impl<'a> TextureSetup<'a> {
@@ -149,14 +150,14 @@ impl<'a> TextureSetup<'a> {
         setup
     }
 
-    /// The chain's units for the fixed-point path, where every one has no
-    /// level of detail and [`FixedUnit`] accepts its texture.
-    fn fixed_chain(&self) -> Option<Vec<(FixedUnit<'a>, Direct)>> {
+    /// The chain's units for the fixed-point path, where [`FixedUnit`]
+    /// accepts every one's texture.
+    fn fixed_chain(&self) -> Option<Vec<(FixedUnit<'a>, Direct, usize)>> {
         self.chain
             .iter()
             .map(|&(i, d)| {
                 let a = self.units.get(i)?;
-                a.lod_free.then(|| FixedUnit::new(a.object, a.unit))?.map(|f| (f, d))
+                FixedUnit::new(a.object, a.unit).map(|f| (f, d, i))
             })
             .collect()
     }
@@ -332,22 +333,43 @@ impl<'a> TextureSetup<'a> {
     /// into `out`, 8-bit colour lanes for
     /// [`crate::fragment::rgba8::process_converted`]; `false` (and `out`
     /// untouched) where the draw has no fixed-point chain.
+    ///
+    /// A unit without a level of detail reads its q from fragment 0 where
+    /// it is constant, compact or not ([`Self::fixed_compact_slots`]); one
+    /// with a level of detail reads all four coordinates and 1/w per
+    /// fragment, as the exact path does.
     pub fn apply_fixed(&self, span: &Span, scratch: &mut Scratch, out: &mut [[u32; SPAN_MAX]; 4]) -> bool {
         if self.fixed.is_empty() {
             return false;
         }
-        let n = span.len.next_multiple_of(16).min(SPAN_MAX);
-        let Scratch { taps, fixed_texels, fixed_colour, .. } = scratch;
+        let len = span.len.min(SPAN_MAX);
+        let n = len.next_multiple_of(16).min(SPAN_MAX);
+        let Scratch { st, lambda, taps, fixed_texels, fixed_colour, .. } = scratch;
         let [a, b] = fixed_colour;
         env_fixed::primary_span(span, n, a);
         let (mut prev, mut next) = (a, b);
-        for (unit, d) in &self.fixed {
-            unit.filter_span(span, taps, fixed_texels);
+        for (unit, d, i) in &self.fixed {
+            if unit.lod_free() {
+                unit.filter_span(span, taps, fixed_texels);
+            } else if let Some(a) = self.units.get(*i) {
+                // λ as the exact path evaluates it, then the levels in fixed point.
+                coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, unit.sampler(), span, &mut st[..len], &mut lambda[..len]);
+                unit.filter_levels(st, lambda, len, taps, fixed_texels);
+            }
             env_fixed::combine_span(d, fixed_texels, prev, next, n);
             std::mem::swap(&mut prev, &mut next);
         }
         env_fixed::to_u8_span(prev, out, n);
         true
+    }
+
+    /// The slots [`Self::apply_fixed`] reads where they are compact (only
+    /// fragment 0 written): the colour, and the q of units without a level
+    /// of detail; and whether it takes a compact 1/w (every unit without a
+    /// level of detail). The others must come expanded.
+    pub fn fixed_compact_slots(&self) -> (u64, bool) {
+        let q = self.fixed.iter().filter(|(f, ..)| f.lod_free()).fold(0u64, |m, (f, ..)| m | 1 << (f.slot() + 3));
+        ((0xF << slot::COLOR) | q, self.fixed.iter().all(|(f, ..)| f.lod_free()))
     }
 
     /// Textures fragment `i` of `span`: `primary` in units of `s` levels.

@@ -31,7 +31,7 @@
 
 use super::lod::{self, CoordDerivatives, LodEvaluation};
 use super::object::{SamplerParams, TextureObject, MAX_LEVELS};
-use super::sample::{self, Levels, Wrap};
+use super::sample::{self, Wrap};
 use super::{BaseFormat, Target};
 use crate::ffi::*;
 use crate::fragment::SPAN_MAX;
@@ -139,6 +139,46 @@ impl<'a> Sampler2D<'a> {
     #[inline(always)]
     pub fn lambda(&self, d: &CoordDerivatives, unit_bias: f32, eval: LodEvaluation) -> f64 {
         lod::lambda_squared(lod::scale_factor_squared(d, self.size), eval, self.params, unit_bias)
+    }
+
+    /// Each fragment's [`Choice`] of levels (and frac, for two) for its λ
+    /// (§3.8.8–3.8.9), as [`mip_span`] takes them: dead lanes (`live`
+    /// false) take the choice of the live one before them, or of the first
+    /// live one. `false` when no fragment is live.
+    /// Choices are keys ([`choice_key`], [`Choice::of`]); `WIDE` as for
+    /// [`crate::numeric::floor_on`].
+    #[inline(always)]
+    pub(super) fn level_choices<const WIDE: bool>(&self, lambda: &[f64], live: &[bool], choice: &mut [u32; SPAN_MAX], frac: &mut [f64; SPAN_MAX]) -> bool {
+        let n = lambda.len().min(live.len()).min(SPAN_MAX);
+        let (lambda, live) = (&lambda[..n], &live[..n]);
+        // The minification filter as a constant in each copy of the loop.
+        match self.params.min_filter {
+            GL_LINEAR_MIPMAP_LINEAR => choices::<GL_LINEAR_MIPMAP_LINEAR, WIDE>(self, lambda, choice, frac),
+            GL_NEAREST_MIPMAP_LINEAR => choices::<GL_NEAREST_MIPMAP_LINEAR, WIDE>(self, lambda, choice, frac),
+            GL_LINEAR_MIPMAP_NEAREST => choices::<GL_LINEAR_MIPMAP_NEAREST, WIDE>(self, lambda, choice, frac),
+            GL_NEAREST_MIPMAP_NEAREST => choices::<GL_NEAREST_MIPMAP_NEAREST, WIDE>(self, lambda, choice, frac),
+            GL_LINEAR => choices::<GL_LINEAR, WIDE>(self, lambda, choice, frac),
+            _ => choices::<GL_NEAREST, WIDE>(self, lambda, choice, frac),
+        }
+        // Dead lanes join the run of the live lane before them (the first
+        // live lane's, before it).
+        let Some(first) = live.iter().position(|&l| l) else { return false };
+        if first > 0 || live.iter().any(|&l| !l) {
+            let mut run = choice[first];
+            for k in 0..n {
+                if live[k] {
+                    run = choice[k];
+                } else {
+                    choice[k] = run;
+                }
+            }
+        }
+        true
+    }
+
+    /// The levels a fragment may read: `level_base ..= q` (§3.8.10).
+    pub(super) fn level_range(&self) -> std::ops::RangeInclusive<usize> {
+        self.base..=self.q
     }
 
     /// Samples a span: `out[i]` is `sample(tex, [st[i].0, st[i].1, r], lambda[i])`
@@ -303,11 +343,27 @@ fn taps<const WS: u8, const WT: u8, const WIDE: bool>(lv: &Level<'_>, st: [f64; 
 /// on the other. Fragments with the same choice form the runs of
 /// [`mip_span`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Choice {
-    levels: [u8; 2],
+pub(super) struct Choice {
+    pub(super) levels: [u8; 2],
     /// Two levels, blended by the fragment's frac.
-    two: bool,
-    linear: bool,
+    pub(super) two: bool,
+    pub(super) linear: bool,
+}
+
+impl Choice {
+    /// The choice a key of [`choice_key`] stands for.
+    #[inline(always)]
+    pub(super) fn of(key: u32) -> Choice {
+        Choice { levels: [(key & 0xFF) as u8, ((key >> 8) & 0xFF) as u8], two: key & 1 << 16 != 0, linear: key & 1 << 17 != 0 }
+    }
+}
+
+/// A [`Choice`] as one word, so that a span's choices are made and
+/// compared lane by lane: the two levels (each below [`MAX_LEVELS`]) in
+/// bits 0–7 and 8–15, `two` in bit 16, `linear` in bit 17.
+#[inline(always)]
+const fn choice_key(l1: u32, l2: u32, two: bool, linear: bool) -> u32 {
+    l1 | l2 << 8 | (two as u32) << 16 | (linear as u32) << 17
 }
 
 /// The generic sampler at every live fragment of a span, for any filters
@@ -319,35 +375,20 @@ struct Choice {
 #[inline(always)]
 fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
     let n = st.len().min(lambda.len()).min(live.len()).min(out.len()).min(SPAN_MAX);
-    let mut choice = [Choice::default(); SPAN_MAX];
+    let mut choice = [0u32; SPAN_MAX];
     let mut frac = [0.0f64; SPAN_MAX];
-    // The minification filter as a constant in each copy of the loop.
     let (lambda, live) = (&lambda[..n], &live[..n]);
-    let previous = match smp.params.min_filter {
-        GL_LINEAR_MIPMAP_LINEAR => choices::<GL_LINEAR_MIPMAP_LINEAR>(smp, lambda, live, &mut choice, &mut frac),
-        GL_NEAREST_MIPMAP_LINEAR => choices::<GL_NEAREST_MIPMAP_LINEAR>(smp, lambda, live, &mut choice, &mut frac),
-        GL_LINEAR_MIPMAP_NEAREST => choices::<GL_LINEAR_MIPMAP_NEAREST>(smp, lambda, live, &mut choice, &mut frac),
-        GL_NEAREST_MIPMAP_NEAREST => choices::<GL_NEAREST_MIPMAP_NEAREST>(smp, lambda, live, &mut choice, &mut frac),
-        GL_LINEAR => choices::<GL_LINEAR>(smp, lambda, live, &mut choice, &mut frac),
-        _ => choices::<GL_NEAREST>(smp, lambda, live, &mut choice, &mut frac),
-    };
-    let Some(mut run_choice) = previous else {
+    if !smp.level_choices::<WIDE>(lambda, live, &mut choice, &mut frac) {
         out[..n].fill([0.0, 0.0, 0.0, 1.0]);
         return;
-    };
-    for k in 0..n {
-        if live[k] {
-            run_choice = choice[k];
-        } else {
-            choice[k] = run_choice;
-        }
     }
     let mut second = [[0.0f64; 4]; SPAN_MAX];
     let mut k = 0;
     while k < n {
-        let c = choice[k];
-        let end = (k + 1..n).find(|&e| choice[e] != c).unwrap_or(n);
-        let level = |d: usize| smp.levels[c.levels[d] as usize];
+        let key = choice[k];
+        let end = (k + 1..n).find(|&e| choice[e] != key).unwrap_or(n);
+        let c = Choice::of(key);
+        let level = |d: usize| smp.levels[(c.levels[d] as usize).min(MAX_LEVELS - 1)];
         // The coordinates from the run's start to the span's, which the
         // taps may read past the run's end ([`level_span_of`]).
         let (st, live, frac) = (&st[k..], &live[k..end], &frac[k..end]);
@@ -366,38 +407,61 @@ fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, s
     }
 }
 
-/// Each live fragment's [`Choice`] (and frac, for two levels) for the
-/// minification filter `MIN` (the object's, so that [`sample::select_levels`]'s
-/// choice of formula is made once); dead lanes before the first live one
-/// take its choice. Returns the last live fragment's choice, `None` if
-/// there is none.
+/// Each fragment's [`Choice`] as a key (and frac, for two levels; 0 for
+/// one) for the minification filter `MIN` (the object's, so that the
+/// choice of formula is made once): [`sample::select_levels_for`] where λ
+/// is above the switch-over point, else `level_base` with the
+/// magnification filter, as [`sample::sample`] takes them, written without
+/// branches so that the lanes vectorise.
 #[inline(always)]
-fn choices<const MIN: GLenum>(smp: &Sampler2D<'_>, lambda: &[f64], live: &[bool], choice: &mut [Choice; SPAN_MAX], frac: &mut [f64; SPAN_MAX]) -> Option<Choice> {
-    let level_u8 = |l: usize| l.min(MAX_LEVELS - 1) as u8;
-    let n = lambda.len().min(live.len()).min(SPAN_MAX);
-    let mut previous = None;
-    for k in 0..n {
-        if !live[k] {
-            continue;
-        }
-        let c = if lambda[k] > smp.c {
-            match sample::select_levels_for(MIN, lambda[k], smp.base, smp.q) {
-                Levels::One { level, linear } => Choice { levels: [level_u8(level); 2], two: false, linear },
-                Levels::Two { levels: [l1, l2], frac: f, linear } => {
-                    frac[k] = f;
-                    Choice { levels: [level_u8(l1), level_u8(l2)], two: true, linear }
+fn choices<const MIN: GLenum, const WIDE: bool>(smp: &Sampler2D<'_>, lambda: &[f64], choice: &mut [u32; SPAN_MAX], frac: &mut [f64; SPAN_MAX]) {
+    let n = lambda.len().min(SPAN_MAX);
+    let (b, qf) = (smp.base as f64, smp.q as f64);
+    let (bu, qu) = (smp.base.min(MAX_LEVELS - 1) as u32, smp.q.min(MAX_LEVELS - 1) as u32);
+    let magnified = choice_key(bu, bu, false, smp.mag_linear);
+    let floor = crate::numeric::floor_on::<WIDE>;
+    // A value in [0, MAX_LEVELS] (NaN: 0) as a level count.
+    let count = |x: f64| -> u32 {
+        let x = if x > 0.0 { x } else { 0.0 };
+        let x = if x < MAX_LEVELS as f64 { x } else { MAX_LEVELS as f64 };
+        // SAFETY: x is finite and in [0, MAX_LEVELS].
+        unsafe { x.to_int_unchecked::<u32>() }
+    };
+    for ((o, f), &l) in choice[..n].iter_mut().zip(&mut frac[..n]).zip(lambda) {
+        let (key, fr) = match MIN {
+            GL_LINEAR => (choice_key(bu, bu, false, true), 0.0),
+            GL_NEAREST_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_NEAREST => {
+                let linear = MIN == GL_LINEAR_MIPMAP_NEAREST;
+                // ⌈λ + ½⌉ − 1 levels above the base, as −⌊−(λ + ½)⌋ − 1.
+                let mid = bu + count(-floor(-(l + 0.5)) - 1.0);
+                let level = if l <= 0.5 {
+                    bu
+                } else if b + l <= qf + 0.5 {
+                    mid
+                } else {
+                    qu
+                };
+                let level = level.min(qu);
+                (choice_key(level, level, false, linear), 0.0)
+            }
+            GL_NEAREST_MIPMAP_LINEAR | GL_LINEAR_MIPMAP_LINEAR => {
+                let linear = MIN == GL_LINEAR_MIPMAP_LINEAR;
+                let fl = floor(l);
+                let d1 = bu + count(fl);
+                let two = choice_key(d1.min(qu), (d1 + 1).min(qu), true, linear);
+                let fr = if fl < 0.0 { 0.0 } else { l - fl };
+                if b + l >= qf || l.is_nan() {
+                    (choice_key(qu, qu, false, linear), 0.0)
+                } else {
+                    (two, fr)
                 }
             }
-        } else {
-            Choice { levels: [level_u8(smp.base); 2], two: false, linear: smp.mag_linear }
+            _ => (choice_key(bu, bu, false, false), 0.0),
         };
-        choice[k] = c;
-        if previous.is_none() {
-            choice[..k].fill(c);
-        }
-        previous = Some(c);
+        let minified = l > smp.c;
+        *o = if minified { key } else { magnified };
+        *f = if minified { fr } else { 0.0 };
     }
-    previous
 }
 
 #[cfg(test)]

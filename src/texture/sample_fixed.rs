@@ -33,8 +33,8 @@
 //!   converted) and allocates nothing once the packed texels exist.
 
 use super::image::InternalFormat;
-use super::object::{TextureObject, MAX_TEXTURE_SIZE};
-use super::sample_fast::{self, Sampler2D, CLAMP_TO_EDGE, MIRRORED_REPEAT, REPEAT};
+use super::object::{TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use super::sample_fast::{self, Choice, Sampler2D, CLAMP_TO_EDGE, MIRRORED_REPEAT, REPEAT};
 use crate::ffi::*;
 use crate::fragment::{Span, SPAN_MAX};
 use crate::vertex::slot;
@@ -45,10 +45,16 @@ const COORD_BITS: u32 = 16;
 /// Four lanes of `f32` values, one per component (R, G, B, A).
 pub type Lanes32 = [[f32; SPAN_MAX]; 4];
 
-/// Per-span working memory, each pass writing what the next reads: the
-/// coordinates in 16.16 texels, the texel indices and LINEAR's fractions,
-/// the texels they index.
+/// Per-span working memory: the lanes of the taps, and a second level's
+/// filtered texels.
 pub struct Taps {
+    lanes: TapLanes,
+    second: Lanes32,
+}
+
+/// Each pass writing what the next reads: the coordinates in 16.16
+/// texels, the texel indices and LINEAR's fractions, the texels they index.
+struct TapLanes {
     coord: [[i32; SPAN_MAX]; 2],
     index: [[u32; SPAN_MAX]; 4],
     fraction: [[f32; SPAN_MAX]; 2],
@@ -57,7 +63,10 @@ pub struct Taps {
 
 impl Taps {
     pub fn new() -> Taps {
-        Taps { coord: [[0; SPAN_MAX]; 2], index: [[0; SPAN_MAX]; 4], fraction: [[0.0; SPAN_MAX]; 2], texel: [[0; SPAN_MAX]; 4] }
+        Taps {
+            lanes: TapLanes { coord: [[0; SPAN_MAX]; 2], index: [[0; SPAN_MAX]; 4], fraction: [[0.0; SPAN_MAX]; 2], texel: [[0; SPAN_MAX]; 4] },
+            second: [[0.0; SPAN_MAX]; 4],
+        }
     }
 }
 
@@ -67,42 +76,63 @@ impl Default for Taps {
     }
 }
 
+/// One level's packed texels, row by row (no border).
+#[derive(Clone, Copy, Debug, Default)]
+struct Level<'a> {
+    texels: &'a [u32],
+    width: i32,
+    height: i32,
+}
+
 type FilterFn = fn(&FixedUnit<'_>, &Span, &mut Taps, &mut Lanes32);
+type MipFn = fn(&FixedUnit<'_>, &[[f64; 2]], &[f64], usize, &mut Taps, &mut Lanes32);
 
 /// A texture unit's texture prepared for the fixed-point sampler over a
 /// draw.
 #[derive(Clone, Debug)]
 pub struct FixedUnit<'a> {
-    texels: &'a [u32],
-    width: i32,
-    height: i32,
+    /// The levels `base ..= q` (the rest empty, never selected).
+    levels: [Level<'a>; MAX_LEVELS],
+    base: usize,
+    /// The texture's specialised sampler, whose level choices (§3.8.8–3.8.9)
+    /// a unit with a level of detail takes.
+    sampler: Sampler2D<'a>,
+    /// No level of detail can change the sample: [`Self::filter_span`]
+    /// applies; else [`Self::filter_levels`].
+    lod_free: bool,
     /// The unit's first coordinate slot (s; then t, r, q).
     slot: usize,
     filter: FilterFn,
+    mip: MipFn,
 }
 
 impl<'a> FixedUnit<'a> {
     /// Unit `unit`'s texture `tex`, or `None` where the module contract
     /// does not accept it.
     pub fn new(tex: &'a TextureObject, unit: usize) -> Option<FixedUnit<'a>> {
-        Sampler2D::new(tex)?;
+        let sampler = Sampler2D::new(tex)?;
         let p = &tex.params;
-        if tex.uses_mipmaps() || p.min_filter != p.mag_filter {
-            return None;
-        }
-        let img = tex.image(0, p.base_level as usize)?;
-        let format = InternalFormat::parse(img.internal_format)?;
-        if format.bits.iter().any(|&b| b > 8) || img.width > MAX_TEXTURE_SIZE || img.height > MAX_TEXTURE_SIZE {
-            return None;
+        let range = sampler.level_range();
+        let base = *range.start();
+        let last = if tex.uses_mipmaps() { *range.end() } else { base };
+        let mut levels = [Level::default(); MAX_LEVELS];
+        for (l, level) in levels.iter_mut().enumerate().take(last + 1).skip(base) {
+            let img = tex.image(0, l)?;
+            let format = InternalFormat::parse(img.internal_format)?;
+            if format.bits.iter().any(|&b| b > 8) || img.width > MAX_TEXTURE_SIZE || img.height > MAX_TEXTURE_SIZE {
+                return None;
+            }
+            let n = img.width as usize * img.height as usize;
+            *level = Level { texels: img.packed()?.get(..n)?, width: img.width, height: img.height };
         }
         let slot = slot::TEX + 4 * unit;
         if slot + 3 >= slot::COUNT {
             return None;
         }
-        let n = img.width as usize * img.height as usize;
-        let texels = img.packed()?.get(..n)?;
         let wrap = [sample_fast::wrap_kind(p.wrap[0])?, sample_fast::wrap_kind(p.wrap[1])?];
-        Some(FixedUnit { texels, width: img.width, height: img.height, slot, filter: filter_fn(wrap, p.min_filter == GL_LINEAR) })
+        let lod_free = !tex.uses_mipmaps() && p.min_filter == p.mag_filter;
+        let (filter, mip) = filter_fns(wrap, p.min_filter == GL_LINEAR);
+        Some(FixedUnit { levels, base, sampler, lod_free, slot, filter, mip })
     }
 
     /// The unit's first coordinate slot (its q is three after it).
@@ -110,24 +140,44 @@ impl<'a> FixedUnit<'a> {
         self.slot
     }
 
-    /// The filtered texels of the fragments of `span` into `out`: lanes
-    /// `..span.len` of each component (lanes past it, up to a multiple of
-    /// 16, are overwritten with values that mean nothing).
+    /// Whether no level of detail can change the sample (one level, one
+    /// filter): [`Self::filter_span`] serves; else [`Self::filter_levels`].
+    pub fn lod_free(&self) -> bool {
+        self.lod_free
+    }
+
+    /// The texture's specialised sampler (for λ, [`Sampler2D::lambda`]).
+    pub fn sampler(&self) -> &Sampler2D<'a> {
+        &self.sampler
+    }
+
+    /// The filtered texels of the fragments of `span` into `out`, for a
+    /// unit without a level of detail: lanes `..span.len` of each component
+    /// (lanes past it, up to a multiple of 16, are overwritten with values
+    /// that mean nothing).
     pub fn filter_span(&self, span: &Span, taps: &mut Taps, out: &mut Lanes32) {
         (self.filter)(self, span, taps, out);
     }
+
+    /// The filtered texels of `len` fragments with divided coordinates
+    /// `st` and levels of detail `lambda` (both of [`SPAN_MAX`] entries,
+    /// those past `len` any values) into `out`: the levels and filters
+    /// each λ selects, as the exact sampler selects them, and for two
+    /// levels `(1 − frac)·τ₁ + frac·τ₂` (§3.8.8). Lanes past `len` mean
+    /// nothing.
+    pub fn filter_levels(&self, st: &[[f64; 2]], lambda: &[f64], len: usize, taps: &mut Taps, out: &mut Lanes32) {
+        (self.mip)(self, st, lambda, len, taps, out);
+    }
 }
 
-/// The span function for wrap modes `wrap` and the filter.
-fn filter_fn(wrap: [u8; 2], linear: bool) -> FilterFn {
-    fn pick<const WS: u8, const WT: u8>(linear: bool) -> FilterFn {
-        if linear {
-            filter::<WS, WT, true>
-        } else {
-            filter::<WS, WT, false>
-        }
+/// The span functions for wrap modes `wrap`: without a level of detail
+/// (with the filter, LINEAR or NEAREST), and with one.
+fn filter_fns(wrap: [u8; 2], linear: bool) -> (FilterFn, MipFn) {
+    fn pick<const WS: u8, const WT: u8>(linear: bool) -> (FilterFn, MipFn) {
+        let f = if linear { filter::<WS, WT, true> as FilterFn } else { filter::<WS, WT, false> };
+        (f, filter_mip::<WS, WT>)
     }
-    fn with_s<const WS: u8>(wt: u8, linear: bool) -> FilterFn {
+    fn with_s<const WS: u8>(wt: u8, linear: bool) -> (FilterFn, MipFn) {
         match wt {
             REPEAT => pick::<WS, REPEAT>(linear),
             CLAMP_TO_EDGE => pick::<WS, CLAMP_TO_EDGE>(linear),
@@ -239,6 +289,79 @@ unsafe fn gather_avx2(texels: &[u32], index: &[u32], out: &mut [u32], last: u32)
     }
 }
 
+/// Lanes `k..k + m` of `taps.coord` from divided coordinates `st`, for a
+/// level of `w × h` texels.
+#[inline(always)]
+fn coords_from_st<const WS: u8, const WT: u8>(st: &[[f64; 2]], w: i32, h: i32, k: usize, m: usize, taps: &mut TapLanes) {
+    let [cs, ct] = &mut taps.coord;
+    let end = (k + m).min(SPAN_MAX).min(st.len());
+    for ((xs, xt), st) in cs[k..end].iter_mut().zip(ct[k..end].iter_mut()).zip(&st[k..end]) {
+        *xs = texel_coord::<WS>(st[0], w);
+        *xt = texel_coord::<WT>(st[1], h);
+    }
+}
+
+/// Lanes `k..k + m` (m a multiple of 16 where the span allows) filtered
+/// from level `lvl`: the taps of `taps.coord`, their texels, and the
+/// bilinear weighting (or the one texel, for NEAREST) into `out`.
+#[inline(always)]
+fn filter_lanes<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool>(lvl: &Level<'_>, k: usize, m: usize, taps: &mut TapLanes, out: &mut Lanes32) {
+    let end = (k + m).min(SPAN_MAX);
+    let (w, h) = (lvl.width, lvl.height);
+    if lvl.texels.is_empty() || w < 1 || h < 1 {
+        return;
+    }
+    // Texel indices (row-major) and, for LINEAR, the two fractions.
+    let TapLanes { coord, index, fraction: fractions, texel } = taps;
+    let half = 1 << (COORD_BITS - 1);
+    if LINEAR {
+        for i in k..end {
+            let (x, y) = (coord[0][i] - half, coord[1][i] - half);
+            let (i0, j0) = (x >> COORD_BITS, y >> COORD_BITS);
+            let (i1, j1) = (wrap_index::<WS>(i0 + 1, w), wrap_index::<WT>(j0 + 1, h));
+            let (i0, j0) = (wrap_index::<WS>(i0, w), wrap_index::<WT>(j0, h));
+            let (r0, r1) = (j0 * w, j1 * w);
+            index[0][i] = (r0 + i0) as u32;
+            index[1][i] = (r0 + i1) as u32;
+            index[2][i] = (r1 + i0) as u32;
+            index[3][i] = (r1 + i1) as u32;
+            fractions[0][i] = fraction(x);
+            fractions[1][i] = fraction(y);
+        }
+    } else {
+        for i in k..end {
+            let (x, y) = (coord[0][i], coord[1][i]);
+            let (a, b) = (wrap_index::<WS>(x >> COORD_BITS, w), wrap_index::<WT>(y >> COORD_BITS, h));
+            index[0][i] = (b * w + a) as u32;
+        }
+    }
+
+    // The texels, one load each, clamped into the image.
+    let taps_used = if LINEAR { 4 } else { 1 };
+    for tap in 0..taps_used {
+        fetch::<WIDE>(lvl.texels, &index[tap][k..end], &mut texel[tap][k..end]);
+    }
+
+    // Component by component: two interpolations across, one between.
+    for (c, o) in out.iter_mut().enumerate() {
+        let o = &mut o[k..end];
+        let (t0, t1, t2, t3) = (&texel[0][k..end], &texel[1][k..end], &texel[2][k..end], &texel[3][k..end]);
+        if LINEAR {
+            let (fa, fb) = (&fractions[0][k..end], &fractions[1][k..end]);
+            for i in 0..o.len().min(t0.len()).min(t1.len()).min(t2.len()).min(t3.len()).min(fa.len()).min(fb.len()) {
+                let [a, b, c0, d] = [t0[i], t1[i], t2[i], t3[i]].map(|x| component(x, c));
+                let top = a + (b - a) * fa[i];
+                let bottom = c0 + (d - c0) * fa[i];
+                o[i] = top + (bottom - top) * fb[i];
+            }
+        } else {
+            for (o, &t) in o.iter_mut().zip(t0) {
+                *o = component(t, c);
+            }
+        }
+    }
+}
+
 crate::cpu::multiversioned! {
     avx512 if span.len >= crate::cpu::WIDE_SPAN;
     /// [`FixedUnit::filter_span`] for wrap modes `WS`, `WT`, LINEAR or
@@ -248,18 +371,16 @@ crate::cpu::multiversioned! {
         // loop: lanes past the span's end hold earlier values, which every
         // step brings into range like any other.
         let n = span.len.next_multiple_of(16).min(SPAN_MAX);
-        if u.texels.is_empty() {
-            return;
-        }
-        let (w, h) = (u.width, u.height);
+        let lvl = u.levels[u.base.min(MAX_LEVELS - 1)];
         let base = u.slot;
         if base + 3 >= slot::COUNT {
             return;
         }
+        let (w, h) = (lvl.width, lvl.height);
 
         // The coordinates divided by q (undivided where q is 0, or where q
         // is the constant 1), wrapped and scaled to 16.16 texels.
-        let [cs, ct] = &mut taps.coord;
+        let [cs, ct] = &mut taps.lanes.coord;
         let (s, t, q) = (&span.attrs[base][..n], &span.attrs[base + 1][..n], &span.attrs[base + 3][..n]);
         let q0 = span.is_constant(base + 3).then_some(q[0]);
         match q0 {
@@ -284,53 +405,56 @@ crate::cpu::multiversioned! {
                 }
             }
         }
+        filter_lanes::<WS, WT, LINEAR, WIDE>(&lvl, 0, n, &mut taps.lanes, out);
+    }
+}
 
-        // Texel indices (row-major) and, for LINEAR, the two fractions.
-        let Taps { coord, index, fraction: fractions, texel } = taps;
-        let half = 1 << (COORD_BITS - 1);
-        for k in 0..n {
-            let (x, y) = (coord[0][k], coord[1][k]);
-            if LINEAR {
-                let (x, y) = (x - half, y - half);
-                let (i0, j0) = (x >> COORD_BITS, y >> COORD_BITS);
-                let (i1, j1) = (wrap_index::<WS>(i0 + 1, w), wrap_index::<WT>(j0 + 1, h));
-                let (i0, j0) = (wrap_index::<WS>(i0, w), wrap_index::<WT>(j0, h));
-                let (r0, r1) = (j0 * w, j1 * w);
-                index[0][k] = (r0 + i0) as u32;
-                index[1][k] = (r0 + i1) as u32;
-                index[2][k] = (r1 + i0) as u32;
-                index[3][k] = (r1 + i1) as u32;
-                fractions[0][k] = fraction(x);
-                fractions[1][k] = fraction(y);
-            } else {
-                let (i, j) = (wrap_index::<WS>(x >> COORD_BITS, w), wrap_index::<WT>(y >> COORD_BITS, h));
-                index[0][k] = (j * w + i) as u32;
-            }
+crate::cpu::multiversioned! {
+    avx512 if len >= crate::cpu::WIDE_SPAN;
+    /// [`FixedUnit::filter_levels`] for wrap modes `WS` and `WT`: each
+    /// fragment's choice of levels, then for each run of fragments with
+    /// the same choice its level(s), as the exact sampler runs them.
+    fn filter_mip<const WS: u8, const WT: u8>(u: &FixedUnit<'_>, st: &[[f64; 2]], lambda: &[f64], len: usize, taps: &mut Taps, out: &mut Lanes32) {
+        let len = len.min(lambda.len()).min(st.len()).min(SPAN_MAX);
+        let mut choice = [0u32; SPAN_MAX];
+        let mut frac = [0.0f64; SPAN_MAX];
+        let live = [true; SPAN_MAX];
+        if !u.sampler.level_choices::<WIDE>(&lambda[..len], &live[..len], &mut choice, &mut frac) {
+            return;
         }
-
-        // The texels, one load each, clamped into the image.
-        let taps_used = if LINEAR { 4 } else { 1 };
-        for tap in 0..taps_used {
-            fetch::<WIDE>(u.texels, &index[tap][..n], &mut texel[tap][..n]);
-        }
-
-        // Component by component: two interpolations across, one between.
-        for (c, o) in out.iter_mut().enumerate() {
-            let o = &mut o[..n];
-            let (t0, t1, t2, t3) = (&texel[0][..n], &texel[1][..n], &texel[2][..n], &texel[3][..n]);
-            if LINEAR {
-                let (fa, fb) = (&fractions[0][..n], &fractions[1][..n]);
-                for k in 0..o.len().min(t0.len()).min(t1.len()).min(t2.len()).min(t3.len()).min(fa.len()).min(fb.len()) {
-                    let [a, b, c0, d] = [t0[k], t1[k], t2[k], t3[k]].map(|x| component(x, c));
-                    let top = a + (b - a) * fa[k];
-                    let bottom = c0 + (d - c0) * fa[k];
-                    o[k] = top + (bottom - top) * fb[k];
-                }
+        let mut k = 0;
+        while k < len {
+            let key = choice[k];
+            let end = (k + 1..len).find(|&e| choice[e] != key).unwrap_or(len);
+            let c = Choice::of(key);
+            // Whole groups of 16 lanes where the span has them; the lanes
+            // past the run's end are written again by the runs after it.
+            let m = (end - k).next_multiple_of(16).min(SPAN_MAX - k);
+            let level = |d: usize| u.levels[(c.levels[d] as usize).min(MAX_LEVELS - 1)];
+            let first = level(0);
+            let Taps { lanes, second } = taps;
+            coords_from_st::<WS, WT>(st, first.width, first.height, k, m, lanes);
+            if c.linear {
+                filter_lanes::<WS, WT, true, WIDE>(&first, k, m, lanes, out);
             } else {
-                for (o, &t) in o.iter_mut().zip(t0) {
-                    *o = component(t, c);
+                filter_lanes::<WS, WT, false, WIDE>(&first, k, m, lanes, out);
+            }
+            if c.two {
+                let next = level(1);
+                coords_from_st::<WS, WT>(st, next.width, next.height, k, m, lanes);
+                if c.linear {
+                    filter_lanes::<WS, WT, true, WIDE>(&next, k, m, lanes, second);
+                } else {
+                    filter_lanes::<WS, WT, false, WIDE>(&next, k, m, lanes, second);
+                }
+                for (o, t2) in out.iter_mut().zip(&*second) {
+                    for ((o, &t2), &f) in o[k..end].iter_mut().zip(&t2[k..end]).zip(&frac[k..end]) {
+                        let f = f as f32;
+                        *o = (1.0 - f) * *o + f * t2;
+                    }
                 }
             }
+            k = end;
         }
     }
 }
@@ -339,7 +463,7 @@ crate::cpu::multiversioned! {
 mod tests {
     use super::*;
     use crate::texture::sample::sample;
-    use crate::texture::test_support::pyramid;
+    use crate::texture::test_support::{self, pyramid};
     use crate::texture::BaseFormat;
     use proptest::prelude::*;
 
@@ -427,20 +551,61 @@ mod tests {
         assert!(out.iter().all(|c| c[..coords.len()].iter().all(|&v| (0.0..=255.0).contains(&v))), "{out:?}");
     }
 
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+        #[test]
+        fn fixed_point_filtering_of_every_filter_and_level_is_within_a_hundredth_of_a_step_of_the_exact_sampler(
+            w in 1i32..40, h in 1i32..40, seed in any::<u64>(), min in 0usize..6, mag_linear in any::<bool>(),
+            ws in 0usize..3, wt in 0usize..3, base_level in 0i32..3,
+            frags in proptest::collection::vec((-3.0f64..3.0, -3.0f64..3.0, -1.0f64..8.0), 1..=SPAN_MAX),
+        ) {
+            let mut tex = pyramid(1, (w, h), BaseFormat::Rgba, seed, false);
+            tex.params.min_filter = test_support::MIN_FILTERS[min];
+            tex.params.mag_filter = if mag_linear { GL_LINEAR } else { GL_NEAREST };
+            tex.params.wrap = [WRAPS[ws], WRAPS[wt], GL_REPEAT];
+            tex.params.base_level = base_level.min(tex.faces[0].iter().flatten().count() as i32 - 1);
+            let unit = FixedUnit::new(&tex, 0).expect("an accepted texture");
+            let (mut st, mut lambda) = ([[0.0f64; 2]; SPAN_MAX], [0.0f64; SPAN_MAX]);
+            for (k, &(s, t, l)) in frags.iter().enumerate() {
+                st[k] = [s, t];
+                lambda[k] = l;
+            }
+            let mut out = [[0.0f32; SPAN_MAX]; 4];
+            unit.filter_levels(&st, &lambda, frags.len(), &mut Taps::new(), &mut out);
+            let nearest = tex.params.min_filter != GL_LINEAR_MIPMAP_LINEAR && tex.params.min_filter != GL_LINEAR || !mag_linear;
+            for (k, &(s, t, l)) in frags.iter().enumerate() {
+                let want = sample(&tex, [s, t, 0.0], l);
+                // A NEAREST tap may take the neighbouring texel where u lies
+                // within 2^-16 texel below an edge of the level it reads.
+                let near_edge = tex.faces[0].iter().flatten().any(|img| {
+                    [s * img.width as f64, t * img.height as f64].iter().any(|u| (u - u.round()).abs() < 1e-4)
+                });
+                let bound = if near_edge && nearest { 255.0 } else { 0.01 };
+                for c in 0..4 {
+                    let (got, exact) = (out[c][k] as f64, want[c] as f64 * 255.0);
+                    prop_assert!((got - exact).abs() <= bound, "fragment {} component {}: {} against {} (st {:?}, λ {})", k, c, got, exact, (s, t), l);
+                }
+            }
+        }
+    }
+
     #[test]
-    fn only_one_level_of_at_most_8_bits_a_component_is_accepted() {
+    fn every_2d_texture_of_at_most_8_bits_a_component_is_accepted_and_only_one_level_with_one_filter_is_lod_free() {
         let tex = texture(8, 8, 1, GL_LINEAR, [GL_REPEAT, GL_REPEAT]);
-        assert!(FixedUnit::new(&tex, 0).is_some());
+        assert!(FixedUnit::new(&tex, 0).is_some_and(|u| u.lod_free()));
         assert!(FixedUnit::new(&tex, 3).is_some());
         let mut mixed = tex.clone();
         mixed.params.mag_filter = GL_NEAREST;
-        assert!(FixedUnit::new(&mixed, 0).is_none());
+        assert!(FixedUnit::new(&mixed, 0).is_some_and(|u| !u.lod_free()));
         let mut mipmapped = pyramid(1, (8, 8), BaseFormat::Rgba, 1, false);
         mipmapped.params.min_filter = GL_LINEAR_MIPMAP_LINEAR;
-        assert!(FixedUnit::new(&mipmapped, 0).is_none());
+        assert!(FixedUnit::new(&mipmapped, 0).is_some_and(|u| !u.lod_free()));
         let mut deep = tex.clone();
         deep.faces[0][0].as_mut().expect("level 0").internal_format = GL_RGBA16;
         assert!(FixedUnit::new(&deep, 0).is_none());
+        let mut deep_level = mipmapped.clone();
+        deep_level.faces[0][2].as_mut().expect("level 2").internal_format = GL_RGBA16;
+        assert!(FixedUnit::new(&deep_level, 0).is_none());
         let mut border = tex.clone();
         border.params.wrap[0] = GL_CLAMP_TO_BORDER;
         assert!(FixedUnit::new(&border, 0).is_none());

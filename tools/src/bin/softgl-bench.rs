@@ -929,10 +929,11 @@ impl Report<'_> {
             "The same scene programs with `glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST)` \
              (`BENCH_PERSPECTIVE_HINT=fastest`), timed in the same rounds as the tables above. \
              Under it softgl textures from 8-bit texels with fixed-point taps and `f32` \
-             filters and combiners where every unit of a draw has one level and REPLACE, \
-             MODULATE or DOT3 (each filtered texel within 0.01 steps of the exact one, \
-             nothing rounded between units); every other draw is unchanged, so the other \
-             scenes should match the default. Mesa's drivers are not rerun: their times and errors above are those of \
+             filters and combiners where every unit of a draw has a 2D texture of 8-bit \
+             components and REPLACE, MODULATE or DOT3 (the levels and λ are the default's, \
+             each filtered texel within 0.01 steps of the exact one, nothing rounded between \
+             units); every other draw is unchanged, so the other scenes should match the \
+             default. Mesa's drivers are not rerun: their times and errors above are those of \
              the default hint. \"same bytes\": softgl's images under the hint at each thread \
              count are identical.\n\n",
         );
