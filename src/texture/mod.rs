@@ -10,6 +10,8 @@
 //!   level of detail (§3.8.8–3.8.9): wrap modes, filters, mipmaps, cube faces.
 //! * [`sample_fast`]: the same for the common borderless 2D texture, with
 //!   the per-fragment decisions taken once per draw (bit-identical).
+//! * [`packed`]: an image's texels as 8-bit words, and in pairs of
+//!   horizontal neighbours, for [`sample_fixed`].
 //! * [`sample_fixed`]: under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`,
 //!   one-level filtering of 8-bit texels with coordinates and taps in fixed
 //!   point (within 0.01 steps of the exact filter, not bit-identical).
@@ -35,6 +37,7 @@ pub mod image;
 pub mod lod;
 pub mod mipmap;
 pub mod object;
+pub mod packed;
 pub mod sample;
 pub mod sample_fast;
 pub mod sample_fixed;
@@ -90,67 +93,15 @@ pub struct Image {
     /// so that [`Self::packed`] never outlives the texels it was made from.
     pub texels: Vec<[f32; 4]>,
     /// The texels as 8-bit words, made when first asked for.
-    pub packed: PackedTexels,
-}
-
-/// An image's texels as 8-bit words, stored components 0 to 3 at bits 0,
-/// 8, 16 and 24, each `round(255 · c)` (which component a base format
-/// reads is table 3.21's, [`env::source_component`]), made
-/// the first time a draw samples the image in fixed point
-/// ([`sample_fixed`]) and kept until its texels change. It is derived
-/// from the texels, not part of the image's value: every two of them
-/// compare equal, and a clone starts empty (it is made again if needed).
-#[derive(Default)]
-pub struct PackedTexels(std::sync::OnceLock<Vec<u32>>);
-
-impl Clone for PackedTexels {
-    fn clone(&self) -> Self {
-        PackedTexels::default()
-    }
-}
-
-impl PartialEq for PackedTexels {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
-impl std::fmt::Debug for PackedTexels {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(if self.0.get().is_some() { "PackedTexels(made)" } else { "PackedTexels(none)" })
-    }
+    pub packed: packed::PackedTexels,
 }
 
 impl Image {
-    /// The texels for writing: drops the packed copy, which is made again
-    /// from the new values when next asked for.
+    /// The texels for writing: drops the packed copies, which are made
+    /// again from the new values when next asked for.
     pub fn texels_mut(&mut self) -> &mut Vec<[f32; 4]> {
-        self.packed = PackedTexels::default();
+        self.packed = packed::PackedTexels::default();
         &mut self.texels
-    }
-
-    /// The texels as 8-bit words ([`PackedTexels`]), made on the first
-    /// call; `None` when their memory cannot be had (the caller then
-    /// samples the `f32` texels).
-    pub fn packed(&self) -> Option<&[u32]> {
-        let words = self.packed.0.get_or_init(|| {
-            let mut words = Vec::new();
-            if words.try_reserve_exact(self.texels.len()).is_err() {
-                return words;
-            }
-            words.extend(self.texels.iter().map(|t| {
-                let c = |k: usize, v: f32| -> u32 {
-                    // Stored texels lie in [0, 1]; a comparison keeps any
-                    // other value in range (a NaN becomes 0).
-                    let v = if v > 0.0 { v } else { 0.0 };
-                    let v = if v < 1.0 { v } else { 1.0 };
-                    ((v * 255.0 + 0.5) as u32) << (8 * k)
-                };
-                c(0, t[0]) | c(1, t[1]) | c(2, t[2]) | c(3, t[3])
-            }));
-            words
-        });
-        (words.len() == self.texels.len() && !words.is_empty()).then_some(words.as_slice())
     }
 
     /// Stored texels along each axis, border included where the axis exists.

@@ -76,10 +76,12 @@ impl Default for Taps {
     }
 }
 
-/// One level's packed texels, row by row (no border).
+/// One level's packed texels, row by row (no border), and in pairs of
+/// horizontal neighbours for LINEAR where the image has them.
 #[derive(Clone, Copy, Debug, Default)]
 struct Level<'a> {
     texels: &'a [u32],
+    pairs: Option<&'a [u64]>,
     width: i32,
     height: i32,
 }
@@ -115,6 +117,7 @@ impl<'a> FixedUnit<'a> {
         let range = sampler.level_range();
         let base = *range.start();
         let last = if tex.uses_mipmaps() { *range.end() } else { base };
+        let wrap = [sample_fast::wrap_kind(p.wrap[0])?, sample_fast::wrap_kind(p.wrap[1])?];
         let mut levels = [Level::default(); MAX_LEVELS];
         for (l, level) in levels.iter_mut().enumerate().take(last + 1).skip(base) {
             let img = tex.image(0, l)?;
@@ -123,13 +126,13 @@ impl<'a> FixedUnit<'a> {
                 return None;
             }
             let n = img.width as usize * img.height as usize;
-            *level = Level { texels: img.packed()?.get(..n)?, width: img.width, height: img.height };
+            let pairs = img.pairs(wrap[0] == REPEAT);
+            *level = Level { texels: img.packed()?.get(..n)?, pairs, width: img.width, height: img.height };
         }
         let slot = slot::TEX + 4 * unit;
         if slot + 3 >= slot::COUNT {
             return None;
         }
-        let wrap = [sample_fast::wrap_kind(p.wrap[0])?, sample_fast::wrap_kind(p.wrap[1])?];
         let lod_free = !tex.uses_mipmaps() && p.min_filter == p.mag_filter;
         let (filter, mip) = filter_fns(wrap, p.min_filter == GL_LINEAR);
         Some(FixedUnit { levels, base, sampler, lod_free, slot, filter, mip })
@@ -271,6 +274,50 @@ fn fetch<const WIDE: bool>(texels: &[u32], index: &[u32], out: &mut [u32]) {
     }
 }
 
+/// `lo[k]` and `hi[k]` the two words of `pairs[min(index[k], last)]`: one
+/// 64-bit load each, gathered four at a time in the `WIDE` copies.
+#[inline(always)]
+fn fetch_pairs<const WIDE: bool>(pairs: &[u64], index: &[u32], lo: &mut [u32], hi: &mut [u32]) {
+    let Some(last) = pairs.len().checked_sub(1) else { return };
+    let n = index.len().min(lo.len()).min(hi.len());
+    #[cfg(target_arch = "x86_64")]
+    if WIDE && n % 8 == 0 && last < i32::MAX as usize {
+        // SAFETY: as for `fetch`: AVX2 is present in WIDE copies, the lanes
+        // are whole groups of eight, and every index is clamped to `last`.
+        unsafe { gather_pairs_avx2(pairs, &index[..n], &mut lo[..n], &mut hi[..n], last as u32) };
+        return;
+    }
+    for ((l, h), &i) in lo[..n].iter_mut().zip(&mut hi[..n]).zip(&index[..n]) {
+        let i = (i as usize).min(last);
+        // SAFETY: i ≤ last < pairs.len().
+        let p = unsafe { *pairs.get_unchecked(i) };
+        (*l, *h) = (p as u32, (p >> 32) as u32);
+    }
+}
+
+/// [`fetch_pairs`] with AVX2 gathers; `index`, `lo` and `hi` hold whole
+/// groups of eight lanes, and `last < pairs.len()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn gather_pairs_avx2(pairs: &[u64], index: &[u32], lo: &mut [u32], hi: &mut [u32], last: u32) {
+    use std::arch::x86_64::*;
+    let last = _mm256_set1_epi32(last as i32);
+    // Low words to lanes 0–3, high words to lanes 4–7.
+    let split = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+    for ((l, h), i) in lo.chunks_exact_mut(8).zip(hi.chunks_exact_mut(8)).zip(index.chunks_exact(8)) {
+        // SAFETY (all): `i`, `l` and `h` are eight u32s; every gathered
+        // index is at most `last`, inside `pairs`.
+        unsafe {
+            let v = _mm256_min_epu32(_mm256_loadu_si256(i.as_ptr().cast()), last);
+            let base = pairs.as_ptr().cast::<i64>();
+            let a = _mm256_permutevar8x32_epi32(_mm256_i32gather_epi64::<8>(base, _mm256_castsi256_si128(v)), split);
+            let b = _mm256_permutevar8x32_epi32(_mm256_i32gather_epi64::<8>(base, _mm256_extracti128_si256::<1>(v)), split);
+            _mm256_storeu_si256(l.as_mut_ptr().cast(), _mm256_permute2x128_si256::<0x20>(a, b));
+            _mm256_storeu_si256(h.as_mut_ptr().cast(), _mm256_permute2x128_si256::<0x31>(a, b));
+        }
+    }
+}
+
 /// [`fetch`] with AVX2 gathers; `index` and `out` hold whole groups of
 /// eight lanes, and `last < texels.len()`.
 #[cfg(target_arch = "x86_64")]
@@ -314,7 +361,23 @@ fn filter_lanes<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool
     // Texel indices (row-major) and, for LINEAR, the two fractions.
     let TapLanes { coord, index, fraction: fractions, texel } = taps;
     let half = 1 << (COORD_BITS - 1);
-    if LINEAR {
+    if let (true, Some(pairs)) = (LINEAR, lvl.pairs) {
+        // Each row's two taps in one load: entry i₀ + 1 of the row, with
+        // i₀ in [−1, w − 1] (the coordinate lies in [0, w] texels).
+        let stride = w + 1;
+        for i in k..end {
+            let (x, y) = (coord[0][i] - half, coord[1][i] - half);
+            let (i0, j0) = ((x >> COORD_BITS).clamp(-1, w - 1), y >> COORD_BITS);
+            let (j1, j0) = (wrap_index::<WT>(j0 + 1, h), wrap_index::<WT>(j0, h));
+            index[0][i] = (j0 * stride + i0 + 1) as u32;
+            index[1][i] = (j1 * stride + i0 + 1) as u32;
+            fractions[0][i] = fraction(x);
+            fractions[1][i] = fraction(y);
+        }
+        let [t0, t1, t2, t3] = texel;
+        fetch_pairs::<WIDE>(pairs, &index[0][k..end], &mut t0[k..end], &mut t1[k..end]);
+        fetch_pairs::<WIDE>(pairs, &index[1][k..end], &mut t2[k..end], &mut t3[k..end]);
+    } else if LINEAR {
         for i in k..end {
             let (x, y) = (coord[0][i] - half, coord[1][i] - half);
             let (i0, j0) = (x >> COORD_BITS, y >> COORD_BITS);
@@ -337,7 +400,7 @@ fn filter_lanes<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool
     }
 
     // The texels, one load each, clamped into the image.
-    let taps_used = if LINEAR { 4 } else { 1 };
+    let taps_used = if lvl.pairs.is_some() && LINEAR { 0 } else if LINEAR { 4 } else { 1 };
     for tap in 0..taps_used {
         fetch::<WIDE>(lvl.texels, &index[tap][k..end], &mut texel[tap][k..end]);
     }
@@ -609,15 +672,5 @@ mod tests {
         let mut border = tex.clone();
         border.params.wrap[0] = GL_CLAMP_TO_BORDER;
         assert!(FixedUnit::new(&border, 0).is_none());
-    }
-
-    #[test]
-    fn packed_texels_hold_the_stored_components_and_follow_a_change_of_them() {
-        let mut tex = texture(2, 1, 3, GL_NEAREST, [GL_REPEAT, GL_REPEAT]);
-        let img = tex.faces[0][0].as_mut().expect("level 0");
-        *img.texels_mut() = vec![[1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.5]];
-        assert_eq!(img.packed(), Some(&[0xFF00_00FF, 0x80FF_0000][..]));
-        img.texels_mut()[0] = [0.0, 1.0, 0.0, 0.0];
-        assert_eq!(img.packed(), Some(&[0x0000_FF00, 0x80FF_0000][..]));
     }
 }
