@@ -62,6 +62,22 @@ fn source(c: SourceComponent, texel: &Lanes32, k: usize) -> f32 {
     }
 }
 
+/// Lanes of 0 and of full intensity, for constant texture-source
+/// components read as lanes.
+static ZERO_LANE: [f32; SPAN_MAX] = [0.0; SPAN_MAX];
+static FULL_LANE: [f32; SPAN_MAX] = [255.0; SPAN_MAX];
+
+/// The lane of texture-source component `c` (table 3.21) over the
+/// fragments, from the stored components `texel`.
+#[inline(always)]
+fn lane(c: SourceComponent, texel: &Lanes32) -> &[f32; SPAN_MAX] {
+    match c {
+        SourceComponent::Stored(i) => &texel[i.min(3)],
+        SourceComponent::Zero => &ZERO_LANE,
+        SourceComponent::One => &FULL_LANE,
+    }
+}
+
 /// `v` scaled and clamped to [0, 255] (a NaN becomes 0 there).
 #[inline(always)]
 fn scaled(v: f32, scale: f32) -> f32 {
@@ -113,12 +129,14 @@ crate::cpu::multiversioned! {
                     }
                 }
                 Term::Dot3(parts) => {
-                    for (k, o) in o.iter_mut().enumerate() {
-                        let mut sum = 0.0f32;
-                        for (i, &part) in parts.iter().enumerate() {
-                            sum += (2.0 * source(part, texel, k) - 255.0) * (2.0 * prev[i][k] - 255.0);
-                        }
-                        *o = scaled(sum * (1.0 / 255.0), scale);
+                    // Each part a lane (a constant one for 0 or full
+                    // intensity), so that the loop runs across fragments.
+                    let [a, b, c] = parts.map(|part| lane(part, texel));
+                    let (a, b, c) = (&a[..n], &b[..n], &c[..n]);
+                    let (pr, pg, pb) = (&prev[0][..n], &prev[1][..n], &prev[2][..n]);
+                    for k in 0..o.len().min(a.len()).min(b.len()).min(c.len()).min(pr.len()).min(pg.len()).min(pb.len()) {
+                        let sum = (2.0 * a[k] - 255.0) * (2.0 * pr[k] - 255.0) + (2.0 * b[k] - 255.0) * (2.0 * pg[k] - 255.0) + (2.0 * c[k] - 255.0) * (2.0 * pb[k] - 255.0);
+                        o[k] = scaled(sum * (1.0 / 255.0), scale);
                     }
                 }
             }
