@@ -855,6 +855,16 @@ struct Report<'a> {
     elapsed_s: f64,
 }
 
+/// "yes" where softgl's images at every thread count were identical,
+/// "**no**" where they were not, "–" where some image is missing.
+fn same_bytes(identical: Option<&Option<bool>>) -> String {
+    match identical {
+        Some(Some(true)) => "yes".into(),
+        Some(Some(false)) => "**no**".into(),
+        _ => "–".into(),
+    }
+}
+
 fn mib(kib: u64) -> String {
     format!("{:.1}", kib as f64 / 1024.0)
 }
@@ -978,11 +988,7 @@ impl Report<'_> {
             if let Some(m) = mesas.iter().flatten().next() {
                 row.push(self.error_cell(&s.stem, m));
             }
-            row.push(match self.fastest_identical.get(&s.stem) {
-                Some(Some(true)) => "yes".into(),
-                Some(Some(false)) => "NO".into(),
-                _ => "–".into(),
-            });
+            row.push(same_bytes(self.fastest_identical.get(&s.stem)));
             t.row(row);
         }
         md.push_str(&t.render());
@@ -1267,11 +1273,7 @@ impl Report<'_> {
                     },
                 );
             }
-            row.push(match self.identical_across_threads.get(&s.stem) {
-                Some(Some(true)) => "yes".into(),
-                Some(Some(false)) => "**no**".into(),
-                _ => "–".into(),
-            });
+            row.push(same_bytes(self.identical_across_threads.get(&s.stem)));
             t.row(row);
         }
         md.push_str(&t.render());
