@@ -221,17 +221,11 @@ impl Imp {
     /// the quality setting GL itself offers (softgl then textures in fixed
     /// point where it can).
     fn softgl_fastest(threads: usize) -> Imp {
-        Imp {
-            key: format!("softgl-{threads}t-fastest"),
-            label: format!("softgl {threads}T FASTEST"),
-            family: Family::Softgl,
-            threads: Some(threads),
-            env: vec![
-                ("SOFTGL_THREADS".into(), threads.to_string()),
-                ("BENCH_PERSPECTIVE_HINT".into(), "fastest".into()),
-            ],
-            slow: false,
-        }
+        let mut imp = Imp::softgl(threads);
+        imp.key.push_str("-fastest");
+        imp.label.push_str(" FASTEST");
+        imp.env.push(("BENCH_PERSPECTIVE_HINT".into(), "fastest".into()));
+        imp
     }
 
     /// The reference: softgl's f64 reference mode (`SOFTGL_REFERENCE=1`:
