@@ -320,8 +320,9 @@ pub struct FragmentPipeline<'a> {
     /// or texture.
     stores_runs: bool,
     /// Spans are textured in fixed point straight into the 8-bit path's
-    /// colours (`GL_FASTEST`, [`texturing::TextureSetup::apply_fixed`]).
-    fixed: bool,
+    /// colours (`GL_FASTEST`, [`texturing::TextureSetup::apply_fixed`]),
+    /// with this working memory.
+    fixed: Option<Box<texturing::FixedScratch>>,
     /// The pixels of the primitive before this one, `[x0, x1, y0, y1]`
     /// inclusive ([`FragmentSink::expect`]).
     previous: [i32; 4],
@@ -343,7 +344,7 @@ impl<'a> FragmentPipeline<'a> {
         let reads_compact = texture_scratch.is_none() && matches!(state.path, SpanPath::Rgba8(_));
         let plain = matches!(state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: false, blend: false }));
         let stores_runs = reads_compact && plain && state.alpha_test.is_none();
-        let fixed = !textures.fixed.is_empty() && matches!(state.path, SpanPath::Rgba8(_));
+        let fixed = (!textures.fixed.is_empty() && matches!(state.path, SpanPath::Rgba8(_))).then(texturing::FixedScratch::new);
         FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, fixed, previous: [i32::MIN; 4] }
     }
 }
@@ -372,13 +373,13 @@ impl FragmentSink for FragmentPipeline<'_> {
     }
 
     fn flush_scratch(&mut self) {
-        if self.fixed {
+        if let Some(fixed) = self.fixed.as_deref_mut() {
             if let Some(scratch) = self.texture_scratch.as_deref_mut() {
                 // No early depth test: texturing costs less than it
                 // would save.
                 let (keep, keep_inv_w) = self.textures.fixed_compact_slots();
                 self.span.expand_compact_keeping(keep, keep_inv_w);
-                self.textures.apply_fixed(&self.span, scratch, self.work.colour_mut());
+                self.textures.apply_fixed(&self.span, scratch, fixed, self.work.colour_mut());
                 let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
                 self.samples_passed += process_converted(fb, fs, span, &mut self.work) as u64;
                 return;
@@ -434,10 +435,10 @@ pub fn process_span(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work:
     use rgba8::Rgba8Path;
     match fs.path {
         SpanPath::Generic => generic::process_span(fb, fs, span),
-        SpanPath::Rgba8(Rgba8Path { depth: false, blend: false }) => rgba8::process_span::<false, false>(fb, fs, span, work),
-        SpanPath::Rgba8(Rgba8Path { depth: true, blend: false }) => rgba8::process_span::<true, false>(fb, fs, span, work),
-        SpanPath::Rgba8(Rgba8Path { depth: false, blend: true }) => rgba8::process_span::<false, true>(fb, fs, span, work),
-        SpanPath::Rgba8(Rgba8Path { depth: true, blend: true }) => rgba8::process_span::<true, true>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: false, blend: false }) => rgba8::process_span::<false, false, false>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: true, blend: false }) => rgba8::process_span::<true, false, false>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: false, blend: true }) => rgba8::process_span::<false, true, false>(fb, fs, span, work),
+        SpanPath::Rgba8(Rgba8Path { depth: true, blend: true }) => rgba8::process_span::<true, true, false>(fb, fs, span, work),
     }
 }
 

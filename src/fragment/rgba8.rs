@@ -109,143 +109,132 @@ impl Work {
 crate::cpu::multiversioned! {
     avx512 if span.len >= crate::cpu::WIDE_SPAN;
     /// Returns how many fragments passed the alpha and depth tests (all
-    /// without them).
-    pub fn process_span<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work) -> u32 {
+    /// without them). `CONVERTED`: the colours are already 8-bit, in
+    /// `work.src` ([`process_converted`]), and the span's colour slots are
+    /// not read; otherwise they are converted from the span here.
+    pub fn process_span<const DEPTH: bool, const BLEND: bool, const CONVERTED: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work) -> u32 {
+        let Some(cb) = fb.color.as_mut() else { return 0 };
         let len = span.len.min(SPAN_MAX);
+        let x0 = span.x as usize;
         let y = span.y;
+        let Work { src, dst, blended, factors, words, live } = work;
+        let shift = cb.layout.rgba.map(|k| 8 * k as u32);
 
         // One colour, no test and no blend: every pixel of the span gets
         // the same word, stored as a fill.
-        if !DEPTH && !BLEND && fs.alpha_test.is_none() && span.is_constant4(slot::COLOR) {
+        if !CONVERTED && !DEPTH && !BLEND && fs.alpha_test.is_none() && span.is_constant4(slot::COLOR) {
             store_run(fb, span.color(0), span.x, y, len);
             return len as u32;
         }
 
         // One colour and no blend: only fragment 0's colour is converted
         // and read (below).
-        let uniform = !BLEND && span.is_constant4(slot::COLOR);
+        let uniform = !CONVERTED && !BLEND && span.is_constant4(slot::COLOR);
         // Colour conversion, channel by channel (element-wise loops), or once
         // for a constant channel.
-        for (c, out) in work.src.iter_mut().enumerate() {
-            let input = &span.attrs[slot::COLOR + c][..len];
+        if !CONVERTED {
+            for (c, out) in src.iter_mut().enumerate() {
+                let input = &span.attrs[slot::COLOR + c][..len];
+                if uniform {
+                    out[0] = to_u8(input[0]);
+                } else if span.is_constant(slot::COLOR + c) {
+                    out[..len].fill(to_u8(input[0]));
+                } else {
+                    for (o, &v) in out.iter_mut().zip(input) {
+                        *o = to_u8(v);
+                    }
+                }
+            }
+        }
+
+        // One colour, depth test and nothing else: the test and the store
+        // in one pass.
+        if DEPTH && uniform && fs.alpha_test.is_none() {
+            if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
+                let word = pack(&shift, [src[0][0], src[1][0], src[2][0], src[3][0]]);
+                let conv = db.to_fixed_fn();
+                let drow = &mut db.row_mut(y)[x0..x0 + len];
+                let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
+                return depth::test_span_and_fill(dt, &conv, &span.z[..len], drow, row, word);
+            }
+        }
+
+        // Alpha test, then depth: which fragments survive.
+        live[..len].fill(true);
+        if let Some(levels) = fs.alpha_levels {
             if uniform {
-                out[0] = to_u8(input[0]);
-            } else if span.is_constant(slot::COLOR + c) {
-                out[..len].fill(to_u8(input[0]));
+                live[..len].fill(levels.passes(src[3][0]));
             } else {
-                for (o, &v) in out.iter_mut().zip(input) {
-                    *o = to_u8(v);
+                for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
+                    *l = levels.passes(a);
                 }
             }
         }
-        let constant = Constancy { color: span.is_constant4(slot::COLOR), alpha: span.is_constant(slot::COLOR + 3) };
-        converted::<DEPTH, BLEND>(fb, fs, span, work, uniform, constant)
-    }
-}
-
-crate::cpu::multiversioned! {
-    avx512 if span.len >= crate::cpu::WIDE_SPAN;
-    /// [`process_span`] for a span whose colours are already 8-bit, in
-    /// [`Work::colour_mut`] (the fixed-point texturing of
-    /// [`crate::texture::sample_fixed`] writes them there); the span's
-    /// colour slots are not read.
-    pub fn process_converted<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work) -> u32 {
-        converted::<DEPTH, BLEND>(fb, fs, span, work, false, Constancy { color: false, alpha: false })
-    }
-}
-
-/// The 8-bit operations after colour conversion: alpha and depth tests,
-/// blend and store. `uniform`: only lane 0 of the colour is set, and it
-/// holds for every fragment (no blend); `constant` says which channels are
-/// the same at every lane. Inlined into both callers' copies.
-#[inline(always)]
-fn converted<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work, uniform: bool, constant: Constancy) -> u32 {
-    let Some(cb) = fb.color.as_mut() else { return 0 };
-    let len = span.len.min(SPAN_MAX);
-    let x0 = span.x as usize;
-    let y = span.y;
-    let Work { src, dst, blended, factors, words, live } = work;
-    let shift = cb.layout.rgba.map(|k| 8 * k as u32);
-
-    // One colour, depth test and nothing else: the test and the store
-    // in one pass.
-    if DEPTH && uniform && fs.alpha_test.is_none() {
-        if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
-            let word = pack(&shift, [src[0][0], src[1][0], src[2][0], src[3][0]]);
-            let conv = db.to_fixed_fn();
-            let drow = &mut db.row_mut(y)[x0..x0 + len];
-            let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
-            return depth::test_span_and_fill(dt, &conv, &span.z[..len], drow, row, word);
+        if DEPTH {
+            if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
+                let conv = db.to_fixed_fn();
+                let drow = &mut db.row_mut(y)[x0..x0 + len];
+                depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]);
+            }
         }
-    }
 
-    // Alpha test, then depth: which fragments survive.
-    live[..len].fill(true);
-    if let Some(levels) = fs.alpha_levels {
+        // One colour and no blend: the same word at every live pixel,
+        // selected against the stored one (no branch per fragment).
         if uniform {
-            live[..len].fill(levels.passes(src[3][0]));
-        } else {
-            for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
-                *l = levels.passes(a);
+            let word = pack(&shift, [src[0][0], src[1][0], src[2][0], src[3][0]]);
+            let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
+            for (px, &l) in row.chunks_exact_mut(4).zip(&live[..len]) {
+                let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+                px.copy_from_slice(&(if l { word } else { old }).to_le_bytes());
             }
+            return live[..len].iter().filter(|&&l| l).count() as u32;
         }
-    }
-    if DEPTH {
-        if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
-            let conv = db.to_fixed_fn();
-            let drow = &mut db.row_mut(y)[x0..x0 + len];
-            depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]);
-        }
-    }
 
-    // One colour and no blend: the same word at every live pixel,
-    // selected against the stored one (no branch per fragment).
-    if uniform {
-        let word = pack(&shift, [src[0][0], src[1][0], src[2][0], src[3][0]]);
+        // Blend channel by channel over the whole span (element-wise loops),
+        // then store one 32-bit word per live pixel, channels at their layout's
+        // byte positions.
         let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
-        for (px, &l) in row.chunks_exact_mut(4).zip(&live[..len]) {
-            let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-            px.copy_from_slice(&(if l { word } else { old }).to_le_bytes());
-        }
-        return live[..len].iter().filter(|&&l| l).count() as u32;
-    }
-
-    // Blend channel by channel over the whole span (element-wise loops),
-    // then store one 32-bit word per live pixel, channels at their layout's
-    // byte positions.
-    let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
-    let out: &[[u32; SPAN_MAX]; 4] = match (&fs.blend, BLEND) {
-        (Some(b), true) => {
-            // Whole words first, then one channel at a time: two
-            // element-wise loops instead of a loop over bytes.
-            for (w, px) in words[..len].iter_mut().zip(row.chunks_exact(4)) {
-                *w = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-            }
-            for c in 0..4 {
-                for (d, &w) in dst[c][..len].iter_mut().zip(&words[..len]) {
-                    *d = (w >> shift[c]) & 0xFF;
+        let out: &[[u32; SPAN_MAX]; 4] = match (&fs.blend, BLEND) {
+            (Some(b), true) => {
+                // Whole words first, then one channel at a time: two
+                // element-wise loops instead of a loop over bytes.
+                for (w, px) in words[..len].iter_mut().zip(row.chunks_exact(4)) {
+                    *w = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
                 }
+                for c in 0..4 {
+                    for (d, &w) in dst[c][..len].iter_mut().zip(&words[..len]) {
+                        *d = (w >> shift[c]) & 0xFF;
+                    }
+                }
+                let constant = Constancy { color: !CONVERTED && span.is_constant4(slot::COLOR), alpha: !CONVERTED && span.is_constant(slot::COLOR + 3) };
+                blend_span(b, src, constant, dst, len, factors, blended);
+                blended
             }
-            blend_span(b, src, constant, dst, len, factors, blended);
-            blended
+            _ => src,
+        };
+        let word = |i: usize| pack(&shift, [out[0][i], out[1][i], out[2][i], out[3][i]]);
+        // Without a test every fragment lives: the store loop then has no
+        // branch (and vectorises).
+        if !DEPTH && fs.alpha_test.is_none() {
+            for (i, px) in row.chunks_exact_mut(4).enumerate() {
+                px.copy_from_slice(&word(i).to_le_bytes());
+            }
+            return len as u32;
         }
-        _ => src,
-    };
-    let word = |i: usize| pack(&shift, [out[0][i], out[1][i], out[2][i], out[3][i]]);
-    // Without a test every fragment lives: the store loop then has no
-    // branch (and vectorises).
-    if !DEPTH && fs.alpha_test.is_none() {
         for (i, px) in row.chunks_exact_mut(4).enumerate() {
-            px.copy_from_slice(&word(i).to_le_bytes());
+            if live[i] {
+                px.copy_from_slice(&word(i).to_le_bytes());
+            }
         }
-        return len as u32;
+        live[..len].iter().filter(|&&l| l).count() as u32
     }
-    for (i, px) in row.chunks_exact_mut(4).enumerate() {
-        if live[i] {
-            px.copy_from_slice(&word(i).to_le_bytes());
-        }
-    }
-    live[..len].iter().filter(|&&l| l).count() as u32
+}
+
+/// [`process_span`] for a span whose colours are already 8-bit, in
+/// [`Work::colour_mut`] (the fixed-point texturing of
+/// [`crate::texture::sample_fixed`] writes them there).
+pub fn process_converted<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work) -> u32 {
+    process_span::<DEPTH, BLEND, true>(fb, fs, span, work)
 }
 
 /// The 32-bit word of one pixel: 8-bit channels R, G, B, A at the bit

@@ -74,11 +74,21 @@ pub struct Scratch {
     results: [Lanes; 2],
     /// Computed combiner operands.
     args: [env_span::Lane; 6],
-    /// The fixed-point path's texel indices and fractions, filtered
-    /// texels, and two colour buffers used in turn.
+}
+
+/// Working memory of the fixed-point path (`GL_FASTEST`), kept by the
+/// fragment pipeline of a draw that takes it: the taps, filtered texels,
+/// and two colour buffers used in turn.
+pub struct FixedScratch {
     taps: sample_fixed::Taps,
-    fixed_texels: Lanes32,
-    fixed_colour: [Lanes32; 2],
+    texels: Lanes32,
+    colour: [Lanes32; 2],
+}
+
+impl FixedScratch {
+    pub fn new() -> Box<FixedScratch> {
+        Box::new(FixedScratch { taps: sample_fixed::Taps::new(), texels: [[0.0; SPAN_MAX]; 4], colour: [[[0.0; SPAN_MAX]; 4]; 2] })
+    }
 }
 
 impl Scratch {
@@ -91,9 +101,6 @@ impl Scratch {
             textures: [lanes; MAX_TEXTURE_UNITS],
             results: [lanes; 2],
             args: [[0.0; SPAN_MAX]; 6],
-            taps: sample_fixed::Taps::new(),
-            fixed_texels: [[0.0; SPAN_MAX]; 4],
-            fixed_colour: [[[0.0; SPAN_MAX]; 4]; 2],
         })
     }
 }
@@ -338,14 +345,15 @@ impl<'a> TextureSetup<'a> {
     /// it is constant, compact or not ([`Self::fixed_compact_slots`]); one
     /// with a level of detail reads all four coordinates and 1/w per
     /// fragment, as the exact path does.
-    pub fn apply_fixed(&self, span: &Span, scratch: &mut Scratch, out: &mut [[u32; SPAN_MAX]; 4]) -> bool {
+    pub fn apply_fixed(&self, span: &Span, scratch: &mut Scratch, fixed: &mut FixedScratch, out: &mut [[u32; SPAN_MAX]; 4]) -> bool {
         if self.fixed.is_empty() {
             return false;
         }
         let len = span.len.min(SPAN_MAX);
         let n = len.next_multiple_of(16).min(SPAN_MAX);
-        let Scratch { st, lambda, taps, fixed_texels, fixed_colour, .. } = scratch;
-        let [a, b] = fixed_colour;
+        let Scratch { st, lambda, .. } = scratch;
+        let FixedScratch { taps, texels: fixed_texels, colour } = fixed;
+        let [a, b] = colour;
         env_fixed::primary_span(span, n, a);
         let (mut prev, mut next) = (a, b);
         for (unit, d, i) in &self.fixed {
