@@ -15,6 +15,10 @@
 //! buffer so that fragments it is bound to discard are not textured
 //! (without stencil only; it changes no byte, see `early_depth`).
 //! [`rgba8`] is the 8-bit specialisation, for textured fragments too.
+//! Under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST` a draw whose
+//! texturing the fixed-point path takes ([`texturing::TextureSetup::apply_fixed`])
+//! is textured straight into the 8-bit path's colours, with no early depth
+//! test, and goes on from the colour conversion's end.
 
 pub mod alpha_test;
 pub mod blend;

@@ -9,7 +9,7 @@
 //!   with no mipmaps and the same filter (LINEAR or NEAREST) for
 //!   minification and magnification, so that the level of detail cannot
 //!   matter, and components of at most 8 bits (an 8-bit component's stored
-//!   value is exactly its level in the words of [`super::PackedTexels`]; one
+//!   value is exactly its level in the words of [`super::packed::PackedTexels`]; one
 //!   of fewer bits is taken at the nearest 8-bit level). Per span
 //!   ([`FixedUnit::filter_span`]): the unit's interpolated `s, t, q` from
 //!   the [`Span`] (q read from fragment 0 where it is constant).
