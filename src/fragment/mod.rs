@@ -436,27 +436,30 @@ fn early_depth(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> [bool; 
 /// (`work` is the 8-bit path's working memory); returns how many of its
 /// fragments passed the depth test.
 pub fn process_span(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work) -> u32 {
-    use rgba8::Rgba8Path;
     match fs.path {
         SpanPath::Generic => generic::process_span(fb, fs, span),
-        SpanPath::Rgba8(Rgba8Path { depth: false, blend: false }) => rgba8::process_span::<false, false, false>(fb, fs, span, work),
-        SpanPath::Rgba8(Rgba8Path { depth: true, blend: false }) => rgba8::process_span::<true, false, false>(fb, fs, span, work),
-        SpanPath::Rgba8(Rgba8Path { depth: false, blend: true }) => rgba8::process_span::<false, true, false>(fb, fs, span, work),
-        SpanPath::Rgba8(Rgba8Path { depth: true, blend: true }) => rgba8::process_span::<true, true, false>(fb, fs, span, work),
+        SpanPath::Rgba8(p) => rgba8_span::<false>(p, fb, fs, span, work),
     }
 }
 
 /// [`process_span`] for a span whose colours are already 8-bit, in the
-/// 8-bit path's working memory ([`rgba8::process_converted`]); a state on
+/// 8-bit path's working memory ([`rgba8::Work::colour_mut`]); a state on
 /// the generic path stores nothing.
 fn process_converted(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work) -> u32 {
-    use rgba8::Rgba8Path;
     match fs.path {
         SpanPath::Generic => 0,
-        SpanPath::Rgba8(Rgba8Path { depth: false, blend: false }) => rgba8::process_converted::<false, false>(fb, fs, span, work),
-        SpanPath::Rgba8(Rgba8Path { depth: true, blend: false }) => rgba8::process_converted::<true, false>(fb, fs, span, work),
-        SpanPath::Rgba8(Rgba8Path { depth: false, blend: true }) => rgba8::process_converted::<false, true>(fb, fs, span, work),
-        SpanPath::Rgba8(Rgba8Path { depth: true, blend: true }) => rgba8::process_converted::<true, true>(fb, fs, span, work),
+        SpanPath::Rgba8(p) => rgba8_span::<true>(p, fb, fs, span, work),
+    }
+}
+
+/// The 8-bit path's span function for `p` (`CONVERTED` as there).
+fn rgba8_span<const CONVERTED: bool>(p: rgba8::Rgba8Path, fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work) -> u32 {
+    use rgba8::Rgba8Path;
+    match p {
+        Rgba8Path { depth: false, blend: false } => rgba8::process_span::<false, false, CONVERTED>(fb, fs, span, work),
+        Rgba8Path { depth: true, blend: false } => rgba8::process_span::<true, false, CONVERTED>(fb, fs, span, work),
+        Rgba8Path { depth: false, blend: true } => rgba8::process_span::<false, true, CONVERTED>(fb, fs, span, work),
+        Rgba8Path { depth: true, blend: true } => rgba8::process_span::<true, true, CONVERTED>(fb, fs, span, work),
     }
 }
 

@@ -89,7 +89,7 @@ pub struct Work {
 
 impl Work {
     /// The colour lanes, R, G, B, A, each value in [0, 255], that
-    /// [`process_converted`] reads.
+    /// [`process_span`] reads with `CONVERTED`.
     pub fn colour_mut(&mut self) -> &mut [[u32; SPAN_MAX]; 4] {
         &mut self.src
     }
@@ -110,8 +110,10 @@ crate::cpu::multiversioned! {
     avx512 if span.len >= crate::cpu::WIDE_SPAN;
     /// Returns how many fragments passed the alpha and depth tests (all
     /// without them). `CONVERTED`: the colours are already 8-bit, in
-    /// `work.src` ([`process_converted`]), and the span's colour slots are
-    /// not read; otherwise they are converted from the span here.
+    /// `work.src` ([`Work::colour_mut`]; the fixed-point texturing of
+    /// [`crate::texture::sample_fixed`] writes them there), and the span's
+    /// colour slots are not read; otherwise they are converted from the
+    /// span here.
     pub fn process_span<const DEPTH: bool, const BLEND: bool, const CONVERTED: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work) -> u32 {
         let Some(cb) = fb.color.as_mut() else { return 0 };
         let len = span.len.min(SPAN_MAX);
@@ -228,13 +230,6 @@ crate::cpu::multiversioned! {
         }
         live[..len].iter().filter(|&&l| l).count() as u32
     }
-}
-
-/// [`process_span`] for a span whose colours are already 8-bit, in
-/// [`Work::colour_mut`] (the fixed-point texturing of
-/// [`crate::texture::sample_fixed`] writes them there).
-pub fn process_converted<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work) -> u32 {
-    process_span::<DEPTH, BLEND, true>(fb, fs, span, work)
 }
 
 /// The 32-bit word of one pixel: 8-bit channels R, G, B, A at the bit

@@ -130,6 +130,8 @@ pub struct TextureSetup<'a> {
     compact_slots: u64,
     /// What [`Self::reads_inv_w_compact`] answers.
     inv_w_compact: bool,
+    /// What [`Self::fixed_compact_slots`] answers, decided with `fixed`.
+    fixed_compact: (u64, bool),
     /// Under `GL_FASTEST`, the blending units in order with their direct
     /// forms and positions in `units`, where every one can be textured so:
     /// spans into an 8-bit colour buffer then take [`Self::apply_fixed`].
@@ -153,6 +155,8 @@ impl<'a> TextureSetup<'a> {
         setup.exact_rescale = reference;
         if hint == GL_FASTEST && fast && !reference {
             setup.fixed = setup.fixed_chain().unwrap_or_default();
+            let q = setup.fixed.iter().filter(|(f, ..)| f.lod_free()).fold(0u64, |m, (f, ..)| m | 1 << (f.slot() + 3));
+            setup.fixed_compact = ((0xF << slot::COLOR) | q, setup.fixed.iter().all(|(f, ..)| f.lod_free()));
         }
         setup
     }
@@ -186,7 +190,7 @@ impl<'a> TextureSetup<'a> {
                 combiner: Combiner::new(&tu.env, base, u),
                 lod_bias: tu.env.lod_bias as f64,
                 blends: true,
-                lod_free: !object.uses_mipmaps() && object.params.min_filter == object.params.mag_filter,
+                lod_free: object.lod_free(),
                 fast: if fast { Sampler2D::new(object) } else { None },
                 lod_eval,
             });
@@ -225,7 +229,7 @@ impl<'a> TextureSetup<'a> {
         let lod_free_coords = units.iter().filter(|a| a.lod_free).fold(0u64, |m, a| m | (0b1100 << (slot::TEX + 4 * a.unit)));
         let compact_slots = if all_fast { colour | lod_free_coords } else { 0 };
         let inv_w_compact = all_fast && units.iter().all(|a| a.lod_free);
-        TextureSetup { units, all_fast, exact_rescale: false, direct, chain, compact_slots, inv_w_compact, fixed: Vec::new() }
+        TextureSetup { units, all_fast, exact_rescale: false, direct, chain, compact_slots, inv_w_compact, fixed: Vec::new(), fixed_compact: (0, false) }
     }
 
     pub fn is_active(&self) -> bool {
@@ -338,16 +342,16 @@ impl<'a> TextureSetup<'a> {
     /// Under `GL_FASTEST`, for an 8-bit colour buffer: textures `span`
     /// unit by unit ([`FixedUnit::filter_span`], [`env_fixed::combine_span`])
     /// into `out`, 8-bit colour lanes for
-    /// [`crate::fragment::rgba8::process_converted`]; `false` (and `out`
-    /// untouched) where the draw has no fixed-point chain.
+    /// [`crate::fragment::rgba8::process_span`] with its colours converted
+    /// (`out` untouched where the draw has no fixed-point chain).
     ///
     /// A unit without a level of detail reads its q from fragment 0 where
     /// it is constant, compact or not ([`Self::fixed_compact_slots`]); one
     /// with a level of detail reads all four coordinates and 1/w per
     /// fragment, as the exact path does.
-    pub fn apply_fixed(&self, span: &Span, scratch: &mut Scratch, fixed: &mut FixedScratch, out: &mut [[u32; SPAN_MAX]; 4]) -> bool {
+    pub fn apply_fixed(&self, span: &Span, scratch: &mut Scratch, fixed: &mut FixedScratch, out: &mut [[u32; SPAN_MAX]; 4]) {
         if self.fixed.is_empty() {
-            return false;
+            return;
         }
         let len = span.len.min(SPAN_MAX);
         let n = len.next_multiple_of(16).min(SPAN_MAX);
@@ -368,7 +372,6 @@ impl<'a> TextureSetup<'a> {
             std::mem::swap(&mut prev, &mut next);
         }
         env_fixed::to_u8_span(prev, out, n);
-        true
     }
 
     /// The slots [`Self::apply_fixed`] reads where they are compact (only
@@ -376,8 +379,7 @@ impl<'a> TextureSetup<'a> {
     /// of detail; and whether it takes a compact 1/w (every unit without a
     /// level of detail). The others must come expanded.
     pub fn fixed_compact_slots(&self) -> (u64, bool) {
-        let q = self.fixed.iter().filter(|(f, ..)| f.lod_free()).fold(0u64, |m, (f, ..)| m | 1 << (f.slot() + 3));
-        ((0xF << slot::COLOR) | q, self.fixed.iter().all(|(f, ..)| f.lod_free()))
+        self.fixed_compact
     }
 
     /// Textures fragment `i` of `span`: `primary` in units of `s` levels.

@@ -13,7 +13,7 @@
 //! * **Hands on** the colour after the unit in the same units, and at the
 //!   end ([`to_u8_span`]) the 8-bit colour the fragment operations take,
 //!   rounded as [`crate::fragment::rgba8`] converts a colour, into the
-//!   lanes [`crate::fragment::rgba8::process_converted`] reads.
+//!   lanes [`crate::fragment::rgba8::Work::colour_mut`] holds.
 //! * **Arithmetic** (table 3.24, in units of 1/255): REPLACE `a`; MODULATE
 //!   `a·b/255`; DOT3 `Σ (2a − 255)(2b − 255)/255` over red, green and blue
 //!   (the spec's `4·Σ (a − ½)(b − ½)` with a, b in [0, 1]); then the scale
@@ -48,17 +48,6 @@ crate::cpu::multiversioned! {
                 }
             }
         }
-    }
-}
-
-/// Component `c` of a texture source (table 3.21) from the stored
-/// components `texel`, at fragment `k`.
-#[inline(always)]
-fn source(c: SourceComponent, texel: &Lanes32, k: usize) -> f32 {
-    match c {
-        SourceComponent::Stored(i) => texel[i.min(3)][k],
-        SourceComponent::Zero => 0.0,
-        SourceComponent::One => 255.0,
     }
 }
 
@@ -111,7 +100,7 @@ crate::cpu::multiversioned! {
                         *o = scaled(t, scale);
                     }
                 }
-                Term::Fixed(f) => o.fill(scaled(source(f, texel, 0), scale)),
+                Term::Fixed(f) => o.fill(scaled(lane(f, texel)[0], scale)),
                 Term::Primary(l) => {
                     for (o, &p) in o.iter_mut().zip(&prev[l.min(3)][..n]) {
                         *o = scaled(p, scale);
@@ -123,7 +112,7 @@ crate::cpu::multiversioned! {
                     }
                 }
                 Term::FixedProduct(f, l) => {
-                    let t = source(f, texel, 0);
+                    let t = lane(f, texel)[0];
                     for (o, &p) in o.iter_mut().zip(&prev[l.min(3)][..n]) {
                         *o = scaled(t * p * (1.0 / 255.0), scale);
                     }

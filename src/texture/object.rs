@@ -184,6 +184,12 @@ impl TextureObject {
         is_mipmap_filter(self.params.min_filter)
     }
 
+    /// Whether no level of detail can change a sample: no mipmaps, and
+    /// the same filter for minification and magnification (§3.8.9).
+    pub fn lod_free(&self) -> bool {
+        !self.uses_mipmaps() && self.params.min_filter == self.params.mag_filter
+    }
+
     /// `q` of §3.8.8: `min(p, level_max)` with `p = ⌊log2(max(w_b, h_b,
     /// d_b))⌋ + level_base`, the last level a mipmapped lookup uses (and
     /// `level_base` when the base image is missing); never past the last

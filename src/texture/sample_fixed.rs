@@ -118,6 +118,7 @@ impl<'a> FixedUnit<'a> {
         let base = *range.start();
         let last = if tex.uses_mipmaps() { *range.end() } else { base };
         let wrap = [sample_fast::wrap_kind(p.wrap[0])?, sample_fast::wrap_kind(p.wrap[1])?];
+        let linear_somewhere = p.mag_filter == GL_LINEAR || matches!(p.min_filter, GL_LINEAR | GL_LINEAR_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_LINEAR);
         let mut levels = [Level::default(); MAX_LEVELS];
         for (l, level) in levels.iter_mut().enumerate().take(last + 1).skip(base) {
             let img = tex.image(0, l)?;
@@ -126,14 +127,15 @@ impl<'a> FixedUnit<'a> {
                 return None;
             }
             let n = img.width as usize * img.height as usize;
-            let pairs = img.pairs(wrap[0] == REPEAT);
+            // Pairs serve LINEAR alone.
+            let pairs = if linear_somewhere { img.pairs(wrap[0] == REPEAT) } else { None };
             *level = Level { texels: img.packed()?.get(..n)?, pairs, width: img.width, height: img.height };
         }
         let slot = slot::TEX + 4 * unit;
         if slot + 3 >= slot::COUNT {
             return None;
         }
-        let lod_free = !tex.uses_mipmaps() && p.min_filter == p.mag_filter;
+        let lod_free = tex.lod_free();
         let (filter, mip) = filter_fns(wrap, p.min_filter == GL_LINEAR);
         Some(FixedUnit { levels, base, sampler, lod_free, slot, filter, mip })
     }
