@@ -190,6 +190,9 @@ pub trait FragmentSink {
     /// A hint that fragments in pixels `x0..=x1` of rows `y0..=y1` follow
     /// (the sink may fetch their memory ahead); changes no result.
     fn expect(&mut self, _x0: i32, _x1: i32, _y0: i32, _y1: i32) {}
+    /// A hint that fragments in pixels `x0..=x1` of row `y` follow, a few
+    /// rows on in the primitive being drawn; changes no result.
+    fn expect_row(&mut self, _x0: i32, _x1: i32, _y: i32) {}
     /// Fragments `x..x + len` of row `y` (within the primitive's
     /// rectangle), each with the values of the scratch span's fragment 0,
     /// whose every consumed slot is compact and whose z is not read. A
@@ -365,6 +368,10 @@ impl FragmentSink for FragmentPipeline<'_> {
             self.fb.prefetch(x0, x1, y0, y1);
         }
         self.previous = [x0, x1, y0, y1];
+    }
+
+    fn expect_row(&mut self, x0: i32, x1: i32, y: i32) {
+        self.fb.prefetch_row(x0, x1, y);
     }
 
     fn uniform_run(&mut self, x: i32, y: i32, len: usize) -> bool {

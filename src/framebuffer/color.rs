@@ -192,6 +192,7 @@ impl ColorBuffer {
 
     /// Pixels `x0..=x1` of rows `y0..=y1` clipped to the buffer's band and
     /// width, for a prefetch (`None` if nothing is left).
+    #[inline]
     pub fn row_walk(&self, x0: i32, x1: i32, y0: i32, y1: i32) -> Option<super::RowWalk> {
         let (ya, yb) = (y0.max(self.band.0), y1.min(self.band.1 - 1));
         let (xa, xb) = (x0.max(0), x1.min(self.width - 1));

@@ -56,6 +56,7 @@ impl DepthBuffer {
 
     /// Depths `x0..=x1` of rows `y0..=y1` clipped to the buffer (or its
     /// band) and width, for a prefetch (`None` if nothing is left).
+    #[inline]
     pub fn row_walk(&self, x0: i32, x1: i32, y0: i32, y1: i32) -> Option<super::RowWalk> {
         let rows = (self.data.len() / self.width.max(1) as usize) as i32;
         let (ya, yb) = (y0.max(self.y0), y1.min(self.y0 + rows - 1));

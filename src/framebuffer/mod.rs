@@ -23,6 +23,10 @@ pub use stencil::StencilBuffer;
 /// Rows [`Framebuffer::prefetch`] asks for at most.
 pub const PREFETCH_ROWS: i32 = 32;
 
+/// Cache lines of one buffer's row [`Framebuffer::prefetch_row`] asks for
+/// at most: past them, the hardware's own prefetcher follows the row.
+pub const PREFETCH_ROW_LINES: usize = 8;
+
 /// Rows of a framebuffer split by [`Framebuffer::split_bands`]: a
 /// framebuffer of its own for drawing, that cannot outlive the borrow of
 /// the one it was cut from. (Its framebuffer, reached through `DerefMut`,
@@ -81,6 +85,17 @@ impl RowWalk {
             b = b.wrapping_offset(self.step);
         }
     }
+
+    /// Every cache line from the left pixel to the right one of the first
+    /// row, up to [`PREFETCH_ROW_LINES`].
+    #[inline]
+    fn prefetch_lines(&self) {
+        let (a, b) = (self.left as usize & !63, self.right as usize);
+        let lines = ((b.saturating_sub(a)) / 64 + 1).min(PREFETCH_ROW_LINES);
+        for k in 0..lines {
+            crate::cpu::prefetch(self.left.wrapping_add(k * 64));
+        }
+    }
 }
 
 impl Framebuffer {
@@ -94,6 +109,23 @@ impl Framebuffer {
         let walks = [self.depth.as_ref().and_then(|d| d.row_walk(x0, x1, y0, y1)), self.color.as_ref().and_then(|c| c.row_walk(x0, x1, y0, y1))];
         for w in walks.into_iter().flatten() {
             w.prefetch();
+        }
+    }
+
+    /// Prefetches the colour and depth memory of pixels `x0..=x1` of row
+    /// `y`, which a primitive is about to reach: its rows lie a row pitch
+    /// apart, each in a page of its own, where the hardware's prefetcher
+    /// does not follow (without the hint, each row's first access to each
+    /// buffer is a cache miss waited for).
+    #[inline]
+    pub fn prefetch_row(&self, x0: i32, x1: i32, y: i32) {
+        // Each buffer by itself: gathered in an array of options, the
+        // walks cost more than the prefetches (3 % of the billboards').
+        if let Some(w) = self.depth.as_ref().and_then(|d| d.row_walk(x0, x1, y, y)) {
+            w.prefetch_lines();
+        }
+        if let Some(w) = self.color.as_ref().and_then(|c| c.row_walk(x0, x1, y, y)) {
+            w.prefetch_lines();
         }
     }
 

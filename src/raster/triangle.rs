@@ -10,6 +10,11 @@
 //! made canonical (counter-clockwise, lowest vertex first), so the same
 //! triangle gives bit-identical fragments whatever primitive type or vertex
 //! order it came from (the invariance rules of Appendix A).
+//!
+//! Hands spans (at most `SPAN_MAX` fragments of one row) to a
+//! `FragmentSink`, row by row from the bottom; a large triangle also tells
+//! the sink, two rows ahead, which pixels of a row come next, so that
+//! their framebuffer memory is fetched while the rows before are drawn.
 
 use super::{AttrMask, Corner, SUBPIXEL_SCALE};
 use crate::vertex::slot;
@@ -113,32 +118,70 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
     setup.write_gradients(sink.scratch());
     // Nothing varies and z is not read: every fragment has the values of
     // the first, so a sink that can may take whole rows at once.
-    let mut runs = !setup.weighted && stipple.is_none();
+    let runs = !setup.weighted && stipple.is_none();
     if runs {
         let span = sink.scratch();
         span.begin_planar(px0 as i32, py0 as i32, 1);
         fill_span(setup, span, 1, l1, l2);
     }
 
-    for py in py0..=py1 {
-        // Solve each edge for the pixels where E − bias ≥ 0.
-        let (mut lo, mut hi) = (px0, px1);
-        for edge in &e {
-            let e0 = edge.at(px0, py) - edge.bias;
-            let s = edge.step_x();
-            if s > 0 {
-                lo = lo.max(px0 + ceil_div(-e0, s));
-            } else if s < 0 {
-                hi = hi.min(px0 + floor_div(e0, -s));
-            } else if e0 < 0 {
-                hi = lo - 1;
-            }
+    let mut row = Row { setup, e: &e, inv_area, stipple, runs, l1, l2 };
+    // On a large triangle, each row's extent is solved ROWS_AHEAD rows
+    // before it is drawn, and its memory asked for then (a ring indexed by
+    // row). A smaller one's rows come with its primitive's hint
+    // (`FragmentSink::expect`) or from its neighbours' in the cache. Two
+    // loops: with the test inside one, the small triangles' loop was
+    // compiled worse (the 100,000-triangle scenes 5 % slower).
+    if py1 - py0 >= TALL_ROWS && px1 - px0 >= WIDE_PIXELS {
+        let mut extents = [(0i64, -1i64); EXTENT_RING];
+        for py in py0..py0 + ROWS_AHEAD as i64 {
+            extents[py as usize % EXTENT_RING] = row_extent(&e, px0, px1, py);
         }
-        if runs && lo <= hi {
-            if sink.uniform_run(lo as i32, py as i32, (hi - lo + 1) as usize) {
-                continue;
+        for py in py0..=py1 {
+            let ahead = py + ROWS_AHEAD as i64;
+            if ahead <= py1 {
+                let (lo, hi) = row_extent(&e, px0, px1, ahead);
+                extents[ahead as usize % EXTENT_RING] = (lo, hi);
+                if lo <= hi {
+                    sink.expect_row(lo as i32, hi as i32, ahead as i32);
+                }
             }
-            runs = false;
+            let (lo, hi) = extents[py as usize % EXTENT_RING];
+            row.draw(sink, py, lo, hi);
+        }
+    } else {
+        for py in py0..=py1 {
+            let (lo, hi) = row_extent(&e, px0, px1, py);
+            row.draw(sink, py, lo, hi);
+        }
+    }
+}
+
+/// What drawing one row of a triangle reads: its set-up, edges and
+/// stipple, whether rows may still go to the sink as uniform runs, and
+/// the barycentric weights' scratch.
+struct Row<'a> {
+    setup: &'a Interpolation,
+    e: &'a [Edge; 3],
+    inv_area: f64,
+    stipple: Option<&'a [u32; 32]>,
+    runs: bool,
+    l1: &'a mut [f64; SPAN_MAX],
+    l2: &'a mut [f64; SPAN_MAX],
+}
+
+impl Row<'_> {
+    /// Sends pixels `lo..=hi` of row `py` to `sink`: as one uniform run
+    /// if it takes them so, else as spans of at most [`SPAN_MAX`]
+    /// stippled-in fragments.
+    #[inline(always)]
+    fn draw(&mut self, sink: &mut impl FragmentSink, py: i64, lo: i64, hi: i64) {
+        let (setup, e, inv_area, stipple) = (self.setup, self.e, self.inv_area, self.stipple);
+        if self.runs && lo <= hi {
+            if sink.uniform_run(lo as i32, py as i32, (hi - lo + 1) as usize) {
+                return;
+            }
+            self.runs = false;
         }
         let mut x = lo;
         while x <= hi {
@@ -156,15 +199,48 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
             // Exact integer edge values, converted per pixel: the weights of a
             // pixel do not depend on where its span starts.
             if setup.weighted {
-                barycentric(e[1].at(x, py), e[1].step_x(), inv_area, &mut l1[..len]);
-                barycentric(e[2].at(x, py), e[2].step_x(), inv_area, &mut l2[..len]);
+                barycentric(e[1].at(x, py), e[1].step_x(), inv_area, &mut self.l1[..len]);
+                barycentric(e[2].at(x, py), e[2].step_x(), inv_area, &mut self.l2[..len]);
             }
-            fill_span(setup, span, len, l1, l2);
+            fill_span(setup, span, len, self.l1, self.l2);
             sink.flush_scratch();
             x += len as i64;
         }
     }
 }
+
+/// Pixels `lo..=hi` of row `py` within `px0..=px1` where every edge
+/// function less its bias is ≥ 0 (empty when `lo > hi`), solved exactly
+/// per edge.
+#[inline(always)]
+fn row_extent(e: &[Edge; 3], px0: i64, px1: i64, py: i64) -> (i64, i64) {
+    let (mut lo, mut hi) = (px0, px1);
+    for edge in e {
+        let e0 = edge.at(px0, py) - edge.bias;
+        let s = edge.step_x();
+        if s > 0 {
+            lo = lo.max(px0 + ceil_div(-e0, s));
+        } else if s < 0 {
+            hi = hi.min(px0 + floor_div(e0, -s));
+        } else if e0 < 0 {
+            hi = lo - 1;
+        }
+    }
+    (lo, hi)
+}
+
+/// How many rows ahead of the one drawn a triangle's rows are solved and
+/// their framebuffer memory prefetched ([`FragmentSink::expect_row`]).
+const ROWS_AHEAD: usize = 2;
+/// Rows a triangle spans, less one, and pixels its bounding box is wide,
+/// less one, from which it takes the per-row hint: the rows of a smaller
+/// one are a line or two each, which its primitive's hint already asked
+/// for (with the per-row hint on every triangle of eight rows or more,
+/// the 100,000-triangle scenes were 12 % slower).
+const TALL_ROWS: i64 = 8;
+const WIDE_PIXELS: i64 = 32;
+/// The ring of solved row extents: a power of two above [`ROWS_AHEAD`].
+const EXTENT_RING: usize = 4;
 
 /// The rasterizer's working memory, kept by its caller across triangles:
 /// the set-up of the triangle being drawn (over a kilobyte) and the
@@ -406,6 +482,9 @@ mod tests {
         takes_runs: bool,
         runs: usize,
         fragments: Vec<(i32, i32, [u64; 4])>,
+        /// `expect_row` hints (x0, x1, y), each with how many fragments
+        /// had been recorded when it came.
+        hints: Vec<(i32, i32, i32, usize)>,
     }
 
     impl FragmentSink for Recorder {
@@ -419,6 +498,10 @@ mod tests {
                 let c = self.span.color(i).map(f64::to_bits);
                 self.fragments.push((self.span.x + i as i32, self.span.y, c));
             }
+        }
+
+        fn expect_row(&mut self, x0: i32, x1: i32, y: i32) {
+            self.hints.push((x0, x1, y, self.fragments.len()));
         }
 
         fn uniform_run(&mut self, x: i32, y: i32, len: usize) -> bool {
@@ -444,7 +527,7 @@ mod tests {
             mask.depth = false;
             let rect = PixelRect { x0: rect.0, y0: rect.1, x1: rect.2, y1: rect.3 };
             let draw = |takes_runs: bool| {
-                let mut r = Recorder { span: Box::new(Span::new()), takes_runs, runs: 0, fragments: Vec::new() };
+                let mut r = Recorder { span: Box::new(Span::new()), takes_runs, runs: 0, fragments: Vec::new(), hints: Vec::new() };
                 rasterize([&corner(0), &corner(1), &corner(2)], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
                 r.fragments.sort();
                 (r.fragments, r.runs)
@@ -457,6 +540,54 @@ mod tests {
             // A triangle covering more than one span's width in some row
             // must have been taken in runs.
             prop_assert!(spans.is_empty() || run_count > 0);
+        }
+    }
+
+    proptest! {
+        /// Small and large triangles (the large ones take the rows-ahead
+        /// loop): each row's extent, solved by division, is the set of
+        /// pixel centres a direct evaluation of the three edge functions
+        /// puts inside; and every row hint comes before its row and names
+        /// exactly the pixels then drawn in it.
+        #[test]
+        fn rows_cover_the_pixels_the_edge_functions_put_inside_and_hints_name_them_in_advance(
+            xy in proptest::collection::vec(-20.0f64..220.0, 6),
+            scale in prop_oneof![Just(0.05f64), Just(1.0f64)],
+            rect in (0i32..60, 0i32..60, 100i32..200, 100i32..200),
+        ) {
+            let attrs = [0.25; 4];
+            let corner = |i: usize| Corner { x: xy[2 * i] * scale, y: xy[2 * i + 1] * scale, z: 0.5, inv_w: 1.0, attrs: &attrs };
+            let mask = AttrMask::new(&[(slot::COLOR, slot::COLOR + 4)]);
+            let rect = PixelRect { x0: rect.0, y0: rect.1, x1: rect.2, y1: rect.3 };
+            let mut r = Recorder { span: Box::new(Span::new()), takes_runs: false, runs: 0, fragments: Vec::new(), hints: Vec::new() };
+            let c = [corner(0), corner(1), corner(2)];
+            rasterize([&c[0], &c[1], &c[2]], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
+            // Direct: E(p) − bias ≥ 0 for all three edges of the
+            // counter-clockwise snapped triangle.
+            let mut p = c.each_ref().map(snap);
+            let area = snapped_area([&c[0], &c[1], &c[2]]);
+            if area < 0 {
+                p.swap(1, 2);
+            }
+            let e = [Edge::new(p[1], p[2]), Edge::new(p[2], p[0]), Edge::new(p[0], p[1])];
+            let mut inside = Vec::new();
+            if area != 0 {
+                for y in rect.y0..rect.y1 {
+                    for x in rect.x0..rect.x1 {
+                        if e.iter().all(|k| k.at(x as i64, y as i64) - k.bias >= 0) {
+                            inside.push((x, y));
+                        }
+                    }
+                }
+            }
+            let mut drawn: Vec<(i32, i32)> = r.fragments.iter().map(|f| (f.0, f.1)).collect();
+            drawn.sort_by_key(|&(x, y)| (y, x));
+            prop_assert_eq!(&drawn, &inside);
+            for &(x0, x1, y, before) in &r.hints {
+                prop_assert!(r.fragments[..before].iter().all(|f| f.1 != y), "row {} hinted after it was drawn", y);
+                let row: Vec<i32> = r.fragments.iter().filter(|f| f.1 == y).map(|f| f.0).collect();
+                prop_assert_eq!(row, (x0..=x1).collect::<Vec<_>>());
+            }
         }
     }
 
