@@ -142,7 +142,7 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
             if ahead <= py1 {
                 let (lo, hi) = row_extent(&e, px0, px1, ahead);
                 extents[ahead as usize % EXTENT_RING] = (lo, hi);
-                if lo <= hi {
+                if lo <= hi && hi - lo < NARROW_ROW {
                     sink.expect_row(lo as i32, hi as i32, ahead as i32);
                 }
             }
@@ -239,6 +239,9 @@ const ROWS_AHEAD: usize = 2;
 /// the 100,000-triangle scenes were 12 % slower).
 const TALL_ROWS: i64 = 8;
 const WIDE_PIXELS: i64 = 32;
+/// Pixels from which a row is long enough to be followed by the
+/// hardware's prefetcher, and takes no hint.
+const NARROW_ROW: i64 = 256;
 /// The ring of solved row extents: a power of two above [`ROWS_AHEAD`].
 const EXTENT_RING: usize = 4;
 
