@@ -13,16 +13,18 @@
 //! is the reference that any specialised path must match bit for bit.
 //! Before texturing, an early depth test reads (never writes) the depth
 //! buffer so that fragments it is bound to discard are not textured
-//! (without stencil only; it changes no byte, see `early_depth`).
+//! (without stencil only; it changes no byte, see [`early_depth`]).
 //! [`rgba8`] is the 8-bit specialisation, for textured fragments too.
 //! Under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST` a draw whose
 //! texturing the fixed-point path takes ([`texturing::TextureSetup::apply_fixed`])
-//! is textured straight into the 8-bit path's colours, with no early depth
-//! test, and goes on from the colour conversion's end.
+//! is textured straight into the 8-bit path's colours, taking the early
+//! depth test on the spans [`early_depth::Sampling`] picks, and goes on
+//! from the colour conversion's end.
 
 pub mod alpha_test;
 pub mod blend;
 pub mod depth;
+pub mod early_depth;
 pub mod fog;
 pub mod generic;
 pub mod logic_op;
@@ -333,6 +335,8 @@ pub struct FragmentPipeline<'a> {
     /// The pixels of the primitive before this one, `[x0, x1, y0, y1]`
     /// inclusive ([`FragmentSink::expect`]).
     previous: [i32; 4],
+    /// How often the fixed-point path's spans take the early depth test.
+    early_sampling: early_depth::Sampling,
 }
 
 /// How close to the primitive before it (in pixels, on each side) a
@@ -352,7 +356,7 @@ impl<'a> FragmentPipeline<'a> {
         let plain = matches!(state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: false, blend: false }));
         let stores_runs = reads_compact && plain && state.alpha_test.is_none();
         let fixed = (!textures.fixed.is_empty() && matches!(state.path, SpanPath::Rgba8(_))).then(texturing::FixedScratch::new);
-        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, fixed, previous: [i32::MIN; 4] }
+        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, fixed, previous: [i32::MIN; 4], early_sampling: early_depth::Sampling::default() }
     }
 }
 
@@ -386,11 +390,25 @@ impl FragmentSink for FragmentPipeline<'_> {
     fn flush_scratch(&mut self) {
         if let Some(fixed) = self.fixed.as_deref_mut() {
             if let Some(scratch) = self.texture_scratch.as_deref_mut() {
-                // No early depth test: texturing costs less than it
-                // would save.
                 let (keep, keep_inv_w) = self.textures.fixed_compact_slots();
                 self.span.expand_compact_keeping(keep, keep_inv_w);
+                // Where the early test is taken, fragments after the last
+                // that can pass the depth test are not textured (their
+                // colour is never read), and a span none of whose
+                // fragments can pass is done.
+                let len = self.span.len.min(SPAN_MAX);
+                let mut textured = len;
+                if self.early_sampling.wants_test() {
+                    let live = early_depth::live(self.fb, self.state, &self.span);
+                    textured = live[..len].iter().rposition(|&l| l).map_or(0, |i| i + 1);
+                    self.early_sampling.record(len, live[..len].iter().filter(|&&l| !l).count());
+                    if textured == 0 {
+                        return;
+                    }
+                }
+                self.span.len = textured;
                 self.textures.apply_fixed(&self.span, scratch, fixed, self.work.colour_mut());
+                self.span.len = len;
                 let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
                 self.samples_passed += process_converted(fb, fs, span, &mut self.work) as u64;
                 return;
@@ -404,7 +422,13 @@ impl FragmentSink for FragmentPipeline<'_> {
             self.span.expand_compact_keeping(keep, keep_inv_w);
         }
         if let Some(scratch) = self.texture_scratch.as_deref_mut() {
-            let live = early_depth(self.fb, self.state, &self.span);
+            let live = early_depth::live(self.fb, self.state, &self.span);
+            // No fragment can pass: nothing to texture, and (without
+            // stencil, as the early test is) nothing the tests would store.
+            // (Texturing skips dead fragments within a span by itself.)
+            if !live[..self.span.len.min(SPAN_MAX)].contains(&true) {
+                return;
+            }
             self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), scratch, &live);
             // The 8-bit path reads compact slots as they are; the generic
             // one gets every slot texturing left compact expanded.
@@ -415,28 +439,6 @@ impl FragmentSink for FragmentPipeline<'_> {
         let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
         self.samples_passed += process_span(fb, fs, span, &mut self.work) as u64;
     }
-}
-
-/// The early depth test: which fragments of `span` can still pass the
-/// depth test, judged against the depth buffer as it is (read, not
-/// written). Texturing skips the others, which the depth test discards
-/// whatever their colour. Without stencil only: with it, the alpha test
-/// decides whether a depth-failing fragment updates the stencil buffer
-/// (§4.1.4–4.1.6), so its colour still matters. Nothing writes depth
-/// between this and the real test, and a span's pixels are distinct, so
-/// the two agree.
-fn early_depth(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> [bool; SPAN_MAX] {
-    let mut live = [true; SPAN_MAX];
-    let len = span.len.min(SPAN_MAX);
-    if let (None, Some(dt), Some(db)) = (&fs.stencil, &fs.depth, fb.depth.as_mut()) {
-        let read_only = DepthTest { write: false, ..*dt };
-        let conv = db.to_fixed_fn();
-        let x0 = span.x.max(0) as usize;
-        if let Some(row) = db.row_mut(span.y).get_mut(x0..x0 + len) {
-            depth::test_span(&read_only, &conv, &span.z[..len], row, &mut live[..len]);
-        }
-    }
-    live
 }
 
 /// Runs a span through the fragment operations on the path `fs` selected

@@ -998,7 +998,8 @@ mod tests {
             .prop_map(|(unit, depth, alpha, blend, spans)| DepthCase { unit, depth, alpha, blend, spans })
     }
 
-    fn run_depth_case(c: &DepthCase, early: bool) -> (Vec<u8>, Vec<u32>, u64) {
+    /// Under `hint`; `fixed` counts the spans the fixed-point path took.
+    fn run_depth_case(c: &DepthCase, early: bool, hint: GLenum, fixed: &mut usize) -> (Vec<u8>, Vec<u32>, u64) {
         use crate::ffi::boundary::ExternalBuffer;
         use crate::fragment::{FragmentPipeline, FragmentSink, FragmentState};
         use crate::framebuffer::{ChannelType, ColorBuffer, DepthBuffer, Framebuffer, PixelLayout};
@@ -1029,7 +1030,7 @@ mod tests {
             pf.set_blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA).unwrap();
         }
         let fs = FragmentState::new(&state, &fb);
-        let textures = TextureSetup::new(&state.texture, crate::ffi::enums::GL_DONT_CARE);
+        let textures = TextureSetup::new(&state.texture, hint);
         let mut samples = 0;
         for (z, colors, st) in &c.spans {
             let mut pipe = FragmentPipeline::new(&mut fb, &fs, &textures);
@@ -1044,8 +1045,12 @@ mod tests {
                 sp.attrs[slot::TEX + 1][i] = st[i][1] as f64;
                 sp.attrs[slot::TEX + 3][i] = 1.0;
             }
+            *fixed += pipe.fixed.is_some() as usize;
             if early {
                 pipe.flush_scratch();
+            } else if let Some(f) = pipe.fixed.as_deref_mut() {
+                textures.apply_fixed(&pipe.span, &mut Scratch::new(), f, pipe.work.colour_mut());
+                pipe.samples_passed += crate::fragment::process_converted(pipe.fb, pipe.state, &pipe.span, &mut pipe.work) as u64;
             } else {
                 let mut scratch = Scratch::new();
                 textures.apply_to_span(&mut pipe.span, 255.0, &mut scratch, &[true; SPAN_MAX]);
@@ -1063,7 +1068,30 @@ mod tests {
 
         #[test]
         fn early_depth_test_changes_no_byte(c in depth_case()) {
-            prop_assert_eq!(run_depth_case(&c, true), run_depth_case(&c, false));
+            let n = &mut 0;
+            prop_assert_eq!(run_depth_case(&c, true, GL_DONT_CARE, n), run_depth_case(&c, false, GL_DONT_CARE, n));
+            prop_assert_eq!(*n, 0);
         }
+
+        /// The same on the fixed-point path of `GL_FASTEST`, which also
+        /// leaves the fragments after a span's last live one untextured.
+        #[test]
+        fn early_depth_test_under_gl_fastest_changes_no_byte(c in depth_case()) {
+            let n = &mut 0;
+            prop_assert_eq!(run_depth_case(&c, true, GL_FASTEST, n), run_depth_case(&c, false, GL_FASTEST, n));
+        }
+    }
+
+    #[test]
+    fn depth_cases_under_gl_fastest_mostly_take_the_fixed_point_path() {
+        use proptest::strategy::ValueTree;
+        let mut runner = proptest::test_runner::TestRunner::deterministic();
+        let (mut fixed, mut spans) = (0, 0);
+        for _ in 0..200 {
+            let c = depth_case().new_tree(&mut runner).unwrap().current();
+            run_depth_case(&c, true, GL_FASTEST, &mut fixed);
+            spans += c.spans.len();
+        }
+        assert!(fixed * 2 > spans, "{fixed} of {spans} spans on the fixed-point path");
     }
 }

@@ -1,0 +1,110 @@
+//! The early depth test (§4.1.5 read ahead of texturing): which
+//! fragments of a span can still pass the depth test, so that texturing
+//! may skip the others. Takes the span's window z, reads the depth buffer
+//! (never writes it) and the depth and stencil state; changes no byte of
+//! the result, since the depth test that follows discards exactly the
+//! fragments this one marks.
+//!
+//! Also the fixed-point texturing path's choice of which spans take it:
+//! where little is occluded, the extra read of the depth row costs more
+//! than the texturing it saves.
+
+use super::{depth, DepthTest, FragmentState, Span, SPAN_MAX};
+use crate::framebuffer::Framebuffer;
+
+/// The early depth test: which fragments of `span` can still pass the
+/// depth test, judged against the depth buffer as it is (read, not
+/// written). Texturing skips the others, which the depth test discards
+/// whatever their colour. Without stencil only: with it, the alpha test
+/// decides whether a depth-failing fragment updates the stencil buffer
+/// (§4.1.4–4.1.6), so its colour still matters. Nothing writes depth
+/// between this and the real test, and a span's pixels are distinct, so
+/// the two agree.
+pub fn live(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> [bool; SPAN_MAX] {
+    let mut live = [true; SPAN_MAX];
+    let len = span.len.min(SPAN_MAX);
+    if let (None, Some(dt), Some(db)) = (&fs.stencil, &fs.depth, fb.depth.as_mut()) {
+        let read_only = DepthTest { write: false, ..*dt };
+        let conv = db.to_fixed_fn();
+        let x0 = span.x.max(0) as usize;
+        if let Some(row) = db.row_mut(span.y).get_mut(x0..x0 + len) {
+            depth::test_span(&read_only, &conv, &span.z[..len], row, &mut live[..len]);
+        }
+    }
+    live
+}
+
+/// Fragments tested before [`Sampling`] judges the rate of failures.
+const WARM_UP: u32 = 512;
+/// Fragments over which failures are counted: past it, both counts are
+/// halved, so the rate follows the recent spans.
+const WINDOW: u32 = 8192;
+/// Below the rate, one span in this many takes the test, to notice when
+/// the primitives start to be occluded.
+const PROBE_EVERY: u32 = 16;
+
+/// Which spans take the early depth test on a path where it is optional:
+/// every span while at least an eighth of the recently tested fragments
+/// failed it (or fewer than [`WARM_UP`] were tested), else one span in
+/// [`PROBE_EVERY`]. Which spans take it never changes the result, only
+/// the time (billboards in random depth order: 8 % faster with it; the
+/// DOT3 scene, where every fragment passes, 12 % slower with it on every
+/// span).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Sampling {
+    tested: u32,
+    failed: u32,
+    since_probe: u32,
+}
+
+impl Sampling {
+    /// Whether the next span takes the test.
+    pub fn wants_test(&mut self) -> bool {
+        if self.tested < WARM_UP || self.failed.saturating_mul(8) >= self.tested {
+            return true;
+        }
+        self.since_probe += 1;
+        if self.since_probe >= PROBE_EVERY {
+            self.since_probe = 0;
+            return true;
+        }
+        false
+    }
+
+    /// Records a tested span: `tested` fragments, `failed` of them failing.
+    pub fn record(&mut self, tested: usize, failed: usize) {
+        self.tested = self.tested.saturating_add(tested as u32);
+        self.failed = self.failed.saturating_add(failed as u32);
+        if self.tested >= WINDOW {
+            self.tested /= 2;
+            self.failed /= 2;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sampling_tests_every_span_while_fragments_fail_and_probes_otherwise() {
+        let mut s = Sampling::default();
+        // Warm-up: every span, however few fail.
+        for _ in 0..WARM_UP / 64 {
+            assert!(s.wants_test());
+            s.record(64, 0);
+        }
+        // Nothing fails: one span in PROBE_EVERY.
+        assert_eq!((0..PROBE_EVERY * 4).filter(|_| s.wants_test()).count(), 4);
+        // Half fail: every span again, once they outweigh the history.
+        for _ in 0..WINDOW / 64 {
+            s.record(64, 32);
+        }
+        assert!((0..PROBE_EVERY).all(|_| s.wants_test()));
+        // Then nothing fails for a while: back to probing.
+        for _ in 0..WINDOW / 16 {
+            s.record(64, 0);
+        }
+        assert_eq!((0..PROBE_EVERY).filter(|_| s.wants_test()).count(), 1);
+    }
+}
