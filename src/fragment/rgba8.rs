@@ -82,8 +82,6 @@ pub struct Work {
     dst: [[u32; SPAN_MAX]; 4],
     blended: [[u32; SPAN_MAX]; 4],
     factors: [[u32; SPAN_MAX]; 2],
-    /// Stored pixels as words, read for blending.
-    words: [u32; SPAN_MAX],
     live: [bool; SPAN_MAX],
 }
 
@@ -100,7 +98,6 @@ impl Work {
             dst: [[0; SPAN_MAX]; 4],
             blended: [[0; SPAN_MAX]; 4],
             factors: [[0; SPAN_MAX]; 2],
-            words: [0; SPAN_MAX],
             live: [true; SPAN_MAX],
         })
     }
@@ -119,7 +116,7 @@ crate::cpu::multiversioned! {
         let len = span.len.min(SPAN_MAX);
         let x0 = span.x as usize;
         let y = span.y;
-        let Work { src, dst, blended, factors, words, live } = work;
+        let Work { src, dst, blended, factors, live } = work;
         let shift = cb.layout.rgba.map(|k| 8 * k as u32);
 
         // One colour, no test and no blend: every pixel of the span gets
@@ -198,15 +195,15 @@ crate::cpu::multiversioned! {
         let row = &mut cb.row_mut(y)[4 * x0..4 * (x0 + len)];
         let out: &[[u32; SPAN_MAX]; 4] = match (&fs.blend, BLEND) {
             (Some(b), true) => {
-                // Whole words first, then one channel at a time: two
-                // element-wise loops instead of a loop over bytes.
-                for (w, px) in words[..len].iter_mut().zip(row.chunks_exact(4)) {
-                    *w = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-                }
-                for c in 0..4 {
-                    for (d, &w) in dst[c][..len].iter_mut().zip(&words[..len]) {
-                        *d = (w >> shift[c]) & 0xFF;
-                    }
+                // Each stored word split into its channels in one
+                // element-wise loop. (Gathered into words first, the copy
+                // was compiled as a call to memcpy: 10 % of the textured
+                // fill's samples under GL_FASTEST.)
+                let [d0, d1, d2, d3] = dst;
+                let channels = d0[..len].iter_mut().zip(&mut d1[..len]).zip(&mut d2[..len]).zip(&mut d3[..len]);
+                for ((((r, g), b), a), px) in channels.zip(row.chunks_exact(4)) {
+                    let w = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+                    (*r, *g, *b, *a) = ((w >> shift[0]) & 0xFF, (w >> shift[1]) & 0xFF, (w >> shift[2]) & 0xFF, (w >> shift[3]) & 0xFF);
                 }
                 let constant = Constancy { color: !CONVERTED && span.is_constant4(slot::COLOR), alpha: !CONVERTED && span.is_constant(slot::COLOR + 3) };
                 blend_span(b, src, constant, dst, len, factors, blended);
