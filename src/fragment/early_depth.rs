@@ -34,6 +34,13 @@ pub fn live(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> [bool; SPA
     live
 }
 
+/// Whether [`live`] can mark a fragment dead under this state and
+/// framebuffer: a depth test and a depth buffer, and no stencil test.
+/// A fact of the draw, decided once for it.
+pub fn applies(fb: &Framebuffer, fs: &FragmentState) -> bool {
+    fs.stencil.is_none() && fs.depth.is_some() && fb.depth.is_some()
+}
+
 /// Fragments tested before [`Sampling`] judges the rate of failures.
 const WARM_UP: u32 = 512;
 /// Fragments over which failures are counted: past it, both counts are

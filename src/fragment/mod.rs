@@ -335,8 +335,9 @@ pub struct FragmentPipeline<'a> {
     /// The pixels of the primitive before this one, `[x0, x1, y0, y1]`
     /// inclusive ([`FragmentSink::expect`]).
     previous: [i32; 4],
-    /// How often the fixed-point path's spans take the early depth test.
-    early_sampling: early_depth::Sampling,
+    /// How often the fixed-point path's spans take the early depth test,
+    /// where it can discard anything ([`early_depth::applies`]).
+    early_sampling: Option<early_depth::Sampling>,
 }
 
 /// How close to the primitive before it (in pixels, on each side) a
@@ -356,7 +357,8 @@ impl<'a> FragmentPipeline<'a> {
         let plain = matches!(state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: false, blend: false }));
         let stores_runs = reads_compact && plain && state.alpha_test.is_none();
         let fixed = (!textures.fixed.is_empty() && matches!(state.path, SpanPath::Rgba8(_))).then(texturing::FixedScratch::new);
-        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, fixed, previous: [i32::MIN; 4], early_sampling: early_depth::Sampling::default() }
+        let early_sampling = early_depth::applies(fb, state).then(early_depth::Sampling::default);
+        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, fixed, previous: [i32::MIN; 4], early_sampling }
     }
 }
 
@@ -398,10 +400,11 @@ impl FragmentSink for FragmentPipeline<'_> {
                 // fragments can pass is done.
                 let len = self.span.len.min(SPAN_MAX);
                 let mut textured = len;
-                if self.early_sampling.wants_test() {
+                let sampling = self.early_sampling.as_mut();
+                if let Some(sampling) = sampling.and_then(|s| s.wants_test().then_some(s)) {
                     let live = early_depth::live(self.fb, self.state, &self.span);
                     textured = live[..len].iter().rposition(|&l| l).map_or(0, |i| i + 1);
-                    self.early_sampling.record(len, live[..len].iter().filter(|&&l| !l).count());
+                    sampling.record(len, live[..len].iter().filter(|&&l| !l).count());
                     if textured == 0 {
                         return;
                     }

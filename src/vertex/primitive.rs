@@ -786,8 +786,6 @@ const PREFETCH_AHEAD: usize = 4;
 /// times what the rest of a fragment does).
 const TEXTURED_PIXEL_WEIGHT: f64 = 3.0;
 
-
-
 /// Rows a band of [`render`] has at least (fewer bands when the batch
 /// reaches fewer rows).
 const MIN_BAND_ROWS: i32 = 16;
