@@ -204,6 +204,27 @@ pub trait FragmentSink {
     fn uniform_run(&mut self, _x: i32, _y: i32, _len: usize) -> bool {
         false
     }
+    /// Whether the sink takes packed spans ([`Self::flush_packed`]): the
+    /// answer depends on the state alone, so it is the same for every
+    /// primitive of a draw.
+    fn packs(&self) -> bool {
+        false
+    }
+    /// The scratch span as fragments of several rows of one primitive,
+    /// each of `segments` taking the fragments after the one before it at
+    /// consecutive pixels of its row (no pixel twice). Only called where
+    /// [`Self::packs`] said so; the results are those of sending each
+    /// segment as a span of its own.
+    fn flush_packed(&mut self, _segments: &[Segment]) {}
+}
+
+/// One row's run of a packed span ([`FragmentSink::flush_packed`]):
+/// `len` fragments at pixels `x..x + len` of row `y`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Segment {
+    pub x: i32,
+    pub y: i32,
+    pub len: u32,
 }
 
 /// Depth test state, present only when the test is on and a depth buffer
@@ -389,6 +410,21 @@ impl FragmentSink for FragmentPipeline<'_> {
         true
     }
 
+    fn packs(&self) -> bool {
+        // Untextured spans on the 8-bit path: its operations are
+        // element-wise but for the buffers' loads and stores.
+        self.reads_compact
+    }
+
+    fn flush_packed(&mut self, segments: &[Segment]) {
+        if let SpanPath::Rgba8(p) = self.state.path {
+            if self.reads_compact {
+                let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
+                self.samples_passed += rgba8_segments(p, fb, fs, span, &mut self.work, segments) as u64;
+            }
+        }
+    }
+
     fn flush_scratch(&mut self) {
         if let Some(fixed) = self.fixed.as_deref_mut() {
             if let Some(scratch) = self.texture_scratch.as_deref_mut() {
@@ -472,6 +508,17 @@ fn rgba8_span<const CONVERTED: bool>(p: rgba8::Rgba8Path, fb: &mut Framebuffer, 
         Rgba8Path { depth: true, blend: false } => rgba8::process_span::<true, false, CONVERTED>(fb, fs, span, work),
         Rgba8Path { depth: false, blend: true } => rgba8::process_span::<false, true, CONVERTED>(fb, fs, span, work),
         Rgba8Path { depth: true, blend: true } => rgba8::process_span::<true, true, CONVERTED>(fb, fs, span, work),
+    }
+}
+
+/// [`rgba8_span`] for a packed span ([`FragmentSink::flush_packed`]).
+fn rgba8_segments(p: rgba8::Rgba8Path, fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work, segments: &[Segment]) -> u32 {
+    use rgba8::Rgba8Path;
+    match p {
+        Rgba8Path { depth: false, blend: false } => rgba8::process_packed::<false, false>(fb, fs, span, work, segments),
+        Rgba8Path { depth: true, blend: false } => rgba8::process_packed::<true, false>(fb, fs, span, work, segments),
+        Rgba8Path { depth: false, blend: true } => rgba8::process_packed::<false, true>(fb, fs, span, work, segments),
+        Rgba8Path { depth: true, blend: true } => rgba8::process_packed::<true, true>(fb, fs, span, work, segments),
     }
 }
 

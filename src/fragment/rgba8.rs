@@ -8,12 +8,14 @@
 //! fragment it discards leaves the depth buffer alone (§4.1.4–4.1.6).
 //!
 //! It must produce the same bytes as [`super::generic`] for every state it
-//! accepts (tested over random states below). The integer blend is exact:
+//! accepts (tested over random states below). A packed span (a small
+//! triangle's rows, [`process_packed`]) must produce the bytes of its
+//! runs sent as spans one by one (tested likewise). The integer blend is exact:
 //! with s, d, f the 8-bit values, the spec's real-number result
 //! `(s·fs + d·fd) / 255²` rounds to `(s·fs + d·fd + 127) / 255` (no ties:
 //! 255 is odd), clamped to [0, 255].
 
-use super::{depth, FragmentState, Span, SPAN_MAX};
+use super::{depth, FragmentState, Segment, Span, SPAN_MAX};
 use crate::vertex::slot;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
@@ -83,6 +85,11 @@ pub struct Work {
     blended: [[u32; SPAN_MAX]; 4],
     factors: [[u32; SPAN_MAX]; 2],
     live: [bool; SPAN_MAX],
+    /// The stored depths of a packed span's pixels.
+    stored: [u32; SPAN_MAX],
+    /// A packed span's colours as the buffer's words (and, blending, the
+    /// stored words first).
+    words: [u32; SPAN_MAX],
 }
 
 impl Work {
@@ -99,6 +106,8 @@ impl Work {
             blended: [[0; SPAN_MAX]; 4],
             factors: [[0; SPAN_MAX]; 2],
             live: [true; SPAN_MAX],
+            stored: [0; SPAN_MAX],
+            words: [0; SPAN_MAX],
         })
     }
 }
@@ -116,7 +125,7 @@ crate::cpu::multiversioned! {
         let len = span.len.min(SPAN_MAX);
         let x0 = span.x as usize;
         let y = span.y;
-        let Work { src, dst, blended, factors, live } = work;
+        let Work { src, dst, blended, factors, live, .. } = work;
         let shift = cb.layout.rgba.map(|k| 8 * k as u32);
 
         // One colour, no test and no blend: every pixel of the span gets
@@ -132,18 +141,7 @@ crate::cpu::multiversioned! {
         // Colour conversion, channel by channel (element-wise loops), or once
         // for a constant channel.
         if !CONVERTED {
-            for (c, out) in src.iter_mut().enumerate() {
-                let input = &span.attrs[slot::COLOR + c][..len];
-                if uniform {
-                    out[0] = to_u8(input[0]);
-                } else if span.is_constant(slot::COLOR + c) {
-                    out[..len].fill(to_u8(input[0]));
-                } else {
-                    for (o, &v) in out.iter_mut().zip(input) {
-                        *o = to_u8(v);
-                    }
-                }
-            }
+            convert_colours(span, len, uniform, src);
         }
 
         // One colour, depth test and nothing else: the test and the store
@@ -223,6 +221,119 @@ crate::cpu::multiversioned! {
         for (i, px) in row.chunks_exact_mut(4).enumerate() {
             if live[i] {
                 px.copy_from_slice(&word(i).to_le_bytes());
+            }
+        }
+        live[..len].iter().filter(|&&l| l).count() as u32
+    }
+}
+
+/// The span's colours converted to 8 bits, channel by channel
+/// (element-wise loops), or once for a constant channel: fragment 0's
+/// alone where `uniform` (one colour, of which only that is read).
+#[inline(always)]
+fn convert_colours(span: &Span, len: usize, uniform: bool, src: &mut [[u32; SPAN_MAX]; 4]) {
+    for (c, out) in src.iter_mut().enumerate() {
+        let input = &span.attrs[slot::COLOR + c][..len];
+        if uniform {
+            out[0] = to_u8(input[0]);
+        } else if span.is_constant(slot::COLOR + c) {
+            out[..len].fill(to_u8(input[0]));
+        } else {
+            for (o, &v) in out.iter_mut().zip(input) {
+                *o = to_u8(v);
+            }
+        }
+    }
+}
+
+/// The runs of `segments` within a span of `len` fragments, as (first
+/// fragment, first pixel, row, length): each run takes the fragments
+/// after the one before it, and none reaches past `len`.
+#[inline(always)]
+fn runs(segments: &[Segment], len: usize) -> impl Iterator<Item = (usize, usize, i32, usize)> + '_ {
+    segments.iter().scan(0usize, move |off, s| {
+        let first = *off;
+        let n = (s.len as usize).min(len - first);
+        *off += n;
+        Some((first, s.x as usize, s.y, n))
+    })
+}
+
+crate::cpu::multiversioned! {
+    avx512 if span.len >= crate::cpu::WIDE_SPAN;
+    /// [`process_span`] for a packed span, the fragments of each of
+    /// `segments` at consecutive pixels of its row
+    /// ([`crate::fragment::FragmentSink::flush_packed`]; a small
+    /// primitive's rows, no pixel twice): every loop that computes runs
+    /// once over the whole span, element-wise as there, and only the
+    /// buffers' loads and stores go run by run, so the bytes are those of
+    /// the runs sent one by one. Returns how many fragments passed the
+    /// alpha and depth tests.
+    pub fn process_packed<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work, segments: &[Segment]) -> u32 {
+        let Some(cb) = fb.color.as_mut() else { return 0 };
+        let len = span.len.min(SPAN_MAX);
+        let Work { src, dst, blended, factors, live, stored, words } = work;
+        let shift = cb.layout.rgba.map(|k| 8 * k as u32);
+        convert_colours(span, len, false, src);
+        live[..len].fill(true);
+        if let Some(levels) = fs.alpha_levels {
+            for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
+                *l = levels.passes(a);
+            }
+        }
+        if DEPTH {
+            if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
+                // The stored values gathered run by run, tested in one
+                // pass, and put back (unchanged where a test failed).
+                let conv = db.to_fixed_fn();
+                for (first, x0, y, n) in runs(segments, len) {
+                    for (s, &d) in stored[first..first + n].iter_mut().zip(&db.row_mut(y)[x0..x0 + n]) {
+                        *s = d;
+                    }
+                }
+                depth::test_span(dt, &conv, &span.z[..len], &mut stored[..len], &mut live[..len]);
+                if dt.write {
+                    for (first, x0, y, n) in runs(segments, len) {
+                        for (d, &s) in db.row_mut(y)[x0..x0 + n].iter_mut().zip(&stored[first..first + n]) {
+                            *d = s;
+                        }
+                    }
+                }
+            }
+        }
+        // Where the blend reads them, the stored words, gathered run by
+        // run and split into channels. (Nothing else reads the colour
+        // buffer: a load of a line not in the cache is waited for, a store
+        // is not.)
+        let out: &[[u32; SPAN_MAX]; 4] = match (&fs.blend, BLEND) {
+            (Some(b), true) => {
+                for (first, x0, y, n) in runs(segments, len) {
+                    for (w, px) in words[first..first + n].iter_mut().zip(cb.row_mut(y)[4 * x0..4 * (x0 + n)].chunks_exact(4)) {
+                        *w = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+                    }
+                }
+                let [d0, d1, d2, d3] = dst;
+                let channels = d0[..len].iter_mut().zip(&mut d1[..len]).zip(&mut d2[..len]).zip(&mut d3[..len]);
+                for ((((r, g), b), a), &w) in channels.zip(&words[..len]) {
+                    (*r, *g, *b, *a) = ((w >> shift[0]) & 0xFF, (w >> shift[1]) & 0xFF, (w >> shift[2]) & 0xFF, (w >> shift[3]) & 0xFF);
+                }
+                let constant = Constancy { color: span.is_constant4(slot::COLOR), alpha: span.is_constant(slot::COLOR + 3) };
+                blend_span(b, src, constant, dst, len, factors, blended);
+                blended
+            }
+            _ => src,
+        };
+        let [o0, o1, o2, o3] = out;
+        let channels = o0[..len].iter().zip(&o1[..len]).zip(&o2[..len]).zip(&o3[..len]);
+        for (w, (((&r, &g), &b), &a)) in words[..len].iter_mut().zip(channels) {
+            *w = pack(&shift, [r, g, b, a]);
+        }
+        for (first, x0, y, n) in runs(segments, len) {
+            let pixels = cb.row_mut(y)[4 * x0..4 * (x0 + n)].chunks_exact_mut(4).zip(&words[first..first + n]).zip(&live[first..first + n]);
+            for ((px, &w), &l) in pixels {
+                if l {
+                    px.copy_from_slice(&w.to_le_bytes());
+                }
             }
         }
         live[..len].iter().filter(|&&l| l).count() as u32
@@ -576,6 +687,115 @@ mod tests {
             prop_assert_eq!(g_color, f_color);
             prop_assert_eq!(g_depth, f_depth);
             prop_assert_eq!(g_passed, f_passed, "occlusion-query counts differ");
+        }
+    }
+
+    /// Rows of the framebuffer a packed span of [`W`] fragments is cut
+    /// over in [`packed_span_writes_the_bytes_of_its_runs_sent_one_by_one`].
+    const ROWS: i32 = 4;
+
+    /// Runs `case`'s fragments on the 8-bit path in a `W` × [`ROWS`]
+    /// framebuffer (every row holding the case's colours and depths), cut
+    /// at `cuts` into runs, run k on row k at pixel `xs[k]` (wrapped into
+    /// the row): as one packed span, or each run as a span of its own.
+    fn run_packed(case: &Case, cuts: &[usize], xs: &[usize], packed: bool) -> (Vec<u8>, Vec<u32>, u32) {
+        let mut mem: Vec<u8> = (0..ROWS).flat_map(|_| case.dst.iter().copied()).collect();
+        let ext = unsafe { ExternalBuffer::new(mem.as_mut_ptr(), mem.len()) }.unwrap();
+        let mut fb = Framebuffer { color: ColorBuffer::new(ext, W, ROWS, LAYOUTS[case.layout], ChannelType::U8), depth: Some(DepthBuffer::new(case.depth_bits, W, ROWS)), stencil: None, accum: None, width: W, height: ROWS };
+        let db = fb.depth.as_mut().unwrap();
+        let max = db.max_value();
+        for (i, d) in db.data.iter_mut().enumerate() {
+            let k = i % W as usize;
+            *d = if case.ties && k % 3 == 0 { db_conv(max, case.z[k]) } else { (case.depth_values[k] as u64 & max as u64) as u32 };
+        }
+        let mut state = State::new(W, ROWS);
+        let pf = &mut state.per_fragment;
+        if let Some((func, write)) = case.depth {
+            pf.depth_test = true;
+            pf.depth_func = func;
+            pf.depth_mask = write;
+        }
+        if let Some((f, e)) = case.blend {
+            let dst = [GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA];
+            pf.blend = true;
+            pf.set_blend_func(FACTORS[f[0]], dst[f[1]], FACTORS[f[2]], dst[f[3]]).unwrap();
+            pf.set_blend_equation(EQUATIONS[e[0]], EQUATIONS[e[1]]).unwrap();
+        }
+        if let Some((func, reference)) = case.alpha {
+            pf.alpha_test = true;
+            pf.set_alpha_func(func, reference).unwrap();
+        }
+        let mut fs = FragmentState::derive(&state, &fb);
+        let path = select(&fs).expect("the fast path accepts every generated state");
+        fs.path = SpanPath::Rgba8(path);
+        // The runs: fragments bounds[k] .. bounds[k + 1] on row k.
+        let mut bounds = vec![0];
+        bounds.extend(cuts.iter().copied().filter(|&c| c > 0 && c < W as usize));
+        bounds.sort_unstable();
+        bounds.dedup();
+        bounds.truncate(ROWS as usize);
+        bounds.push(W as usize);
+        let segments: Vec<Segment> = bounds
+            .windows(2)
+            .enumerate()
+            .map(|(k, b)| {
+                let len = b[1] - b[0];
+                Segment { x: (xs[k] % (W as usize - len + 1)) as i32, y: k as i32, len: len as u32 }
+            })
+            .collect();
+        // The span of fragments from..to, starting at pixel (x, y), its
+        // colour flat as the case says (constant and compact).
+        let span_of = |from: usize, to: usize, x: i32, y: i32| {
+            let mut span = Box::new(Span::new());
+            span.begin(x, y, to - from);
+            let flat = match case.flat {
+                1 => 0..4,
+                2 => 3..4,
+                _ => 0..0,
+            };
+            for (i, k) in (from..to).enumerate() {
+                for c in 0..4 {
+                    let value = if flat.contains(&c) { case.colors[0][c] } else { case.colors[k][c] };
+                    span.attrs[crate::vertex::slot::COLOR + c][i] = value as f64;
+                }
+                span.z[i] = case.z[k];
+            }
+            for c in flat.clone() {
+                span.constant |= 1 << (crate::vertex::slot::COLOR + c);
+            }
+            span.compact = span.constant;
+            span
+        };
+        let mut work = Work::new();
+        let passed = if packed {
+            let span = span_of(0, W as usize, segments[0].x, segments[0].y);
+            crate::fragment::rgba8_segments(path, &mut fb, &fs, &span, &mut work, &segments)
+        } else {
+            let mut passed = 0;
+            for (s, b) in segments.iter().zip(bounds.windows(2)) {
+                let span = span_of(b[0], b[1], s.x, s.y);
+                passed += crate::fragment::process_span(&mut fb, &fs, &span, &mut work);
+            }
+            passed
+        };
+        let depth = fb.depth.take().unwrap().data.to_vec();
+        drop(fb);
+        (mem, depth, passed)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+        #[test]
+        fn packed_span_writes_the_bytes_of_its_runs_sent_one_by_one(
+            case in case(),
+            cuts in proptest::collection::vec(0..W as usize, 0..4),
+            xs in proptest::array::uniform4(0..W as usize),
+        ) {
+            let (r_color, r_depth, r_passed) = run_packed(&case, &cuts, &xs, false);
+            let (p_color, p_depth, p_passed) = run_packed(&case, &cuts, &xs, true);
+            prop_assert_eq!(r_color, p_color);
+            prop_assert_eq!(r_depth, p_depth);
+            prop_assert_eq!(r_passed, p_passed, "occlusion-query counts differ");
         }
     }
 

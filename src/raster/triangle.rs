@@ -14,11 +14,14 @@
 //! Hands spans (at most `SPAN_MAX` fragments of one row) to a
 //! `FragmentSink`, row by row from the bottom; a large triangle also tells
 //! the sink, two rows ahead, which pixels of a row come next, so that
-//! their framebuffer memory is fetched while the rows before are drawn.
+//! their framebuffer memory is fetched while the rows before are drawn. A
+//! small one goes, to a sink that takes them, as one packed span: its
+//! rows' runs one after another, each fragment with the values its row's
+//! span would give it.
 
 use super::{AttrMask, Corner, SUBPIXEL_SCALE};
 use crate::vertex::slot;
-use crate::fragment::{FragmentSink, Span, SPAN_MAX};
+use crate::fragment::{FragmentSink, Segment, Span, SPAN_MAX};
 use crate::framebuffer::clear::PixelRect;
 
 #[derive(Clone, Copy)]
@@ -149,6 +152,8 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
             let (lo, hi) = extents[py as usize % EXTENT_RING];
             row.draw(sink, py, lo, hi);
         }
+    } else if !row.runs && stipple.is_none() && py1 - py0 < PACKED_ROWS as i64 && sink.packs() {
+        row.draw_packed(sink, px0, px1, py0, py1);
     } else {
         for py in py0..=py1 {
             let (lo, hi) = row_extent(&e, px0, px1, py);
@@ -156,6 +161,12 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
         }
     }
 }
+
+/// Rows a triangle spans at most for its fragments to go to a sink that
+/// packs spans ([`FragmentSink::packs`]) as one span, when they are at
+/// most [`SPAN_MAX`]: a small triangle's rows are a few fragments each,
+/// and each span costs its stages' set-up whatever its length.
+const PACKED_ROWS: usize = 16;
 
 /// What drawing one row of a triangle reads: its set-up, edges and
 /// stipple, whether rows may still go to the sink as uniform runs, and
@@ -171,6 +182,49 @@ struct Row<'a> {
 }
 
 impl Row<'_> {
+    /// Sends the rows `py0..=py1` (fewer than [`PACKED_ROWS`]) within
+    /// `px0..=px1` as one packed span, or row by row ([`Self::draw`]) if
+    /// they hold more than [`SPAN_MAX`] fragments. Each fragment's values
+    /// are those [`Self::draw`] gives it: its weights come from its own
+    /// row's exact edge values, and every later loop is element-wise.
+    #[inline(always)]
+    fn draw_packed(&mut self, sink: &mut impl FragmentSink, px0: i64, px1: i64, py0: i64, py1: i64) {
+        let mut segments = [Segment::default(); PACKED_ROWS];
+        let (mut rows, mut total) = (0, 0);
+        for py in py0..=py1 {
+            let (lo, hi) = row_extent(self.e, px0, px1, py);
+            if lo <= hi && rows < PACKED_ROWS {
+                segments[rows] = Segment { x: lo as i32, y: py as i32, len: (hi - lo + 1) as u32 };
+                rows += 1;
+                total += (hi - lo + 1) as usize;
+            }
+        }
+        let segments = &segments[..rows];
+        if total > SPAN_MAX {
+            for s in segments {
+                self.draw(sink, s.y as i64, s.x as i64, s.x as i64 + s.len as i64 - 1);
+            }
+            return;
+        }
+        if total == 0 {
+            return;
+        }
+        let (setup, e, inv_area) = (self.setup, self.e, self.inv_area);
+        let span = sink.scratch();
+        span.begin_planar(segments[0].x, segments[0].y, total);
+        if setup.weighted {
+            let mut first = 0;
+            for s in segments {
+                let (x, y, n) = (s.x as i64, s.y as i64, s.len as usize);
+                barycentric(e[1].at(x, y), e[1].step_x(), inv_area, &mut self.l1[first..first + n]);
+                barycentric(e[2].at(x, y), e[2].step_x(), inv_area, &mut self.l2[first..first + n]);
+                first += n;
+            }
+        }
+        fill_span(setup, span, total, self.l1, self.l2);
+        sink.flush_packed(segments);
+    }
+
     /// Sends pixels `lo..=hi` of row `py` to `sink`: as one uniform run
     /// if it takes them so, else as spans of at most [`SPAN_MAX`]
     /// stippled-in fragments.
@@ -478,16 +532,30 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
-    /// Records every fragment a triangle gives, as (x, y, colour), taking
-    /// uniform runs or not.
+    /// Records every fragment a triangle gives, as (x, y, colour) and its
+    /// z, taking uniform runs or not, and packed spans or not.
+    #[derive(Default)]
     struct Recorder {
         span: Box<Span>,
         takes_runs: bool,
         runs: usize,
+        packs: bool,
+        packed: usize,
         fragments: Vec<(i32, i32, [u64; 4])>,
+        depths: Vec<u64>,
         /// `expect_row` hints (x0, x1, y), each with how many fragments
         /// had been recorded when it came.
         hints: Vec<(i32, i32, i32, usize)>,
+    }
+
+    impl Recorder {
+        fn record(&mut self, first: usize, x: i32, y: i32, len: usize) {
+            for i in 0..len {
+                let c = self.span.color(first + i).map(f64::to_bits);
+                self.fragments.push((x + i as i32, y, c));
+                self.depths.push(self.span.z[first + i].to_bits());
+            }
+        }
     }
 
     impl FragmentSink for Recorder {
@@ -497,10 +565,23 @@ mod tests {
 
         fn flush_scratch(&mut self) {
             self.span.expand_compact();
-            for i in 0..self.span.len {
-                let c = self.span.color(i).map(f64::to_bits);
-                self.fragments.push((self.span.x + i as i32, self.span.y, c));
+            let (x, y, len) = (self.span.x, self.span.y, self.span.len);
+            self.record(0, x, y, len);
+        }
+
+        fn packs(&self) -> bool {
+            self.packs
+        }
+
+        fn flush_packed(&mut self, segments: &[Segment]) {
+            self.packed += 1;
+            self.span.expand_compact();
+            let mut first = 0;
+            for s in segments {
+                self.record(first, s.x, s.y, s.len as usize);
+                first += s.len as usize;
             }
+            assert_eq!(first, self.span.len, "the segments cover the span");
         }
 
         fn expect_row(&mut self, x0: i32, x1: i32, y: i32) {
@@ -530,7 +611,7 @@ mod tests {
             mask.depth = false;
             let rect = PixelRect { x0: rect.0, y0: rect.1, x1: rect.2, y1: rect.3 };
             let draw = |takes_runs: bool| {
-                let mut r = Recorder { span: Box::new(Span::new()), takes_runs, runs: 0, fragments: Vec::new(), hints: Vec::new() };
+                let mut r = Recorder { span: Box::new(Span::new()), takes_runs, ..Recorder::default() };
                 rasterize([&corner(0), &corner(1), &corner(2)], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
                 r.fragments.sort();
                 (r.fragments, r.runs)
@@ -562,7 +643,7 @@ mod tests {
             let corner = |i: usize| Corner { x: xy[2 * i] * scale, y: xy[2 * i + 1] * scale, z: 0.5, inv_w: 1.0, attrs: &attrs };
             let mask = AttrMask::new(&[(slot::COLOR, slot::COLOR + 4)]);
             let rect = PixelRect { x0: rect.0, y0: rect.1, x1: rect.2, y1: rect.3 };
-            let mut r = Recorder { span: Box::new(Span::new()), takes_runs: false, runs: 0, fragments: Vec::new(), hints: Vec::new() };
+            let mut r = Recorder { span: Box::new(Span::new()), ..Recorder::default() };
             let c = [corner(0), corner(1), corner(2)];
             rasterize([&c[0], &c[1], &c[2]], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
             // Direct: E(p) − bias ≥ 0 for all three edges of the
@@ -592,6 +673,50 @@ mod tests {
                 prop_assert_eq!(row, (x0..=x1).collect::<Vec<_>>());
             }
         }
+    }
+
+    proptest! {
+        /// Small triangles with varying colour, depth and 1/w: a sink that
+        /// packs spans gets the fragments, values and order of one that
+        /// takes them row by row, and the packed spans are taken.
+        #[test]
+        fn packed_spans_give_the_fragments_and_values_of_row_spans(
+            xy in proptest::collection::vec(-20.0f64..220.0, 6),
+            scale in 0.02f64..0.4,
+            colors in proptest::collection::vec(proptest::array::uniform4(0.0f64..255.0), 3),
+            z in proptest::array::uniform3(0.0f64..1.0),
+            inv_w in proptest::array::uniform3(0.1f64..2.0),
+            rect in (0i32..10, 0i32..10, 20i32..100, 20i32..100),
+        ) {
+            let corner = |i: usize| Corner { x: xy[2 * i] * scale, y: xy[2 * i + 1] * scale, z: z[i], inv_w: inv_w[i], attrs: &colors[i] };
+            let mask = AttrMask::new(&[(slot::COLOR, slot::COLOR + 4)]);
+            let rect = PixelRect { x0: rect.0, y0: rect.1, x1: rect.2, y1: rect.3 };
+            let c = [corner(0), corner(1), corner(2)];
+            let draw = |packs: bool| {
+                let mut r = Recorder { span: Box::new(Span::new()), packs, ..Recorder::default() };
+                rasterize([&c[0], &c[1], &c[2]], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
+                r
+            };
+            let (rows, packed) = (draw(false), draw(true));
+            prop_assert_eq!(rows.packed, 0);
+            prop_assert_eq!(&rows.fragments, &packed.fragments);
+            prop_assert_eq!(&rows.depths, &packed.depths);
+            prop_assert!(packed.packed <= 1);
+        }
+    }
+
+    #[test]
+    fn a_small_triangle_goes_as_one_packed_span() {
+        let attrs = [[10.0, 20.0, 30.0, 255.0], [200.0, 20.0, 30.0, 255.0], [10.0, 90.0, 30.0, 255.0]];
+        let xy = [(10.2, 10.1), (17.9, 10.6), (12.4, 16.3)];
+        let c = [0, 1, 2].map(|i| Corner { x: xy[i].0, y: xy[i].1, z: 0.5, inv_w: 1.0, attrs: &attrs[i] });
+        let mask = AttrMask::new(&[(slot::COLOR, slot::COLOR + 4)]);
+        let rect = PixelRect { x0: 0, y0: 0, x1: 64, y1: 64 };
+        let mut r = Recorder { span: Box::new(Span::new()), packs: true, ..Recorder::default() };
+        rasterize([&c[0], &c[1], &c[2]], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
+        let rows = r.fragments.iter().map(|f| f.1).collect::<std::collections::BTreeSet<_>>();
+        assert!(rows.len() > 2 && r.fragments.len() > 10, "{} rows, {} fragments", rows.len(), r.fragments.len());
+        assert_eq!(r.packed, 1);
     }
 
     #[test]
