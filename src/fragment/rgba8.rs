@@ -602,6 +602,29 @@ mod tests {
         (z.clamp(0.0, 1.0) * max as f64 + 0.5).floor() as u32
     }
 
+    /// The GL state of `case` for a `W` × `height` framebuffer: its depth
+    /// test, blend and alpha test.
+    fn state_of(case: &Case, height: i32) -> State {
+        let mut state = State::new(W, height);
+        let pf = &mut state.per_fragment;
+        if let Some((func, write)) = case.depth {
+            pf.depth_test = true;
+            pf.depth_func = func;
+            pf.depth_mask = write;
+        }
+        if let Some((f, e)) = case.blend {
+            let dst = [GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA];
+            pf.blend = true;
+            pf.set_blend_func(FACTORS[f[0]], dst[f[1]], FACTORS[f[2]], dst[f[3]]).unwrap();
+            pf.set_blend_equation(EQUATIONS[e[0]], EQUATIONS[e[1]]).unwrap();
+        }
+        if let Some((func, reference)) = case.alpha {
+            pf.alpha_test = true;
+            pf.set_alpha_func(func, reference).unwrap();
+        }
+        state
+    }
+
     /// Runs one span of `case` on `path`; returns the colour and depth bytes.
     fn run(case: &Case, generic_path: bool) -> (Vec<u8>, Vec<u32>, SpanPath, u32) {
         let mut mem = case.dst.clone();
@@ -619,23 +642,7 @@ mod tests {
         for (i, (d, &v)) in db.data.iter_mut().zip(&case.depth_values).enumerate() {
             *d = if case.ties && i % 3 == 0 { db_conv(max, case.z[i]) } else { (v as u64 & max as u64) as u32 };
         }
-        let mut state = State::new(W, 1);
-        let pf = &mut state.per_fragment;
-        if let Some((func, write)) = case.depth {
-            pf.depth_test = true;
-            pf.depth_func = func;
-            pf.depth_mask = write;
-        }
-        if let Some((f, e)) = case.blend {
-            let dst = [GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA];
-            pf.blend = true;
-            pf.set_blend_func(FACTORS[f[0]], dst[f[1]], FACTORS[f[2]], dst[f[3]]).unwrap();
-            pf.set_blend_equation(EQUATIONS[e[0]], EQUATIONS[e[1]]).unwrap();
-        }
-        if let Some((func, reference)) = case.alpha {
-            pf.alpha_test = true;
-            pf.set_alpha_func(func, reference).unwrap();
-        }
+        let state = state_of(case, 1);
         let mut fs = FragmentState::derive(&state, &fb);
         if !generic_path {
             fs.path = SpanPath::Rgba8(select(&fs).expect("the fast path accepts every generated state"));
@@ -708,23 +715,7 @@ mod tests {
             let k = i % W as usize;
             *d = if case.ties && k % 3 == 0 { db_conv(max, case.z[k]) } else { (case.depth_values[k] as u64 & max as u64) as u32 };
         }
-        let mut state = State::new(W, ROWS);
-        let pf = &mut state.per_fragment;
-        if let Some((func, write)) = case.depth {
-            pf.depth_test = true;
-            pf.depth_func = func;
-            pf.depth_mask = write;
-        }
-        if let Some((f, e)) = case.blend {
-            let dst = [GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA];
-            pf.blend = true;
-            pf.set_blend_func(FACTORS[f[0]], dst[f[1]], FACTORS[f[2]], dst[f[3]]).unwrap();
-            pf.set_blend_equation(EQUATIONS[e[0]], EQUATIONS[e[1]]).unwrap();
-        }
-        if let Some((func, reference)) = case.alpha {
-            pf.alpha_test = true;
-            pf.set_alpha_func(func, reference).unwrap();
-        }
+        let state = state_of(case, ROWS);
         let mut fs = FragmentState::derive(&state, &fb);
         let path = select(&fs).expect("the fast path accepts every generated state");
         fs.path = SpanPath::Rgba8(path);
