@@ -420,7 +420,7 @@ impl FragmentSink for FragmentPipeline<'_> {
         if let SpanPath::Rgba8(p) = self.state.path {
             if self.reads_compact {
                 let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
-                self.samples_passed += rgba8_segments(p, fb, fs, span, &mut self.work, segments) as u64;
+                self.samples_passed += rgba8_packed(p, fb, fs, span, &mut self.work, segments) as u64;
             }
         }
     }
@@ -512,7 +512,7 @@ fn rgba8_span<const CONVERTED: bool>(p: rgba8::Rgba8Path, fb: &mut Framebuffer, 
 }
 
 /// [`rgba8_span`] for a packed span ([`FragmentSink::flush_packed`]).
-fn rgba8_segments(p: rgba8::Rgba8Path, fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work, segments: &[Segment]) -> u32 {
+fn rgba8_packed(p: rgba8::Rgba8Path, fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work, segments: &[Segment]) -> u32 {
     use rgba8::Rgba8Path;
     match p {
         Rgba8Path { depth: false, blend: false } => rgba8::process_packed::<false, false>(fb, fs, span, work, segments),

@@ -10,8 +10,8 @@
 //! It must produce the same bytes as [`super::generic`] for every state it
 //! accepts (tested over random states below). A packed span (a small
 //! triangle's rows, [`process_packed`]) must produce the bytes of its
-//! runs sent as spans one by one (tested likewise). The integer blend is exact:
-//! with s, d, f the 8-bit values, the spec's real-number result
+//! runs sent as spans one by one (tested likewise). The integer blend is
+//! exact: with s, d, f the 8-bit values, the spec's real-number result
 //! `(s·fs + d·fd) / 255²` rounds to `(s·fs + d·fd + 127) / 255` (no ties:
 //! 255 is odd), clamped to [0, 255].
 
@@ -760,7 +760,7 @@ mod tests {
         let mut work = Work::new();
         let passed = if packed {
             let span = span_of(0, W as usize, segments[0].x, segments[0].y);
-            crate::fragment::rgba8_segments(path, &mut fb, &fs, &span, &mut work, &segments)
+            crate::fragment::rgba8_packed(path, &mut fb, &fs, &span, &mut work, &segments)
         } else {
             let mut passed = 0;
             for (s, b) in segments.iter().zip(bounds.windows(2)) {
