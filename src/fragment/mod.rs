@@ -417,11 +417,11 @@ impl FragmentSink for FragmentPipeline<'_> {
     }
 
     fn flush_packed(&mut self, segments: &[Segment]) {
+        // `packs` (untextured, so `reads_compact`) holds: the span is as
+        // the rasterizer wrote it, on the 8-bit path.
         if let SpanPath::Rgba8(p) = self.state.path {
-            if self.reads_compact {
-                let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
-                self.samples_passed += rgba8_packed(p, fb, fs, span, &mut self.work, segments) as u64;
-            }
+            let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
+            self.samples_passed += rgba8_packed(p, fb, fs, span, &mut self.work, segments) as u64;
         }
     }
 

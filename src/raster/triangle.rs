@@ -189,11 +189,14 @@ impl Row<'_> {
     /// row's exact edge values, and every later loop is element-wise.
     #[inline(always)]
     fn draw_packed(&mut self, sink: &mut impl FragmentSink, px0: i64, px1: i64, py0: i64, py1: i64) {
+        // At most PACKED_ROWS rows (the caller's test), so every row with
+        // fragments has its segment.
+        debug_assert!(py1 - py0 < PACKED_ROWS as i64);
         let mut segments = [Segment::default(); PACKED_ROWS];
         let (mut rows, mut total) = (0, 0);
         for py in py0..=py1 {
             let (lo, hi) = row_extent(self.e, px0, px1, py);
-            if lo <= hi && rows < PACKED_ROWS {
+            if lo <= hi {
                 segments[rows] = Segment { x: lo as i32, y: py as i32, len: (hi - lo + 1) as u32 };
                 rows += 1;
                 total += (hi - lo + 1) as usize;
