@@ -43,13 +43,16 @@ struct Edge {
     dy: i64,
     /// 0 when the edge owns pixels exactly on it, else 1.
     bias: i64,
+    /// `1 / step_x()` (infinite on a horizontal edge, where it is not
+    /// read): [`row_extent`] solves each row with a product, not a division.
+    inv_step: f64,
 }
 
 impl Edge {
     fn new(a: Fixed, b: Fixed) -> Self {
         let (dx, dy) = (b.x - a.x, b.y - a.y);
         let owns = dy < 0 || (dy == 0 && dx > 0);
-        Edge { a, dx, dy, bias: if owns { 0 } else { 1 } }
+        Edge { a, dx, dy, bias: if owns { 0 } else { 1 }, inv_step: 1.0 / (-dy * 256) as f64 }
     }
 
     /// E at pixel centre (px, py).
@@ -79,21 +82,26 @@ pub fn snapped_area(v: [&Corner; 3]) -> i64 {
 /// not matter), so that no triangle clears or copies its set-up.
 pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Option<&[u32; 32]>, scratch: &mut TriangleScratch, sink: &mut impl FragmentSink) {
     let mut p = v.map(snap);
-    let mut v = v;
+    // Where each corner comes from: the corners are read once, in their
+    // final order, from where the caller wrote them. (Swapped and rotated
+    // as an array, they were copied, and the copy read sixteen bytes
+    // written eight at a time, which waits for both stores: a tenth of
+    // this function's time on the lit mesh.)
+    let mut from = [0, 1, 2];
     let mut area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
     if area == 0 {
         return;
     }
     if area < 0 {
         p.swap(1, 2);
-        v.swap(1, 2);
+        from.swap(1, 2);
         area = -area;
     }
     // Canonical rotation: the lowest (then leftmost) vertex first.
     let first = (0..3).min_by_key(|&i| (p[i].y, p[i].x)).unwrap_or(0);
     // Written out: `rotate_left` on three elements is a call to memcpy.
     let turn = [first, (first + 1) % 3, (first + 2) % 3];
-    let (p, v) = (turn.map(|i| p[i]), turn.map(|i| v[i]));
+    let (p, v) = (turn.map(|i| p[i]), turn.map(|i| v[from[i]]));
 
     // Bounding box of pixel centres, clipped to the rectangle.
     let min_x = p.iter().map(|q| q.x).min().unwrap_or(0);
@@ -268,22 +276,73 @@ impl Row<'_> {
 
 /// Pixels `lo..=hi` of row `py` within `px0..=px1` where every edge
 /// function less its bias is ≥ 0 (empty when `lo > hi`), solved exactly
-/// per edge.
+/// per edge: [`first_inside`] and [`last_inside`] give the bounds the
+/// integer divisions `ceil(−e₀ / s)` and `floor(e₀ / −s)` give, clamped
+/// to the row, from a product and one exact test.
 #[inline(always)]
 fn row_extent(e: &[Edge; 3], px0: i64, px1: i64, py: i64) -> (i64, i64) {
-    let (mut lo, mut hi) = (px0, px1);
+    let w = px1 - px0;
+    let (mut lo, mut hi) = (0, w);
     for edge in e {
         let e0 = edge.at(px0, py) - edge.bias;
         let s = edge.step_x();
         if s > 0 {
-            lo = lo.max(px0 + ceil_div(-e0, s));
+            lo = lo.max(first_inside(e0, s, edge.inv_step, w));
         } else if s < 0 {
-            hi = hi.min(px0 + floor_div(e0, -s));
+            hi = hi.min(last_inside(e0, s, edge.inv_step, w));
         } else if e0 < 0 {
-            hi = lo - 1;
+            hi = -1;
         }
     }
-    (lo, hi)
+    (px0 + lo, px0 + hi)
+}
+
+/// `round(x)` for `|x| ≤ 2⁵¹` (to nearest, ties to even), as an integer:
+/// adding 1.5 · 2⁵² leaves exactly the rounded value in the low bits of
+/// the sum (no SSE4.1 instruction and no library call in any copy).
+#[inline(always)]
+fn round_small(x: f64) -> i64 {
+    const M: f64 = 6_755_399_441_055_744.0;
+    (x + M).to_bits() as i64 - M.to_bits() as i64
+}
+
+/// For `s > 0`, the least `k` with `e₀ + k·s ≥ 0` (the first pixel of a
+/// row inside an edge, counted from `px0`: `ceil(−e₀ / s)`), clamped to
+/// `0 ..= w + 1`. `inv` is `1 / s`.
+///
+/// Exact: `q = −e₀ · inv` is `−e₀ / s` within a relative `2⁻⁵¹` (three
+/// roundings), which is under ¼ wherever the bound lies in or near the
+/// row (`w` < 2¹⁵, [`MAX_VIEWPORT_DIM`](crate::state::transform::MAX_VIEWPORT_DIM)).
+/// There the true bound `t` has `q ∈ (t − 1, t]` up to that error, so
+/// `round(q)` is `t − 1` or `t`, and one test of the edge decides which.
+/// Beyond the row (either side), `q` clamped to `[0, w + 1]` gives a
+/// bound on the same side, which the final clamp maps where `t` goes.
+/// (`tests::row_extents_by_product_match_the_integer_divisions`.)
+#[inline(always)]
+fn first_inside(e0: i64, s: i64, inv: f64, w: i64) -> i64 {
+    let q = -(e0 as f64) * inv;
+    // The bounds as comparisons: a NaN (not reached: s ≠ 0, e₀ finite)
+    // would become the lower one.
+    let q = if q > 0.0 { q } else { 0.0 };
+    let q = if q < (w + 1) as f64 { q } else { (w + 1) as f64 };
+    let k = round_small(q);
+    // |k| ≤ 2¹⁵ and |s| ≤ 2³⁸, |e₀| < 2⁶⁰ ([`Edge::at`]): no overflow.
+    let k = k + i64::from(e0 + k * s < 0);
+    k.clamp(0, w + 1)
+}
+
+/// For `s < 0`, the greatest `k` with `e₀ + k·s ≥ 0` (the last pixel of a
+/// row inside an edge, counted from `px0`: `floor(e₀ / −s)`), clamped to
+/// `−1 ..= w`; `inv` is `1 / s`. Exact as [`first_inside`] is: `round(q)`
+/// is `t` or `t + 1` where `t` lies in or near the row.
+#[inline(always)]
+fn last_inside(e0: i64, s: i64, inv: f64, w: i64) -> i64 {
+    let q = -(e0 as f64) * inv;
+    let q = if q > -1.0 { q } else { -1.0 };
+    let q = if q < w as f64 { q } else { w as f64 };
+    let k = round_small(q);
+    let k = k - i64::from(e0 + k * s < 0);
+    k.clamp(-1, w)
 }
 
 /// How many rows ahead of the one drawn a triangle's rows are solved and
@@ -729,5 +788,70 @@ mod tests {
         assert_eq!(floor_div(3, 2), 1);
         assert_eq!(ceil_div(3, 2), 2);
         assert_eq!(ceil_div(4, 2), 2);
+    }
+
+    /// The bounds the integer divisions give, clamped as the row needs them.
+    fn extents_by_division(e0: i64, s: i64, w: i64) -> i64 {
+        if s > 0 {
+            ceil_div(-e0, s).clamp(0, w + 1)
+        } else {
+            floor_div(e0, -s).clamp(-1, w)
+        }
+    }
+
+    fn by_product(e0: i64, s: i64, w: i64) -> i64 {
+        let inv = 1.0 / s as f64;
+        if s > 0 {
+            first_inside(e0, s, inv, w)
+        } else {
+            last_inside(e0, s, inv, w)
+        }
+    }
+
+    /// Every step of up to 64 subpixels' slope either way and the largest
+    /// ones, at every edge value within a few steps of each pixel of rows
+    /// from 1 to 64 pixels and the widest, and far beyond them.
+    #[test]
+    fn row_extents_by_product_match_the_integer_divisions() {
+        let steps: Vec<i64> = (1..=64).chain([255, 256, 257, 1 << 20, (1 << 29) - 1, 1 << 29]).map(|d| d * 256).collect();
+        let far = [1i64 << 40, 1 << 52, (1 << 59) + 12345];
+        for &step in &steps {
+            for s in [step, -step] {
+                for w in (0..64).chain([16_383, 16_384]) {
+                    let span = (w + 3) * step;
+                    let near = (-3 * step..=3 * step).step_by(1 + (step / 97) as usize);
+                    let values = near.clone().chain(near.map(|d| span + d)).chain(near_every_k(step, w)).chain(far.iter().flat_map(|&f| [f, -f]));
+                    for v in values {
+                        for e0 in [v, -v] {
+                            assert_eq!(by_product(e0, s, w), extents_by_division(e0, s, w), "e0 {e0}, s {s}, w {w}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The edge values at which the bound moves from one pixel to the
+    /// next, and one either side, for pixels `−2 ..= w + 2` (at most 70).
+    fn near_every_k(step: i64, w: i64) -> impl Iterator<Item = i64> {
+        (-2..=(w + 2).min(70)).flat_map(move |k| [k * step - 1, k * step, k * step + 1])
+    }
+
+    proptest! {
+        #[test]
+        fn row_extents_by_product_match_the_integer_divisions_anywhere(
+            e0 in -(1i64 << 59)..(1i64 << 59),
+            dy in 1i64..(1 << 29),
+            negative in any::<bool>(),
+            w in 0i64..16_385,
+        ) {
+            let s = if negative { dy * 256 } else { -dy * 256 };
+            prop_assert_eq!(by_product(e0, s, w), extents_by_division(e0, s, w));
+            // Edge values near the row, where the bound falls inside it.
+            let near = (e0 % (s.abs() * (w + 3))).abs();
+            for e in [near, -near, near - s, -near + s] {
+                prop_assert_eq!(by_product(e, s, w), extents_by_division(e, s, w), "e0 {}", e);
+            }
+        }
     }
 }
