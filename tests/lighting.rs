@@ -316,3 +316,64 @@ fn light_model_and_colour_material_state_round_trips_through_glget() {
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_RGBA as i32);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
 }
+
+/// glMaterial between glBegin and glEnd (§2.14.3 allows it) lights the
+/// block's later vertices with the new material and the earlier ones with
+/// the old, drawn at once and from a display list: the block's prepared
+/// lighting is prepared again after it.
+#[test]
+fn a_material_change_inside_a_block_lights_only_the_vertices_after_it() {
+    let o = Offscreen::new(8, 8);
+    view(&o);
+    glEnable(GL_LIGHTING);
+    for i in 1..8 {
+        glDisable(GL_LIGHT0 + i);
+    }
+    let light = L {
+        ambient: [0.1, 0.1, 0.1, 1.0],
+        diffuse: [0.9, 0.8, 0.7, 1.0],
+        specular: [0.5, 0.5, 0.5, 1.0],
+        position: [0.3, 0.4, 2.0, 1.0],
+        spot_dir: [0.0, 0.0, -1.0],
+        spot_exp: 0.0,
+        cutoff: 180.0,
+        att: [1.0, 0.1, 0.0],
+    };
+    set_light(0, &light);
+    let scene = [0.2f32, 0.2, 0.2, 1.0];
+    unsafe { glLightModelfv(GL_LIGHT_MODEL_AMBIENT, scene.as_ptr()) };
+    let first = M { ambient: [0.2, 0.1, 0.0, 1.0], diffuse: [0.8, 0.1, 0.1, 1.0], specular: [0.3, 0.3, 0.3, 1.0], emission: [0.0; 4], shininess: 10.0 };
+    let second = M { ambient: [0.0, 0.1, 0.2, 1.0], diffuse: [0.1, 0.2, 0.9, 0.5], specular: [0.0, 0.6, 0.0, 1.0], emission: [0.05, 0.0, 0.0, 1.0], shininess: 40.0 };
+    let n = norm([0.2, -0.1, 1.0]);
+    glNormal3f(n[0] as f32, n[1] as f32, n[2] as f32);
+    let n = n.map(|x| x as f32 as f64);
+    // Pixels (2, 4) and (6, 4): x = −0.5 and 0.5.
+    let points = |o: &Offscreen| {
+        set_material(GL_FRONT_AND_BACK, &first);
+        glBegin(GL_POINTS);
+        glVertex3f(-0.5, 0.0, 0.25);
+        set_material(GL_FRONT_AND_BACK, &second);
+        glVertex3f(0.5, 0.0, 0.25);
+        glEnd();
+        let _ = o;
+    };
+    let want = [
+        equation(&[light], &first, scene, [-0.5, 0.0, 0.25], n, false),
+        equation(&[light], &second, scene, [0.5, 0.0, 0.25], n, false),
+    ];
+    let close = |got: [u8; 4], want: [u8; 4]| (0..4).all(|k| (got[k] as i32 - want[k] as i32).abs() <= 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    points(&o);
+    let got = [o.pixel(2, 4), o.pixel(6, 4)];
+    assert!(close(got[0], want[0]) && close(got[1], want[1]), "drawn at once: {got:?} vs the equation's {want:?}");
+    assert_ne!(want[0], want[1]);
+    let list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    points(&o);
+    glEndList();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glCallList(list);
+    assert_eq!([o.pixel(2, 4), o.pixel(6, 4)], got, "from a display list");
+    glDeleteLists(list, 1);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}

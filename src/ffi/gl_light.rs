@@ -85,7 +85,7 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut
 
 #[no_mangle]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    compiled_in_begin(move |c| if material_param_count(pname)? == 1 { c.state.lighting.set_material(face, pname, &[param]) } else { Err(GL_INVALID_ENUM) })
+    compiled_in_begin(move |c| if material_param_count(pname)? == 1 { c.material(face, pname, &[param]) } else { Err(GL_INVALID_ENUM) })
 }
 
 #[no_mangle]
@@ -100,7 +100,7 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
         return;
     };
     if let Some(v) = owned(params, n) {
-        compiled_in_begin(move |c| c.state.lighting.set_material(face, pname, &v))
+        compiled_in_begin(move |c| c.material(face, pname, &v))
     }
 }
 
@@ -112,7 +112,7 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *cons
     };
     if let Some(v) = owned(params, n) {
         let f = ints_to_floats(pname, &v);
-        compiled_in_begin(move |c| c.state.lighting.set_material(face, pname, &f))
+        compiled_in_begin(move |c| c.material(face, pname, &f))
     }
 }
 

@@ -317,4 +317,15 @@ impl crate::context::Context {
         let mv = *self.state.transform.modelview.top();
         self.state.lighting.set(light, pname, v, &mv)
     }
+
+    /// `glMaterial`, which may come between `glBegin` and `glEnd`: the
+    /// block's vertices after it are lit with the new material (the block
+    /// prepares its lighting again, [`crate::vertex::lighting::Lighting`]).
+    pub fn material(&mut self, face: GLenum, pname: GLenum, v: &[f32]) -> GlResult {
+        self.state.lighting.set_material(face, pname, v)?;
+        if let Some(asm) = self.assembly.as_mut() {
+            asm.lighting = None;
+        }
+        Ok(())
+    }
 }

@@ -10,6 +10,7 @@ use super::assemble::is_primitive_mode;
 use super::immediate::Normalize;
 use super::derived::Derived;
 use super::primitive::{NoChunks, VertexSource, CHUNK_MULTIPLE};
+use super::lighting::Lighting;
 use super::transform::push_transformed_vertex;
 use super::Vertex;
 use crate::context::Context;
@@ -165,6 +166,8 @@ impl Context {
         let mut cache: Vec<Option<Cached>> = if may_repeat { vec![None; size] } else { Vec::new() };
         let mut cur = self.state.current.clone();
         let fetchers: Vec<Fetcher> = Fetcher::of(mem).collect();
+        // The draw changes no lighting state: prepared once.
+        let lighting = Lighting::new(&self.state.lighting);
         // Where elements can repeat, each vertex is tested against the
         // polygon clip planes once, here, rather than by every triangle
         // that shares it.
@@ -174,10 +177,10 @@ impl Context {
         // repeat its position to `order` (else the store is the order).
         // False: it does not load. Built where it is stored, not returned
         // through temporaries: a vertex is a few hundred bytes.
-        let mut element = move |derived: &Derived, state: &State, i: usize, chunk: u32, store: &mut Vec<Vertex>, order: &mut Vec<u32>, previous: &[Vertex]| -> bool {
+        let mut element = move |derived: &Derived, _state: &State, i: usize, chunk: u32, store: &mut Vec<Vertex>, order: &mut Vec<u32>, previous: &[Vertex]| -> bool {
             if !may_repeat {
                 let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
-                push_transformed_vertex(store, derived, p, &cur, &state.lighting);
+                push_transformed_vertex(store, derived, p, &cur, &lighting);
                 return true;
             }
             if let Some(Some(c)) = cache.get_mut(i % size) {
@@ -195,7 +198,7 @@ impl Context {
                 }
             }
             let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
-            push_transformed_vertex(store, derived, p, &cur, &state.lighting);
+            push_transformed_vertex(store, derived, p, &cur, &lighting);
             let at = store.len() as u32 - 1;
             let Some(v) = store.last_mut() else { return false };
             v.inside = Some(planes.surely_inside_polygon(v));

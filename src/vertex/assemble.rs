@@ -112,11 +112,14 @@ pub struct Assembly {
     /// The block's commands, not yet executed, while it is recorded
     /// ([`super::deferred`]); `vertices` is then empty.
     pub record: Option<Vec<super::immediate::VertexCommand>>,
+    /// The lighting state prepared for the block's vertices, from its
+    /// first vertex until a `glMaterial` ([`crate::context::Context::material`]).
+    pub lighting: Option<super::lighting::Lighting>,
 }
 
 impl Assembly {
     pub fn new(mode: GLenum) -> Self {
-        Assembly { mode, vertices: Vec::new(), record: None }
+        Assembly { mode, vertices: Vec::new(), record: None, lighting: None }
     }
 
     /// How many leading vertices form complete primitives that no later

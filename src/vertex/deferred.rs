@@ -35,6 +35,7 @@
 use super::arrays::DRAW_CHUNK;
 use super::immediate::VertexCommand;
 use super::primitive::VertexSource;
+use super::lighting::Lighting;
 use super::transform::push_transformed_vertex;
 use crate::context::Context;
 use crate::ffi::enums::*;
@@ -71,14 +72,16 @@ impl Context {
         let mut commands = commands.into_iter();
         // The current values as the commands leave them, vertex by vertex.
         let mut cur = self.state.current.clone();
+        // The commands change no lighting state: prepared once.
+        let lighting = Lighting::new(&self.state.lighting);
         self.draw_from(
             mode,
-            VertexSource::Chunks(|derived: &_, state: &crate::state::State, store: &mut Vec<_>, order: &mut Vec<u32>| {
+            VertexSource::Chunks(|derived: &_, _state: &crate::state::State, store: &mut Vec<_>, order: &mut Vec<u32>| {
                 store.clear();
                 order.clear();
                 for cmd in commands.by_ref() {
                     if let VertexCommand::Vertex(obj) = cmd {
-                        push_transformed_vertex(store, derived, obj, &cur, &state.lighting);
+                        push_transformed_vertex(store, derived, obj, &cur, &lighting);
                         if store.len() >= DRAW_CHUNK {
                             break;
                         }

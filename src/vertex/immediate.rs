@@ -7,6 +7,7 @@
 //! independent primitives as its commands to [`super::deferred`].
 
 use super::assemble::{is_primitive_mode, Assembly};
+use super::lighting::Lighting;
 use super::transform::push_transformed_vertex;
 use crate::context::Context;
 use crate::ffi::enums::*;
@@ -145,7 +146,8 @@ impl Context {
         debug_assert!(self.assembly.as_ref().is_none_or(|a| a.record.is_none()), "a vertex behind a block's record");
         let Some(asm) = self.assembly.as_mut() else { return Ok(()) };
         let cur = cur.unwrap_or(&self.state.current);
-        push_transformed_vertex(&mut asm.vertices, &self.derived, obj, cur, &self.state.lighting);
+        let lighting = asm.lighting.get_or_insert_with(|| Lighting::new(&self.state.lighting));
+        push_transformed_vertex(&mut asm.vertices, &self.derived, obj, cur, lighting);
         if asm.vertices.len() >= EARLY_DRAW_THRESHOLD && asm.flushable() > 0 {
             // Drawn where they are (the block is taken out for the draw and
             // put back with the vertices of its unfinished primitive).

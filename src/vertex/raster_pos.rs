@@ -17,7 +17,7 @@ impl Context {
     /// `glRasterPos{234}{sifd}[v]`.
     pub fn raster_pos(&mut self, obj: [f32; 4]) -> GlResult {
         self.validate();
-        let v = transform_vertex(&self.derived, obj, &self.state.current, &self.state.lighting);
+        let v = transform_vertex(&self.derived, obj, &self.state.current, &super::lighting::Lighting::new(&self.state.lighting));
         let planes = ClipPlanes::new(&self.derived.viewport, &user_clip_planes(&self.state.transform));
         let window = if v.is_finite() && clip::point_inside(&v, &planes.exact) { to_window(&v, &self.derived.viewport) } else { None };
         let r = &mut self.state.current.raster;

@@ -8,8 +8,8 @@
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec4};
 
 use super::derived::Derived;
-use super::{lighting, texgen};
-use crate::state::lighting::LightingState;
+use super::lighting::{self, Lighting};
+use super::texgen;
 use super::{slot, Vertex};
 use crate::context::Context;
 use crate::ffi::enums::*;
@@ -48,7 +48,7 @@ fn wide(v: [f32; 4]) -> DVec4 {
 /// the derived matrices (texture coordinates through each unit's texture
 /// matrix, §2.11.4). Every product is formed in `f64` from the stored
 /// `f32` inputs and kept unrounded in the vertex.
-pub fn transform_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &LightingState) -> Vertex {
+pub fn transform_vertex(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &Lighting) -> Vertex {
     let mut v = unwritten();
     transform_vertex_into(d, obj, cur, lighting, &mut v);
     v
@@ -65,7 +65,7 @@ fn unwritten() -> Vertex {
 /// Appends [`transform_vertex`]'s vertex to `out`, built where it is
 /// stored: a vertex is a few hundred bytes, and one returned by value is
 /// copied twice on its way into the vector.
-pub fn push_transformed_vertex(out: &mut Vec<Vertex>, d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &LightingState) {
+pub fn push_transformed_vertex(out: &mut Vec<Vertex>, d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &Lighting) {
     out.push(unwritten());
     if let Some(v) = out.last_mut() {
         transform_vertex_into(d, obj, cur, lighting, v);
@@ -74,7 +74,7 @@ pub fn push_transformed_vertex(out: &mut Vec<Vertex>, d: &Derived, obj: [f32; 4]
 
 /// [`transform_vertex`] into `v`, whose every field it writes.
 #[inline]
-fn transform_vertex_into(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &LightingState, v: &mut Vertex) {
+fn transform_vertex_into(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &Lighting, v: &mut Vertex) {
     let o = wide(obj);
     let clip = d.mvp * o;
     let attrs = &mut v.attrs;
