@@ -202,10 +202,11 @@ impl Row<'_> {
         debug_assert!(py1 - py0 < PACKED_ROWS as i64);
         let mut segments = [Segment::default(); PACKED_ROWS];
         let (mut rows, mut total) = (0, 0);
-        for py in py0..=py1 {
-            let (lo, hi) = row_extent(self.e, px0, px1, py);
+        let (mut lo, mut hi) = ([0; PACKED_ROWS], [0; PACKED_ROWS]);
+        row_extents(self.e, px0, px1, py0, &mut lo, &mut hi);
+        for (r, (&lo, &hi)) in lo.iter().zip(&hi).enumerate().take((py1 - py0 + 1) as usize) {
             if lo <= hi {
-                segments[rows] = Segment { x: lo as i32, y: py as i32, len: (hi - lo + 1) as u32 };
+                segments[rows] = Segment { x: (px0 + lo) as i32, y: (py0 + r as i64) as i32, len: (hi - lo + 1) as u32 };
                 rows += 1;
                 total += (hi - lo + 1) as usize;
             }
@@ -295,6 +296,37 @@ fn row_extent(e: &[Edge; 3], px0: i64, px1: i64, py: i64) -> (i64, i64) {
         }
     }
     (px0 + lo, px0 + hi)
+}
+
+crate::cpu::multiversioned! {
+    /// [`row_extent`] for the [`PACKED_ROWS`] rows from `py0` at once,
+    /// counted from `px0` (`lo[r] > hi[r]`: row `py0 + r` is empty), edge
+    /// by edge across the rows, so that the rows' lanes vectorise. An
+    /// edge's value moves by `256·dx` from one row to the next, exactly.
+    /// Rows past the triangle's get values too, which its caller ignores.
+    fn row_extents(e: &[Edge; 3], px0: i64, px1: i64, py0: i64, lo: &mut [i64; PACKED_ROWS], hi: &mut [i64; PACKED_ROWS]) {
+        let w = px1 - px0;
+        *lo = [0; PACKED_ROWS];
+        *hi = [w; PACKED_ROWS];
+        for edge in e {
+            let (e0, per_row, s, inv) = (edge.at(px0, py0) - edge.bias, edge.dx * 256, edge.step_x(), edge.inv_step);
+            // |e₀| < 2⁶⁰ and |256·dx| ≤ 2³⁸ ([`first_inside`]): no overflow.
+            let value = |r: usize| e0 + r as i64 * per_row;
+            if s > 0 {
+                for (r, lo) in lo.iter_mut().enumerate() {
+                    *lo = (*lo).max(first_inside(value(r), s, inv, w));
+                }
+            } else if s < 0 {
+                for (r, hi) in hi.iter_mut().enumerate() {
+                    *hi = (*hi).min(last_inside(value(r), s, inv, w));
+                }
+            } else {
+                for (r, hi) in hi.iter_mut().enumerate() {
+                    *hi = if value(r) < 0 { -1 } else { *hi };
+                }
+            }
+        }
+    }
 }
 
 /// `round(x)` for `|x| ≤ 2⁵¹` (to nearest, ties to even), as an integer:
@@ -835,6 +867,60 @@ mod tests {
     /// next, and one either side, for pixels `−2 ..= w + 2` (at most 70).
     fn near_every_k(step: i64, w: i64) -> impl Iterator<Item = i64> {
         (-2..=(w + 2).min(70)).flat_map(move |k| [k * step - 1, k * step, k * step + 1])
+    }
+
+    /// As the property below, for every triangle with corners on the
+    /// grid of half pixels over 3 × 3 pixels: pixel centres on edges,
+    /// horizontal ones included, where the tie-break rule decides.
+    #[test]
+    fn rows_solved_together_match_rows_solved_one_by_one_on_pixel_centres() {
+        let grid: Vec<Fixed> = (0..7).flat_map(|x| (0..7).map(move |y| Fixed { x: x * 128, y: y * 128 })).collect();
+        for &a in &grid {
+            for &b in &grid {
+                for &c in &grid {
+                    let e = [Edge::new(b, c), Edge::new(c, a), Edge::new(a, b)];
+                    let (mut lo, mut hi) = ([0; PACKED_ROWS], [0; PACKED_ROWS]);
+                    row_extents(&e, -1, 4, -1, &mut lo, &mut hi);
+                    for r in 0..6 {
+                        let (l, h) = row_extent(&e, -1, 4, r as i64 - 1);
+                        let (pl, ph) = (lo[r] - 1, hi[r] - 1);
+                        assert_eq!(l <= h, pl <= ph, "row {r}");
+                        if l <= h {
+                            assert_eq!((l, h), (pl, ph), "row {r}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    proptest! {
+        /// The packed path's rows solved together give each row's extent
+        /// as it is solved alone, for triangles of any size and place
+        /// (corners up to the clamp of window coordinates, 2²⁰ pixels).
+        #[test]
+        fn rows_solved_together_match_rows_solved_one_by_one(
+            corners in proptest::array::uniform3((-(1i64 << 28)..(1i64 << 28), -(1i64 << 28)..(1i64 << 28))),
+            near in proptest::array::uniform3((-4000i64..4000, -4000i64..4000)),
+            small in any::<bool>(),
+            px0 in -20i64..20,
+            width in 0i64..100,
+            py0 in -20i64..20,
+        ) {
+            let p = if small { near } else { corners }.map(|(x, y)| Fixed { x, y });
+            let e = [Edge::new(p[1], p[2]), Edge::new(p[2], p[0]), Edge::new(p[0], p[1])];
+            let px1 = px0 + width;
+            let (mut lo, mut hi) = ([0; PACKED_ROWS], [0; PACKED_ROWS]);
+            row_extents(&e, px0, px1, py0, &mut lo, &mut hi);
+            for r in 0..PACKED_ROWS {
+                let (l, h) = row_extent(&e, px0, px1, py0 + r as i64);
+                let (pl, ph) = (px0 + lo[r], px0 + hi[r]);
+                prop_assert_eq!(l <= h, pl <= ph, "row {}: {:?} against {:?}", r, (l, h), (pl, ph));
+                if l <= h {
+                    prop_assert_eq!((l, h), (pl, ph), "row {}", r);
+                }
+            }
+        }
     }
 
     proptest! {
