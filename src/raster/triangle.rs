@@ -225,13 +225,7 @@ impl Row<'_> {
         let span = sink.scratch();
         span.begin_planar(segments[0].x, segments[0].y, total);
         if setup.weighted {
-            let mut first = 0;
-            for s in segments {
-                let (x, y, n) = (s.x as i64, s.y as i64, s.len as usize);
-                barycentric(e[1].at(x, y), e[1].step_x(), inv_area, &mut self.l1[first..first + n]);
-                barycentric(e[2].at(x, y), e[2].step_x(), inv_area, &mut self.l2[first..first + n]);
-                first += n;
-            }
+            packed_barycentric(e, segments, inv_area, self.l1, self.l2);
         }
         fill_span(setup, span, total, self.l1, self.l2);
         sink.flush_packed(segments);
@@ -530,6 +524,43 @@ const LANE: [f64; SPAN_MAX] = {
     }
     l
 };
+
+crate::cpu::multiversioned! {
+    /// [`barycentric`] for edges 1 and 2 over each run of a packed span,
+    /// one after another from `l1[0]`, `l2[0]`, in one call: a run's
+    /// weights are written eight at a time, the lanes past its end
+    /// overwritten by the next run (or never read), so that a run of a few
+    /// fragments is one vector operation rather than a loop of its own.
+    /// The same exact `f64` sums as [`barycentric`]'s where its values are
+    /// small, so the same bits; a run whose values are not, or whose last
+    /// eight would pass the end of the arrays, goes to [`barycentric`].
+    fn packed_barycentric(e: &[Edge; 3], segments: &[Segment], inv_area: f64, l1: &mut [f64; SPAN_MAX], l2: &mut [f64; SPAN_MAX]) {
+        let mut first = 0;
+        for s in segments {
+            let (x, y, n) = (s.x as i64, s.y as i64, s.len as usize);
+            if first + n > SPAN_MAX {
+                return;
+            }
+            for (edge, out) in [(&e[1], &mut *l1), (&e[2], &mut *l2)] {
+                let (w, step) = (edge.at(x, y), edge.step_x());
+                let end = first + n.next_multiple_of(8);
+                let small = |v: i64| v.unsigned_abs() < 1 << 52;
+                let span = (n.next_multiple_of(8) as i64).checked_mul(step).and_then(|d| w.checked_add(d));
+                if end <= SPAN_MAX && small(w) && small(step) && span.is_some_and(small) {
+                    let (wf, sf) = (w as f64, step as f64);
+                    for (chunk, lanes) in out[first..end].chunks_exact_mut(8).zip(LANE.chunks_exact(8)) {
+                        for (o, &k) in chunk.iter_mut().zip(lanes) {
+                            *o = (wf + k * sf) * inv_area;
+                        }
+                    }
+                } else {
+                    barycentric(w, step, inv_area, &mut out[first..first + n]);
+                }
+            }
+            first += n;
+        }
+    }
+}
 
 crate::cpu::multiversioned! {
     avx512 if out.len() >= crate::cpu::WIDE_SPAN;
