@@ -100,6 +100,21 @@ fn equation(lights: &[L], m: &M, scene: [f32; 4], p: [f64; 3], n: [f64; 3], loca
     [q(c[0]), q(c[1]), q(c[2]), q(m.diffuse[3] as f64)]
 }
 
+/// A light at `position` with white diffuse colour and no ambient or
+/// specular colour, spot or attenuation (the tests override what they use).
+fn white_light_at(position: [f32; 4]) -> L {
+    L {
+        ambient: [0.0, 0.0, 0.0, 1.0],
+        diffuse: [1.0; 4],
+        specular: [0.0, 0.0, 0.0, 1.0],
+        position,
+        spot_dir: [0.0, 0.0, -1.0],
+        spot_exp: 0.0,
+        cutoff: 180.0,
+        att: [1.0, 0.0, 0.0],
+    }
+}
+
 fn set_light(i: u32, l: &L) {
     let li = GL_LIGHT0 + i;
     unsafe {
@@ -250,16 +265,7 @@ fn spotlight_cutoff_separates_lit_and_unlit_vertices() {
     let o = Offscreen::new(8, 8);
     view(&o);
     glEnable(GL_LIGHTING);
-    let l = L {
-        ambient: [0.0, 0.0, 0.0, 1.0],
-        diffuse: [1.0; 4],
-        specular: [0.0, 0.0, 0.0, 1.0],
-        position: [0.0, 0.0, 5.0, 1.0],
-        spot_dir: [0.0, 0.0, -1.0],
-        spot_exp: 0.0,
-        cutoff: 30.0,
-        att: [1.0, 0.0, 0.0],
-    };
+    let l = L { cutoff: 30.0, ..white_light_at([0.0, 0.0, 5.0, 1.0]) };
     set_light(0, &l);
     let m = M { ambient: [0.0; 4], diffuse: [1.0, 1.0, 1.0, 1.0], specular: [0.0; 4], emission: [0.0, 0.0, 0.0, 1.0], shininess: 0.0 };
     set_material(GL_FRONT_AND_BACK, &m);
@@ -333,11 +339,8 @@ fn a_material_change_inside_a_block_lights_only_the_vertices_after_it() {
         ambient: [0.1, 0.1, 0.1, 1.0],
         diffuse: [0.9, 0.8, 0.7, 1.0],
         specular: [0.5, 0.5, 0.5, 1.0],
-        position: [0.3, 0.4, 2.0, 1.0],
-        spot_dir: [0.0, 0.0, -1.0],
-        spot_exp: 0.0,
-        cutoff: 180.0,
         att: [1.0, 0.1, 0.0],
+        ..white_light_at([0.3, 0.4, 2.0, 1.0])
     };
     set_light(0, &light);
     let scene = [0.2f32, 0.2, 0.2, 1.0];
