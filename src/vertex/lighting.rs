@@ -77,10 +77,10 @@ impl LightTerms {
     }
 }
 
-/// The lighting state prepared for a run of vertices that it does not
-/// change (an array draw's chunk, a `glBegin`/`glEnd` block up to a
-/// `glMaterial`): the enabled lights' constant terms and what the
-/// equation reads of the rest.
+/// The lighting state prepared for a run of vertices during which it
+/// cannot change (an array draw, a display list's run of vertex commands,
+/// a `glBegin`/`glEnd` block up to a `glMaterial` inside it): the enabled
+/// lights' constant terms and what the equation reads of the rest.
 #[derive(Clone, Debug)]
 pub struct Lighting {
     pub enabled: bool,
