@@ -525,6 +525,18 @@ const LANE: [f64; SPAN_MAX] = {
     l
 };
 
+/// Whether the edge values `w + i·step` for `i` in `0..=n` come out
+/// exactly when computed in `f64` from the converted `w` and `step`: both
+/// ends and the step below 2⁵² in magnitude (the values between lie
+/// between the ends), so every product `i·step` (the difference of two
+/// values) and every sum is an integer below 2⁵³. [`barycentric`] and
+/// [`packed_barycentric`] take the `f64` form only then.
+#[inline(always)]
+fn exact_in_f64(w: i64, step: i64, n: usize) -> bool {
+    let small = |v: i64| v.unsigned_abs() < 1 << 52;
+    small(w) && small(step) && (n as i64).checked_mul(step).and_then(|d| w.checked_add(d)).is_some_and(small)
+}
+
 crate::cpu::multiversioned! {
     /// [`barycentric`] for edges 1 and 2 over each run of a packed span,
     /// one after another from `l1[0]`, `l2[0]`, in one call: a run's
@@ -538,15 +550,15 @@ crate::cpu::multiversioned! {
         let mut first = 0;
         for s in segments {
             let (x, y, n) = (s.x as i64, s.y as i64, s.len as usize);
+            // The caller's span holds every run (at most SPAN_MAX fragments).
+            debug_assert!(first + n <= SPAN_MAX);
             if first + n > SPAN_MAX {
                 return;
             }
             for (edge, out) in [(&e[1], &mut *l1), (&e[2], &mut *l2)] {
                 let (w, step) = (edge.at(x, y), edge.step_x());
                 let end = first + n.next_multiple_of(8);
-                let small = |v: i64| v.unsigned_abs() < 1 << 52;
-                let span = (n.next_multiple_of(8) as i64).checked_mul(step).and_then(|d| w.checked_add(d));
-                if end <= SPAN_MAX && small(w) && small(step) && span.is_some_and(small) {
+                if end <= SPAN_MAX && exact_in_f64(w, step, n.next_multiple_of(8)) {
                     let (wf, sf) = (w as f64, step as f64);
                     for (chunk, lanes) in out[first..end].chunks_exact_mut(8).zip(LANE.chunks_exact(8)) {
                         for (o, &k) in chunk.iter_mut().zip(lanes) {
@@ -571,10 +583,7 @@ crate::cpu::multiversioned! {
     /// an integer below 2⁵³), so the result is the same and the loop
     /// vectorises; otherwise in `i64`.
     fn barycentric(w: i64, step: i64, inv_area: f64, out: &mut [f64]) {
-        let n = out.len() as i64;
-        let small = |v: i64| v.unsigned_abs() < 1 << 52;
-        let exact = small(w) && small(step) && n.checked_mul(step).and_then(|d| w.checked_add(d)).is_some_and(small);
-        if exact {
+        if exact_in_f64(w, step, out.len()) {
             let (wf, sf) = (w as f64, step as f64);
             for (o, &k) in out.iter_mut().zip(&LANE) {
                 *o = (wf + k * sf) * inv_area;

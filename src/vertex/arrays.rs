@@ -18,7 +18,7 @@ use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
 use crate::state::arrays::{ArrayKind, ClientArray};
 use crate::state::current::CurrentState;
-use crate::state::{GlResult, State};
+use crate::state::GlResult;
 
 /// Where an enabled array's elements are: client memory (a checked slice
 /// from the array's pointer) or a buffer object's data from an offset.
@@ -177,7 +177,7 @@ impl Context {
         // repeat its position to `order` (else the store is the order).
         // False: it does not load. Built where it is stored, not returned
         // through temporaries: a vertex is a few hundred bytes.
-        let mut element = move |derived: &Derived, _state: &State, i: usize, chunk: u32, store: &mut Vec<Vertex>, order: &mut Vec<u32>, previous: &[Vertex]| -> bool {
+        let mut element = move |derived: &Derived, i: usize, chunk: u32, store: &mut Vec<Vertex>, order: &mut Vec<u32>, previous: &[Vertex]| -> bool {
             if !may_repeat {
                 let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
                 push_transformed_vertex(store, derived, p, &cur, &lighting);
@@ -220,13 +220,13 @@ impl Context {
             let mut previous = std::mem::take(&mut self.draw_scratch.previous);
             self.draw_from(
                 mode,
-                VertexSource::Chunks(|derived: &Derived, state: &State, store: &mut Vec<Vertex>, order: &mut Vec<u32>| {
+                VertexSource::Chunks(|derived: &Derived, store: &mut Vec<Vertex>, order: &mut Vec<u32>| {
                     chunk = chunk.wrapping_add(1);
                     std::mem::swap(store, &mut previous);
                     store.clear();
                     order.clear();
                     for i in indices.by_ref().take(DRAW_CHUNK) {
-                        if !element(derived, state, i, chunk, store, order, &previous) {
+                        if !element(derived, i, chunk, store, order, &previous) {
                             more = false;
                             break;
                         }
@@ -253,7 +253,7 @@ impl Context {
         for i in indices {
             // An index past the checked memory: drop the whole draw rather
             // than read outside the client's arrays.
-            if !element(&self.derived, &self.state, i, 0, &mut store, &mut order, &[]) {
+            if !element(&self.derived, i, 0, &mut store, &mut order, &[]) {
                 self.draw_scratch.keep(store, order);
                 return Ok(());
             }

@@ -76,7 +76,7 @@ impl Context {
         let lighting = Lighting::new(&self.state.lighting);
         self.draw_from(
             mode,
-            VertexSource::Chunks(|derived: &_, _state: &crate::state::State, store: &mut Vec<_>, order: &mut Vec<u32>| {
+            VertexSource::Chunks(|derived: &_, store: &mut Vec<_>, order: &mut Vec<u32>| {
                 store.clear();
                 order.clear();
                 for cmd in commands.by_ref() {

@@ -32,7 +32,7 @@ fn v4(c: [f32; 4]) -> DVec4 {
 
 /// What an enabled light gives the lighting equation that does not depend
 /// on the vertex: computed once for a run of vertices ([`Lighting::new`])
-/// by the operations [`face_color`] would otherwise repeat per vertex, so
+/// by the operations [`Lighting::face_color`] would otherwise repeat per vertex, so
 /// the colours are the same bits.
 #[derive(Clone, Copy, Debug, Default)]
 struct LightTerms {

@@ -116,7 +116,7 @@ fn flatten(vs: &mut [Vertex], provoking: &Vertex) {
 
 /// Where a draw's vertices come from: all at once, by position from a
 /// store, or chunk by chunk.
-pub enum VertexSource<'v, F: FnMut(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>, &mut Vec<u32>) -> bool> {
+pub enum VertexSource<'v, F: FnMut(&crate::vertex::derived::Derived, &mut Vec<Vertex>, &mut Vec<u32>) -> bool> {
     /// Every vertex of the draw.
     All(&'v [Vertex]),
     /// The draw's vertices are `store[order[i]]`.
@@ -133,7 +133,7 @@ pub enum VertexSource<'v, F: FnMut(&crate::vertex::derived::Derived, &crate::sta
 }
 
 /// The producer type of a [`VertexSource`] that has none.
-pub type NoChunks = fn(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>, &mut Vec<u32>) -> bool;
+pub type NoChunks = fn(&crate::vertex::derived::Derived, &mut Vec<Vertex>, &mut Vec<u32>) -> bool;
 
 /// A draw's (or chunk's) vertices in order: the store itself, or the store
 /// at the positions of `order`.
@@ -183,7 +183,7 @@ impl Context {
     /// the next chunk is produced.
     pub fn draw_from<F>(&mut self, mode: u32, source: VertexSource<'_, F>)
     where
-        F: FnMut(&crate::vertex::derived::Derived, &crate::state::State, &mut Vec<Vertex>, &mut Vec<u32>) -> bool,
+        F: FnMut(&crate::vertex::derived::Derived, &mut Vec<Vertex>, &mut Vec<u32>) -> bool,
     {
         self.validate();
         let depth_step = self.framebuffer.depth.as_ref().map_or(1.0 / 16_777_215.0, |d| 1.0 / d.max_value() as f64);
@@ -198,7 +198,7 @@ impl Context {
                 }
                 VertexSource::Chunks(next) => {
                     let (mut chunk, mut order) = (Vec::new(), Vec::new());
-                    while next(&self.derived, &self.state, &mut chunk, &mut order) {
+                    while next(&self.derived, &mut chunk, &mut order) {
                         Sequence::new(&chunk, &order).append_to(&mut all);
                     }
                     &all
@@ -294,7 +294,7 @@ impl Context {
                 VertexSource::Chunks(mut next) => {
                     chunk.clear();
                     order.clear();
-                    while next(derived, state, chunk, order) {
+                    while next(derived, chunk, order) {
                         primitives(Sequence::new(chunk, order), &mut jobs, &mut batches);
                     }
                 }
