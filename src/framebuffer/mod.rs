@@ -197,6 +197,16 @@ impl Framebuffer {
         Some(parts)
     }
 
+    /// The bytes of one row of the buffers a fragment may read or write:
+    /// colour, depth and stencil (not the accumulation buffer, which no
+    /// fragment touches). What a band of rows costs the cache.
+    pub fn bytes_per_row(&self) -> usize {
+        let per_pixel = self.color.as_ref().map_or(0, |c| c.bytes_per_pixel())
+            + self.depth.as_ref().map_or(0, |_| std::mem::size_of::<u32>())
+            + self.stencil.as_ref().map_or(0, |_| std::mem::size_of::<u8>());
+        per_pixel * self.width.max(0) as usize
+    }
+
     /// Bits per colour channel, for `glGet(GL_RED_BITS)` and friends.
     pub fn color_bits(&self) -> [i32; 4] {
         match &self.color {

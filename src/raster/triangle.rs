@@ -143,7 +143,14 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
     // (`FragmentSink::expect`) or from its neighbours' in the cache. Two
     // loops: with the test inside one, the small triangles' loop was
     // compiled worse (the 100,000-triangle scenes 5 % slower).
-    if py1 - py0 >= TALL_ROWS && px1 - px0 >= WIDE_PIXELS {
+    // Packed spans for a sink that takes them, where the triangle is
+    // narrow (each row fits a span) or short (PACKED_ROWS rows at most):
+    // a row of a mid-sized triangle is a few fragments, and each span
+    // costs its stages' set-up whatever its length.
+    let packs = !row.runs && stipple.is_none() && sink.packs();
+    if packs && (px1 - px0 < SPAN_MAX as i64 || py1 - py0 < PACKED_ROWS as i64) {
+        row.draw_packed(sink, px0, px1, py0, py1);
+    } else if py1 - py0 >= TALL_ROWS && px1 - px0 >= WIDE_PIXELS {
         let mut extents = [(0i64, -1i64); EXTENT_RING];
         for py in py0..py0 + ROWS_AHEAD as i64 {
             extents[py as usize % EXTENT_RING] = row_extent(&e, px0, px1, py);
@@ -160,8 +167,6 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
             let (lo, hi) = extents[py as usize % EXTENT_RING];
             row.draw(sink, py, lo, hi);
         }
-    } else if !row.runs && stipple.is_none() && py1 - py0 < PACKED_ROWS as i64 && sink.packs() {
-        row.draw_packed(sink, px0, px1, py0, py1);
     } else {
         for py in py0..=py1 {
             let (lo, hi) = row_extent(&e, px0, px1, py);
@@ -170,11 +175,18 @@ pub fn rasterize(v: [&Corner; 3], rect: PixelRect, mask: &AttrMask, stipple: Opt
     }
 }
 
-/// Rows a triangle spans at most for its fragments to go to a sink that
-/// packs spans ([`FragmentSink::packs`]) as one span, when they are at
-/// most [`SPAN_MAX`]: a small triangle's rows are a few fragments each,
-/// and each span costs its stages' set-up whatever its length.
+/// Rows of a triangle one packed span holds at most ([`Row::draw_packed`],
+/// for a sink that packs spans, [`FragmentSink::packs`]), and the rows
+/// whose extents are solved together.
 const PACKED_ROWS: usize = 16;
+
+/// Rows gathered for one packed span ([`Row::draw_packed`]): `rows`
+/// segments of `total` fragments, at most [`SPAN_MAX`].
+struct Pack {
+    segments: [Segment; PACKED_ROWS],
+    rows: usize,
+    total: usize,
+}
 
 /// What drawing one row of a triangle reads: its set-up, edges and
 /// stipple, whether rows may still go to the sink as uniform runs, and
@@ -190,45 +202,66 @@ struct Row<'a> {
 }
 
 impl Row<'_> {
-    /// Sends the rows `py0..=py1` (fewer than [`PACKED_ROWS`]) within
-    /// `px0..=px1` as one packed span, or row by row ([`Self::draw`]) if
-    /// they hold more than [`SPAN_MAX`] fragments. Each fragment's values
-    /// are those [`Self::draw`] gives it: its weights come from its own
-    /// row's exact edge values, and every later loop is element-wise.
+    /// Sends the rows `py0..=py1` within `px0..=px1` as packed spans: runs
+    /// of consecutive rows of at most [`SPAN_MAX`] fragments together
+    /// ([`PACKED_ROWS`] rows at most), a row longer than that by itself
+    /// ([`Self::draw`]). Each fragment's values are those [`Self::draw`]
+    /// gives it: its weights come from its own row's exact edge values,
+    /// and every later loop is element-wise.
     #[inline(always)]
     fn draw_packed(&mut self, sink: &mut impl FragmentSink, px0: i64, px1: i64, py0: i64, py1: i64) {
-        // At most PACKED_ROWS rows (the caller's test), so every row with
-        // fragments has its segment.
-        debug_assert!(py1 - py0 < PACKED_ROWS as i64);
-        let mut segments = [Segment::default(); PACKED_ROWS];
-        let (mut rows, mut total) = (0, 0);
+        let mut pack = Pack { segments: [Segment::default(); PACKED_ROWS], rows: 0, total: 0 };
         let (mut lo, mut hi) = ([0; PACKED_ROWS], [0; PACKED_ROWS]);
-        row_extents(self.e, px0, px1, py0, &mut lo, &mut hi);
-        for (r, (&lo, &hi)) in lo.iter().zip(&hi).enumerate().take((py1 - py0 + 1) as usize) {
-            if lo <= hi {
-                segments[rows] = Segment { x: (px0 + lo) as i32, y: (py0 + r as i64) as i32, len: (hi - lo + 1) as u32 };
-                rows += 1;
-                total += (hi - lo + 1) as usize;
+        let mut g0 = py0;
+        while g0 <= py1 {
+            // The extents of PACKED_ROWS rows at once.
+            row_extents(self.e, px0, px1, g0, &mut lo, &mut hi);
+            let rows = (py1 - g0 + 1).min(PACKED_ROWS as i64) as usize;
+            for (r, (&lo, &hi)) in lo.iter().zip(&hi).enumerate().take(rows) {
+                if lo > hi {
+                    continue;
+                }
+                let (x, y, len) = (px0 + lo, g0 + r as i64, (hi - lo + 1) as usize);
+                if len > SPAN_MAX {
+                    self.flush_pack(sink, &mut pack);
+                    self.draw_long_row(sink, y, x, x + len as i64 - 1);
+                    continue;
+                }
+                if pack.total + len > SPAN_MAX || pack.rows == PACKED_ROWS {
+                    self.flush_pack(sink, &mut pack);
+                }
+                pack.segments[pack.rows] = Segment { x: x as i32, y: y as i32, len: len as u32 };
+                pack.rows += 1;
+                pack.total += len;
             }
+            g0 += PACKED_ROWS as i64;
         }
-        let segments = &segments[..rows];
-        if total > SPAN_MAX {
-            for s in segments {
-                self.draw(sink, s.y as i64, s.x as i64, s.x as i64 + s.len as i64 - 1);
-            }
-            return;
-        }
-        if total == 0 {
-            return;
-        }
+        self.flush_pack(sink, &mut pack);
+    }
+
+    /// Sends `pack`'s rows as one packed span and empties it. Not inlined:
+    /// its three callers in the packing loop made the loop slower.
+    #[inline(never)]
+    fn flush_pack(&mut self, sink: &mut impl FragmentSink, pack: &mut Pack) {
+        let segments = &pack.segments[..pack.rows];
+        let total = pack.total;
+        (pack.rows, pack.total) = (0, 0);
+        let Some(first) = segments.first() else { return };
         let (setup, e, inv_area) = (self.setup, self.e, self.inv_area);
         let span = sink.scratch();
-        span.begin_planar(segments[0].x, segments[0].y, total);
+        span.begin_planar(first.x, first.y, total);
         if setup.weighted {
             packed_barycentric(e, segments, inv_area, self.l1, self.l2);
         }
         fill_span(setup, span, total, self.l1, self.l2);
         sink.flush_packed(segments);
+    }
+
+    /// [`Self::draw`], out of line, for a packed triangle's row too long to
+    /// pack.
+    #[inline(never)]
+    fn draw_long_row(&mut self, sink: &mut impl FragmentSink, py: i64, lo: i64, hi: i64) {
+        self.draw(sink, py, lo, hi);
     }
 
     /// Sends pixels `lo..=hi` of row `py` to `sink`: as one uniform run
@@ -716,6 +749,8 @@ mod tests {
                 first += s.len as usize;
             }
             assert_eq!(first, self.span.len, "the segments cover the span");
+            assert!(self.span.len <= SPAN_MAX && segments.len() <= PACKED_ROWS);
+            assert!(segments.windows(2).all(|w| w[0].y < w[1].y), "one segment per row, rows ascending");
         }
 
         fn expect_row(&mut self, x0: i32, x1: i32, y: i32) {
@@ -810,13 +845,15 @@ mod tests {
     }
 
     proptest! {
-        /// Small triangles with varying colour, depth and 1/w: a sink that
-        /// packs spans gets the fragments, values and order of one that
-        /// takes them row by row, and the packed spans are taken.
+        /// Small and mid-sized triangles (up to 240 pixels across, rows
+        /// longer than a span included) with varying colour, depth and
+        /// 1/w: a sink that packs spans gets the fragments, values and
+        /// order of one that takes them row by row, and the packed spans
+        /// are taken, several rows to a span where the rows are short.
         #[test]
         fn packed_spans_give_the_fragments_and_values_of_row_spans(
             xy in proptest::collection::vec(-20.0f64..220.0, 6),
-            scale in 0.02f64..0.4,
+            scale in prop_oneof![0.02f64..0.4, 0.4f64..1.1],
             colors in proptest::collection::vec(proptest::array::uniform4(0.0f64..255.0), 3),
             z in proptest::array::uniform3(0.0f64..1.0),
             inv_w in proptest::array::uniform3(0.1f64..2.0),
@@ -835,8 +872,35 @@ mod tests {
             prop_assert_eq!(rows.packed, 0);
             prop_assert_eq!(&rows.fragments, &packed.fragments);
             prop_assert_eq!(&rows.depths, &packed.depths);
-            prop_assert!(packed.packed <= 1);
+            let mut per_row = std::collections::BTreeMap::<i32, usize>::new();
+            for f in &packed.fragments {
+                *per_row.entry(f.1).or_default() += 1;
+            }
+            let short = per_row.values().filter(|&&n| n <= SPAN_MAX).count();
+            prop_assert!(packed.packed <= short, "{} packed spans for {} short rows", packed.packed, short);
+            // A triangle narrower than a span within the rectangle is
+            // packed whatever its height (a wider one only if short).
+            let xs = c.iter().map(|k| k.x);
+            let (min_x, max_x) = (xs.clone().fold(f64::INFINITY, f64::min), xs.fold(f64::NEG_INFINITY, f64::max));
+            let narrow = max_x.min(rect.x1 as f64) - min_x.max(rect.x0 as f64) < SPAN_MAX as f64 - 2.0;
+            if narrow && !packed.fragments.is_empty() {
+                prop_assert!(packed.packed >= 1);
+            }
         }
+    }
+
+    #[test]
+    fn a_mid_sized_triangle_goes_as_packed_spans_of_several_rows() {
+        let attrs = [[10.0, 20.0, 30.0, 255.0], [200.0, 20.0, 30.0, 255.0], [10.0, 90.0, 30.0, 255.0]];
+        let xy = [(5.3, 4.1), (44.7, 9.6), (20.2, 47.9)];
+        let c = [0, 1, 2].map(|i| Corner { x: xy[i].0, y: xy[i].1, z: 0.5, inv_w: 1.0, attrs: &attrs[i] });
+        let mask = AttrMask::new(&[(slot::COLOR, slot::COLOR + 4)]);
+        let rect = PixelRect { x0: 0, y0: 0, x1: 64, y1: 64 };
+        let mut r = Recorder { span: Box::new(Span::new()), packs: true, ..Recorder::default() };
+        rasterize([&c[0], &c[1], &c[2]], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
+        let rows = r.fragments.iter().map(|f| f.1).collect::<std::collections::BTreeSet<_>>();
+        assert!(rows.len() > 40 && r.fragments.len() > 700, "{} rows, {} fragments", rows.len(), r.fragments.len());
+        assert!(r.packed >= r.fragments.len().div_ceil(SPAN_MAX) && r.packed < rows.len() / 2, "{} packed spans for {} rows", r.packed, rows.len());
     }
 
     #[test]

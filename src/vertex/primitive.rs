@@ -226,6 +226,7 @@ impl Context {
         } else {
             &fs
         };
+        let cache_rows = cache_band_rows(&self.framebuffer, &setup.rect);
         let mut kept = std::mem::take(&mut self.draw_scratch);
         let mut jobs = match kept.jobs.take() {
             Some(mut j) => {
@@ -234,11 +235,12 @@ impl Context {
             }
             None => JobList::new(fs.attr_mask, pixel_weight(fs, &textures)),
         };
+        jobs.binned = cache_rows.is_some();
         let (chunk, order) = (&mut kept.vertices, &mut kept.order);
         let fb = &mut self.framebuffer;
         let r = &state.rasterization;
         let stipple = r.polygon_stipple.then_some(&r.polygon_stipple_pattern);
-        let target = RenderTarget { fs, textures: &textures, tri_rect: setup.tri_rect, rect: setup.rect, stipple };
+        let target = RenderTarget { fs, textures: &textures, tri_rect: setup.tri_rect, rect: setup.rect, stipple, cache_rows };
         let balance = self.band_balance;
         let (samples, times) = std::thread::scope(|scope| {
             let mut batches = Batches::new(scope, fb, target, balance);
@@ -621,6 +623,9 @@ struct JobList {
     /// What a pixel of the draw costs in untextured pixels
     /// ([`pixel_weight`]).
     pixel_weight: f64,
+    /// The draw is binned into cache bands ([`cache_band_rows`]): the
+    /// batch holds up to [`BINNED_JOB_BATCH`] jobs.
+    binned: bool,
 }
 
 impl JobList {
@@ -640,7 +645,7 @@ impl JobList {
             sources[1][k] = source_slot(s, true);
             width = k + 1;
         }
-        JobList { jobs: Vec::new(), attrs: Vec::new(), mask, width, sources, triangle_area: 0.0, pixel_weight }
+        JobList { jobs: Vec::new(), attrs: Vec::new(), mask, width, sources, triangle_area: 0.0, pixel_weight, binned: false }
     }
 
     /// Adds a triangle's job, counting its bounding box (unclipped, where
@@ -660,13 +665,16 @@ impl JobList {
         self.jobs.push(Job::Triangle(t));
     }
 
-    /// Whether the batch is complete: at [`JOB_BATCH`] jobs, or at
-    /// [`SMALL_JOB_BATCH`] when its primitives are small (the triangles'
-    /// weighted bounding boxes under [`SMALL_JOB_PIXELS`] a job on
-    /// average, points and lines counting as nothing: a batch that
-    /// [`render`] keeps on one thread).
+    /// Whether the batch is complete: at [`BINNED_JOB_BATCH`] jobs when
+    /// binned, else at [`JOB_BATCH`], or at [`SMALL_JOB_BATCH`] when its
+    /// primitives are small (the triangles' weighted bounding boxes under
+    /// [`SMALL_JOB_PIXELS`] a job on average, points and lines counting as
+    /// nothing: a batch that [`render`] keeps on one thread).
     fn is_full(&self) -> bool {
         let n = self.jobs.len();
+        if self.binned {
+            return n >= BINNED_JOB_BATCH;
+        }
         n >= JOB_BATCH || (n >= SMALL_JOB_BATCH && self.pixel_weight * self.triangle_area < SMALL_JOB_PIXELS * n as f64)
     }
 
@@ -754,6 +762,26 @@ fn kept<T>(mut v: Vec<T>) -> Vec<T> {
         v
     }
 }
+
+/// Framebuffer bytes above which a draw is binned ([`cache_band_rows`]):
+/// half the last-level cache of the machines measured (32 MiB). At 1024²
+/// with depth (8 MiB) the 100,000 triangles of 10–50 pixels drew 30 %
+/// slower binned (87 against 67 ms, one thread): their framebuffer stays
+/// in that cache, and the binned batch's jobs do not.
+const BINNED_FOOTPRINT: usize = 16 << 20;
+
+/// Bytes of colour, depth and stencil a band of a binned draw holds, in
+/// a core's second-level cache (2 MiB on the machines measured). Half or
+/// twice this drew the same at 2048² (within 2 %).
+const CACHE_BAND_BYTES: usize = 1 << 20;
+
+/// Jobs a batch of a binned draw holds: about 14 MiB of untextured
+/// triangles, drawn band by band, so that each band's memory is fetched
+/// once for that many primitives. The 100,000 triangles at 4096², 160–800
+/// pixels each, one thread (fastest of 9 alternating frames): 699 ms
+/// unbinned, 695 ms binned by 4,096 jobs, 616 ms by 16,384, 558 ms by
+/// this.
+const BINNED_JOB_BATCH: usize = 65_536;
 
 /// Primitives gathered before they are rasterized together.
 const JOB_BATCH: usize = 4096;
@@ -869,29 +897,44 @@ fn balanced_bands(jobs: &[Job], rect: &PixelRect, y0: i32, y1: i32, n: usize) ->
     bands
 }
 
-/// Rasterizes every job into the rows `band` of `fb`, in order.
-#[allow(clippy::too_many_arguments)]
-fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, band: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
-    let (tri_rect, rect) = (tri_rect.intersect(&band), rect.intersect(&band));
+/// Rasterizes every job into the rows `band` of `fb`, in order: all of
+/// the list's jobs, or those of `only` (ascending indices into it, a
+/// band's bin: [`bin_triangles`]).
+fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &RenderTarget, band: PixelRect, only: Option<&[u32]>) -> u64 {
+    let (fs, textures, stipple) = (t.fs, t.textures, t.stipple);
+    let (tri_rect, rect) = (t.tri_rect.intersect(&band), t.rect.intersect(&band));
     let mut sink = FragmentPipeline::new(fb, fs, textures);
     let mut scratch = raster::triangle::TriangleScratch::new();
     let c = |p: &Packed| list.corner(p);
+    // The index in the list of the k-th job drawn.
+    let index = |k: usize| -> Option<usize> {
+        match only {
+            Some(o) => o.get(k).map(|&i| i as usize),
+            None => (k < list.jobs.len()).then_some(k),
+        }
+    };
+    let job_at = |k: usize| index(k).and_then(|i| list.jobs.get(i));
     // The bounding boxes of the jobs from this one to the one prefetched,
-    // each computed once, by job index modulo the ring's size.
+    // each computed once, by position modulo the ring's size.
     let mut bounds = [(0.0, 0.0, 0.0, 0.0); BOUNDS_RING];
-    for (k, job) in list.jobs.iter().enumerate().take(PREFETCH_AHEAD) {
-        bounds[k % BOUNDS_RING] = job_bounds(job);
+    for k in 0..PREFETCH_AHEAD {
+        if let Some(job) = job_at(k) {
+            bounds[k % BOUNDS_RING] = job_bounds(job);
+        }
     }
-    for (k, job) in list.jobs.iter().enumerate() {
+    let mut k = 0;
+    while let Some(job) = job_at(k) {
         // The jobs themselves, further on: a batch drawn on another thread
         // than the one that wrote it comes from that core's cache, line by
         // line (a job is two lines).
-        let ahead = list.jobs.as_ptr().wrapping_add(k + JOBS_FETCHED_AHEAD);
-        crate::cpu::prefetch(ahead);
-        crate::cpu::prefetch(ahead.cast::<u8>().wrapping_add(64));
+        if let Some(i) = index(k + JOBS_FETCHED_AHEAD) {
+            let ahead = list.jobs.as_ptr().wrapping_add(i);
+            crate::cpu::prefetch(ahead);
+            crate::cpu::prefetch(ahead.cast::<u8>().wrapping_add(64));
+        }
         // The memory of the primitive a few jobs on is fetched while this
         // one is drawn (small primitives are otherwise bound by cache misses).
-        if let Some(next) = list.jobs.get(k + PREFETCH_AHEAD) {
+        if let Some(next) = job_at(k + PREFETCH_AHEAD) {
             let b = job_bounds(next);
             bounds[(k + PREFETCH_AHEAD) % BOUNDS_RING] = b;
             let (x0, x1, y0, y1) = b;
@@ -904,7 +947,9 @@ fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: 
         // A triangle whose vertices all lie above or below the band's rows
         // covers no pixel of it: skipped before its set-up (the other
         // bands of a batch hold it).
-        if matches!(job, Job::Triangle(_)) && rows_miss(bounds[k % BOUNDS_RING], &tri_rect) {
+        let skip = matches!(job, Job::Triangle(_)) && rows_miss(bounds[k % BOUNDS_RING], &tri_rect);
+        k += 1;
+        if skip {
             continue;
         }
         match job {
@@ -946,17 +991,19 @@ struct RenderTarget<'a> {
     tri_rect: PixelRect,
     rect: PixelRect,
     stipple: Option<&'a [u32; 32]>,
+    /// Rows per band of a binned draw ([`cache_band_rows`]).
+    cache_rows: Option<i32>,
 }
 
 impl RenderTarget<'_> {
     /// Draws a batch into the whole of `fb` ([`render`]).
     fn render(&self, jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer) -> u64 {
-        render(jobs, fb, self.fs, self.textures, self.tri_rect, self.rect, self.stipple)
+        render(jobs, fb, self)
     }
 
     /// Draws a batch into the rows `band` of `fb`, on this thread.
     fn rasterize(&self, jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, band: PixelRect) -> u64 {
-        rasterize_jobs(jobs, fb, self.fs, self.textures, self.tri_rect, self.rect, band, self.stipple)
+        rasterize_jobs(jobs, fb, self, band, None)
     }
 }
 
@@ -1058,7 +1105,8 @@ impl<'scope, 'env> Batches<'scope, 'env> {
     /// leaving `jobs` empty.
     fn submit(&mut self, jobs: &mut JobList, last: bool) {
         self.submitted += 1;
-        if self.worker.is_none() && !last && self.submitted >= 2 && thread_count() > 1 {
+        // A binned draw shares each batch's bands between the threads.
+        if self.worker.is_none() && !last && self.submitted >= 2 && thread_count() > 1 && self.target.cache_rows.is_none() {
             self.start_worker();
         }
         if let Some(w) = &self.worker {
@@ -1170,13 +1218,26 @@ fn pixel_weight(fs: &FragmentState, textures: &TextureSetup) -> f64 {
 /// drawn by one thread (its own first, then any left) with every job
 /// clipped to it, in submission order, so the result is the same for any
 /// number of threads (each pixel sees the same fragments in the same order).
+/// A binned draw ([`cache_band_rows`]) is cut into bands whose rows fit the
+/// cache, on any number of threads, each drawing only the triangles that
+/// may reach it ([`bin_triangles`]).
 /// Returns the samples that passed (for occlusion queries).
-fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &FragmentState, textures: &TextureSetup, tri_rect: PixelRect, rect: PixelRect, stipple: Option<&[u32; 32]>) -> u64 {
+fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &RenderTarget) -> u64 {
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
+    let rect = t.rect;
     let (y0, y1) = (rect.y0.max(0), rect.y1.min(fb.height));
     // The weight the batch was gathered with, taken once per draw.
     let weight = jobs.pixel_weight;
     let work: f64 = if one_thread() { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
+    if let Some(rows) = t.cache_rows.filter(|&r| r > 0 && y1 > y0) {
+        let cuts: Vec<(i32, i32)> = (y0..y1).step_by(rows as usize).map(|b0| (b0, b0.saturating_add(rows).min(y1))).collect();
+        let bins = bin_triangles(&jobs.jobs, y0, rows, cuts.len());
+        let n = threads_for(work).min(cuts.len());
+        if let Some(samples) = draw_bands(jobs, fb, t, &cuts, n, Some(&bins)) {
+            return samples;
+        }
+        return rasterize_jobs(jobs, fb, t, all, None);
+    }
     // Batches of small primitives stay on one thread: their cost is mostly
     // per primitive (set-up, which every band repeats), and measured on
     // two cores they drew slower on two threads than on one.
@@ -1187,31 +1248,48 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
     // than the estimate knew) holds up the others by one band at most.
     let chunks = (n * BANDS_PER_THREAD).min(((y1 - y0) / MIN_BAND_ROWS).max(0) as usize);
     if n <= 1 || chunks < n {
-        return rasterize_jobs(jobs, fb, fs, textures, tri_rect, rect, all, stipple);
+        return rasterize_jobs(jobs, fb, t, all, None);
     }
-    // Bands of the rows the batch may touch, of about equal work; the rest
-    // of the framebuffer stays in bands of their own that nothing draws to.
-    let mut bands: Vec<(i32, i32)> = Vec::new();
+    // Bands of the rows the batch may touch, of about equal work.
+    let cuts = balanced_bands(&jobs.jobs, &rect, y0, y1, chunks);
+    match draw_bands(jobs, fb, t, &cuts, n, None) {
+        Some(samples) => samples,
+        None => rasterize_jobs(jobs, fb, t, all, None),
+    }
+}
+
+/// Draws a batch into the bands `cuts` (consecutive rows, ascending) on
+/// `n` threads (the calling thread and the crew's), each band drawn by one
+/// thread with every job (with `bins`, the jobs of its bin). The rest of
+/// the framebuffer stays in bands of their own that nothing draws to.
+/// The samples that passed, or `None`, having drawn nothing, when the
+/// framebuffer cannot be cut so.
+fn draw_bands(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &RenderTarget, cuts: &[(i32, i32)], n: usize, bins: Option<&[Vec<u32>]>) -> Option<u64> {
+    let (Some(&(y0, _)), Some(&(_, y1))) = (cuts.first(), cuts.last()) else { return Some(0) };
+    let mut bands: Vec<(i32, i32)> = Vec::with_capacity(cuts.len() + 2);
     if y0 > 0 {
         bands.push((0, y0));
     }
     let first_work_band = bands.len();
-    bands.extend(balanced_bands(&jobs.jobs, &rect, y0, y1, chunks));
+    bands.extend_from_slice(cuts);
     if y1 < fb.height {
         bands.push((y1, fb.height));
     }
+    let n = n.max(1);
     let mut samples = 0u64;
     let done = fb.with_bands(&bands, |parts| {
         // Each band is claimed once (the counter) and then locked by the
         // one thread that claimed it, so the lock is never waited for.
-        let work: Vec<(PixelRect, std::sync::Mutex<&mut Band>)> = parts
+        let work: Vec<(PixelRect, Option<&[u32]>, std::sync::Mutex<&mut Band>)> = parts
             .iter_mut()
             .enumerate()
             .skip(first_work_band)
-            .take(chunks)
-            .map(|(k, part)| {
+            .take(cuts.len())
+            .enumerate()
+            .map(|(j, (k, part))| {
                 let (b0, b1) = bands[k];
-                (PixelRect { x0: i32::MIN, y0: b0, x1: i32::MAX, y1: b1 }, std::sync::Mutex::new(part))
+                let bin = bins.map(|b| b.get(j).map_or(&[][..], Vec::as_slice));
+                (PixelRect { x0: i32::MIN, y0: b0, x1: i32::MAX, y1: b1 }, bin, std::sync::Mutex::new(part))
             })
             .collect();
         // Thread t takes the bands of its own consecutive run first (the
@@ -1219,24 +1297,24 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
         // with them its cache), then those left in the others' runs.
         let run_start = |t: usize| t * work.len() / n;
         let next: Vec<std::sync::atomic::AtomicUsize> = (0..n).map(|t| std::sync::atomic::AtomicUsize::new(run_start(t))).collect();
-        let draw = |t: usize| {
+        let draw = |thread: usize| {
             let mut samples = 0u64;
-            for r in (t..n).chain(0..t) {
+            for r in (thread..n).chain(0..thread) {
                 let end = run_start(r + 1);
                 loop {
                     let k = next[r].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some((band, part)) = work.get(k).filter(|_| k < end) else { break };
+                    let Some((band, bin, part)) = work.get(k).filter(|_| k < end) else { break };
                     // A band whose thread panicked is left as it is; the
                     // panic boundary above the draw reports it.
                     if let Ok(mut part) = part.lock() {
-                        samples += rasterize_jobs(jobs, &mut part, fs, textures, tri_rect, rect, *band, stipple);
+                        samples += rasterize_jobs(jobs, &mut part, t, *band, *bin);
                     }
                 }
             }
             samples
         };
         let draw = &draw;
-        samples = match crew() {
+        samples = match crew().filter(|_| n > 1) {
             // The calling thread draws too; the others are the crew's
             // threads, which outlive the draw (a thread started per draw
             // took 50 to 200 µs to begin, against draws of about a
@@ -1244,21 +1322,66 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, fs: &Fragmen
             // before the calling thread has claimed every band.
             Some(crew) => {
                 let total = std::sync::atomic::AtomicU64::new(0);
-                crew.run(&|t| {
-                    if t < n {
-                        total.fetch_add(draw(t), std::sync::atomic::Ordering::Relaxed);
+                crew.run(&|thread| {
+                    if thread < n {
+                        total.fetch_add(draw(thread), std::sync::atomic::Ordering::Relaxed);
                     }
                 });
                 total.into_inner()
             }
-            None => std::thread::scope(|scope| {
-                let handles: Vec<_> = (1..n).map(|t| scope.spawn(move || draw(t))).collect();
+            None if n > 1 => std::thread::scope(|scope| {
+                let handles: Vec<_> = (1..n).map(|thread| scope.spawn(move || draw(thread))).collect();
                 draw(0) + handles.into_iter().map(|h| h.join().unwrap_or(0)).sum::<u64>()
             }),
+            None => draw(0),
         };
     });
-    if !done {
-        samples = rasterize_jobs(jobs, fb, fs, textures, tri_rect, rect, all, stipple);
-    }
-    samples
+    done.then_some(samples)
 }
+
+/// Each of `bands` consecutive bands of `rows` rows from row `y0`: the
+/// indices of the jobs that may reach it, ascending. A triangle goes to
+/// every band its bounding box is not a whole pixel beyond ([`rows_miss`],
+/// which [`rasterize_jobs`] tests again; a band or two more changes
+/// nothing), a triangle with NaN bounds and every point and line to all.
+fn bin_triangles(jobs: &[Job], y0: i32, rows: i32, bands: usize) -> Vec<Vec<u32>> {
+    let mut bins: Vec<Vec<u32>> = (0..bands).map(|_| Vec::with_capacity(2 * jobs.len() / bands.max(1) + 16)).collect();
+    let Some(last) = bands.checked_sub(1) else { return bins };
+    let (y0, rows) = (y0 as f64, rows.max(1) as f64);
+    // The band of row y, unclamped.
+    let band = |y: f64| ((y - y0) / rows).floor();
+    for (i, job) in jobs.iter().enumerate() {
+        let (lo, hi) = match job {
+            Job::Triangle(t) => {
+                let (_, _, b0, b1) = triangle_bounds(t);
+                // Band j = [y0 + j·rows, y0 + (j + 1)·rows) is missed when
+                // b1 < its first row − 1 or b0 > its end + 1: so j lies
+                // in ⌈(b0 − 1 − y0)/rows⌉ − 1 ..= ⌊(b1 + 1 − y0)/rows⌋.
+                let (lo, hi) = (band(b0 - 1.0) - 1.0, band(b1 + 1.0));
+                // NaN: every band; past either end: the nearest.
+                let lo = if lo > 0.0 { (lo.min(last as f64)) as usize } else { 0 };
+                let hi = if hi < last as f64 { (hi.max(0.0)) as usize } else { last };
+                (lo, hi.max(lo))
+            }
+            _ => (0, last),
+        };
+        for bin in &mut bins[lo..=hi] {
+            bin.push(i as u32);
+        }
+    }
+    bins
+}
+
+/// Rows per band of a draw binned into bands that fit the cache, or
+/// `None` to draw it in bands per thread: binned when the rows the draw
+/// may touch hold more than [`BINNED_FOOTPRINT`] bytes of colour, depth
+/// and stencil (a framebuffer larger than the cache, where drawing the
+/// triangles in their order over all of it waits for memory at every
+/// primitive), in bands of about [`CACHE_BAND_BYTES`] (at least
+/// [`MIN_BAND_ROWS`] rows).
+fn cache_band_rows(fb: &crate::framebuffer::Framebuffer, rect: &PixelRect) -> Option<i32> {
+    let rows = (rect.y1.min(fb.height) - rect.y0.max(0)).max(0) as usize;
+    let per_row = fb.bytes_per_row();
+    (per_row > 0 && rows.saturating_mul(per_row) > BINNED_FOOTPRINT).then(|| ((CACHE_BAND_BYTES / per_row) as i32).max(MIN_BAND_ROWS))
+}
+
