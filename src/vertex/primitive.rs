@@ -783,6 +783,12 @@ const CACHE_BAND_BYTES: usize = 1 << 20;
 /// this.
 const BINNED_JOB_BATCH: usize = 65_536;
 
+/// Jobs from which a batch of a binned draw is binned: a few large
+/// primitives, each drawn over its rows in turn, gain nothing from bands
+/// that each of them reaches. Four fullscreen quads in four draws at 2048²
+/// and 4096², one thread: 3–4 % slower binned.
+const BINNED_MIN_JOBS: usize = 64;
+
 /// Primitives gathered before they are rasterized together.
 const JOB_BATCH: usize = 4096;
 
@@ -927,7 +933,12 @@ fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &
         // The jobs themselves, further on: a batch drawn on another thread
         // than the one that wrote it comes from that core's cache, line by
         // line (a job is two lines).
-        if let Some(i) = index(k + JOBS_FETCHED_AHEAD) {
+        // (Past the list's end the address is never read: no test.)
+        let ahead = match only {
+            Some(o) => o.get(k + JOBS_FETCHED_AHEAD).map(|&i| i as usize),
+            None => Some(k + JOBS_FETCHED_AHEAD),
+        };
+        if let Some(i) = ahead {
             let ahead = list.jobs.as_ptr().wrapping_add(i);
             crate::cpu::prefetch(ahead);
             crate::cpu::prefetch(ahead.cast::<u8>().wrapping_add(64));
@@ -1218,9 +1229,10 @@ fn pixel_weight(fs: &FragmentState, textures: &TextureSetup) -> f64 {
 /// drawn by one thread (its own first, then any left) with every job
 /// clipped to it, in submission order, so the result is the same for any
 /// number of threads (each pixel sees the same fragments in the same order).
-/// A binned draw ([`cache_band_rows`]) is cut into bands whose rows fit the
-/// cache, on any number of threads, each drawing only the triangles that
-/// may reach it ([`bin_triangles`]).
+/// A batch of a binned draw ([`cache_band_rows`]; of at least
+/// [`BINNED_MIN_JOBS`] jobs) is cut into bands whose rows fit the cache,
+/// on any number of threads, each drawing only the triangles that may
+/// reach it ([`bin_triangles`]).
 /// Returns the samples that passed (for occlusion queries).
 fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &RenderTarget) -> u64 {
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
@@ -1229,7 +1241,7 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &RenderTa
     // The weight the batch was gathered with, taken once per draw.
     let weight = jobs.pixel_weight;
     let work: f64 = if one_thread() { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
-    if let Some(rows) = t.cache_rows.filter(|&r| r > 0 && y1 > y0) {
+    if let Some(rows) = t.cache_rows.filter(|&r| r > 0 && y1 > y0 && jobs.len() >= BINNED_MIN_JOBS) {
         let cuts: Vec<(i32, i32)> = (y0..y1).step_by(rows as usize).map(|b0| (b0, b0.saturating_add(rows).min(y1))).collect();
         let bins = bin_triangles(&jobs.jobs, y0, rows, cuts.len());
         let n = threads_for(work).min(cuts.len());
