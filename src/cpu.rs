@@ -221,6 +221,19 @@ pub fn prefetch<T>(p: *const T) {
     let _ = p;
 }
 
+/// A hint that the cache line at `p` is read soon, into the second-level
+/// cache (not the first: for more memory than that holds).
+#[inline(always)]
+pub fn prefetch_l2<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: as for `prefetch`.
+    unsafe {
+        std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T1 }>(p.cast());
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
+}
+
 #[cfg(test)]
 mod tests {
     #[cfg(target_arch = "x86_64")]

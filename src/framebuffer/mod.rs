@@ -86,6 +86,18 @@ impl RowWalk {
         }
     }
 
+    /// Every cache line of every row, into the second-level cache.
+    fn prefetch_all(&self) {
+        let (mut a, mut b) = (self.left as usize & !63, self.right as usize);
+        for _ in 0..self.rows {
+            for line in (a..=b).step_by(64) {
+                crate::cpu::prefetch_l2(line as *const u8);
+            }
+            a = a.wrapping_add_signed(self.step);
+            b = b.wrapping_add_signed(self.step);
+        }
+    }
+
     /// Every cache line from the left pixel to the right one of the first
     /// row, up to [`PREFETCH_ROW_LINES`].
     #[inline]
@@ -109,6 +121,21 @@ impl Framebuffer {
         let walks = [self.depth.as_ref().and_then(|d| d.row_walk(x0, x1, y0, y1)), self.color.as_ref().and_then(|c| c.row_walk(x0, x1, y0, y1))];
         for w in walks.into_iter().flatten() {
             w.prefetch();
+        }
+    }
+
+    /// Prefetches the colour and depth memory of rows `y0..=y1`, whole,
+    /// into the second-level cache: a band of a binned draw about to be
+    /// drawn, whose primitives then reach it in no order (a prefetch
+    /// line after line runs at the memory's speed; the primitives' first
+    /// reads of each line would be waited for one by one).
+    pub fn prefetch_band(&self, y0: i32, y1: i32) {
+        let w = self.width - 1;
+        if let Some(walk) = self.depth.as_ref().and_then(|d| d.row_walk(0, w, y0, y1)) {
+            walk.prefetch_all();
+        }
+        if let Some(walk) = self.color.as_ref().and_then(|c| c.row_walk(0, w, y0, y1)) {
+            walk.prefetch_all();
         }
     }
 

@@ -909,6 +909,9 @@ fn balanced_bands(jobs: &[Job], rect: &PixelRect, y0: i32, y1: i32, n: usize) ->
 fn rasterize_jobs(list: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &RenderTarget, band: PixelRect, only: Option<&[u32]>) -> u64 {
     let (fs, textures, stipple) = (t.fs, t.textures, t.stipple);
     let (tri_rect, rect) = (t.tri_rect.intersect(&band), t.rect.intersect(&band));
+    if only.is_some() {
+        fb.prefetch_band(band.y0, band.y1 - 1);
+    }
     let mut sink = FragmentPipeline::new(fb, fs, textures);
     let mut scratch = raster::triangle::TriangleScratch::new();
     let c = |p: &Packed| list.corner(p);
