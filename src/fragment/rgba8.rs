@@ -270,10 +270,10 @@ crate::cpu::multiversioned! {
     /// the runs sent one by one. Returns how many fragments passed the
     /// alpha and depth tests.
     pub fn process_packed<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work, segments: &[Segment]) -> u32 {
-        let Some(cb) = fb.color.as_mut() else { return 0 };
+        let Some(layout) = fb.color.as_ref().map(|c| c.layout) else { return 0 };
         let len = span.len.min(SPAN_MAX);
         let Work { src, dst, blended, factors, live, stored, words } = work;
-        let shift = cb.layout.rgba.map(|k| 8 * k as u32);
+        let shift = layout.rgba.map(|k| 8 * k as u32);
         convert_colours(span, len, false, src);
         live[..len].fill(true);
         if let Some(levels) = fs.alpha_levels {
@@ -281,26 +281,15 @@ crate::cpu::multiversioned! {
                 *l = levels.passes(a);
             }
         }
-        if DEPTH {
-            if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
-                // The stored values gathered run by run, tested in one
-                // pass, and put back (unchanged where a test failed).
-                let conv = db.to_fixed_fn();
-                for (first, x0, y, n) in runs(segments, len) {
-                    for (s, &d) in stored[first..first + n].iter_mut().zip(&db.row_mut(y)[x0..x0 + n]) {
-                        *s = d;
-                    }
-                }
-                depth::test_span(dt, &conv, &span.z[..len], &mut stored[..len], &mut live[..len]);
-                if dt.write {
-                    for (first, x0, y, n) in runs(segments, len) {
-                        for (d, &s) in db.row_mut(y)[x0..x0 + n].iter_mut().zip(&stored[first..first + n]) {
-                            *d = s;
-                        }
-                    }
-                }
-            }
+        // A span none of whose fragments passes (a hidden small triangle)
+        // reads and writes no colour: a million triangles of 10–50 pixels
+        // at 1024², thirty deep, 690 → 635 ms on one thread. (Tested
+        // before the colours are converted, such spans cost less and the
+        // others more: the meshes of 50,000 triangles 2 % slower.)
+        if DEPTH && !packed_depth_test(fb, fs, span, len, stored, live, segments) {
+            return 0;
         }
+        let Some(cb) = fb.color.as_mut() else { return 0 };
         // Where the blend reads them, the stored words, gathered run by
         // run and split into channels. (Nothing else reads the colour
         // buffer: a load of a line not in the cache is waited for, a store
@@ -338,6 +327,30 @@ crate::cpu::multiversioned! {
         }
         live[..len].iter().filter(|&&l| l).count() as u32
     }
+}
+
+/// The depth test of a packed span ([`process_packed`]) where `live`:
+/// the stored values gathered run by run, tested in one pass, and put
+/// back (unchanged where a test failed). Whether any fragment is still
+/// live (true without a test or a depth buffer).
+#[inline(always)]
+fn packed_depth_test(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, len: usize, stored: &mut [u32; SPAN_MAX], live: &mut [bool; SPAN_MAX], segments: &[Segment]) -> bool {
+    let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) else { return true };
+    let conv = db.to_fixed_fn();
+    for (first, x0, y, n) in runs(segments, len) {
+        for (s, &d) in stored[first..first + n].iter_mut().zip(&db.row_mut(y)[x0..x0 + n]) {
+            *s = d;
+        }
+    }
+    depth::test_span(dt, &conv, &span.z[..len], &mut stored[..len], &mut live[..len]);
+    if dt.write {
+        for (first, x0, y, n) in runs(segments, len) {
+            for (d, &s) in db.row_mut(y)[x0..x0 + n].iter_mut().zip(&stored[first..first + n]) {
+                *d = s;
+            }
+        }
+    }
+    live[..len].contains(&true)
 }
 
 /// The 32-bit word of one pixel: 8-bit channels R, G, B, A at the bit
