@@ -35,18 +35,23 @@ fn triangles(seed: u64, n: usize) -> (Vec<f32>, Vec<u8>) {
     (xyz, rgba)
 }
 
-/// Draws the triangles, then lines and points between their corners, in
-/// one draw each, depth-tested and blended (so both the order of fragments
-/// and which ones pass matter).
+/// Draws the triangles filled, then some of them again with their front
+/// faces as outlines and then as corner points (their back faces filled,
+/// so that the binned batches mix lines or points with triangles), in one
+/// draw each, depth-tested and blended (so both the order of fragments and
+/// which ones pass matter).
 fn draw(xyz: &[f32], rgba: &[u8]) {
     glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba.as_ptr().cast());
     let vertices = (xyz.len() / 3) as GLsizei;
     glDrawArrays(GL_TRIANGLES, 0, vertices);
     glLineWidth(3.0);
-    glDrawArrays(GL_LINES, 0, vertices.min(3000));
     glPointSize(5.0);
-    glDrawArrays(GL_POINTS, 0, vertices.min(3000));
+    for mode in [GL_LINE, GL_POINT] {
+        glPolygonMode(GL_FRONT, mode);
+        glDrawArrays(GL_TRIANGLES, 0, vertices.min(30_000));
+    }
+    glPolygonMode(GL_FRONT, GL_FILL);
 }
 
 /// The colour buffer's bytes after clearing and drawing, whole or in the

@@ -623,9 +623,13 @@ struct JobList {
     /// What a pixel of the draw costs in untextured pixels
     /// ([`pixel_weight`]).
     pixel_weight: f64,
-    /// The draw is binned into cache bands ([`cache_band_rows`]): the
-    /// batch holds up to [`BINNED_JOB_BATCH`] jobs.
+    /// The draw may be binned into cache bands ([`cache_band_rows`]): a
+    /// batch whose triangles jump about the rows ([`Self::scattered`])
+    /// holds up to [`BINNED_JOB_BATCH`] jobs, and is binned.
     binned: bool,
+    /// Whether its triangles are scattered ([`Self::scattered`]), once
+    /// known.
+    scattered: Option<bool>,
 }
 
 impl JobList {
@@ -645,7 +649,7 @@ impl JobList {
             sources[1][k] = source_slot(s, true);
             width = k + 1;
         }
-        JobList { jobs: Vec::new(), attrs: Vec::new(), mask, width, sources, triangle_area: 0.0, pixel_weight, binned: false }
+        JobList { jobs: Vec::new(), attrs: Vec::new(), mask, width, sources, triangle_area: 0.0, pixel_weight, binned: false, scattered: None }
     }
 
     /// Adds a triangle's job, counting its bounding box (unclipped, where
@@ -665,17 +669,28 @@ impl JobList {
         self.jobs.push(Job::Triangle(t));
     }
 
-    /// Whether the batch is complete: at [`BINNED_JOB_BATCH`] jobs when
-    /// binned, else at [`JOB_BATCH`], or at [`SMALL_JOB_BATCH`] when its
-    /// primitives are small (the triangles' weighted bounding boxes under
-    /// [`SMALL_JOB_PIXELS`] a job on average, points and lines counting as
-    /// nothing: a batch that [`render`] keeps on one thread).
-    fn is_full(&self) -> bool {
+    /// Whether the batch is complete: at [`JOB_BATCH`] jobs, or at
+    /// [`SMALL_JOB_BATCH`] when its primitives are small (the triangles'
+    /// weighted bounding boxes under [`SMALL_JOB_PIXELS`] a job on
+    /// average, points and lines counting as nothing: a batch that
+    /// [`render`] keeps on one thread); a batch to be binned
+    /// ([`Self::to_bin`]) at [`BINNED_JOB_BATCH`].
+    fn is_full(&mut self) -> bool {
         let n = self.jobs.len();
-        if self.binned {
-            return n >= BINNED_JOB_BATCH;
+        let full = n >= JOB_BATCH || (n >= SMALL_JOB_BATCH && self.pixel_weight * self.triangle_area < SMALL_JOB_PIXELS * n as f64);
+        if full && self.binned {
+            // Decided once, from the jobs that would make a batch.
+            if *self.scattered.get_or_insert_with(|| scattered(&self.jobs)) {
+                return n >= BINNED_JOB_BATCH;
+            }
         }
-        n >= JOB_BATCH || (n >= SMALL_JOB_BATCH && self.pixel_weight * self.triangle_area < SMALL_JOB_PIXELS * n as f64)
+        full
+    }
+
+    /// Whether the batch is to be binned: its draw may be, it has
+    /// [`BINNED_MIN_JOBS`] jobs or more, and they are scattered.
+    fn to_bin(&self) -> bool {
+        self.binned && self.jobs.len() >= BINNED_MIN_JOBS && self.scattered.unwrap_or_else(|| scattered(&self.jobs))
     }
 
     /// Stores the consumed attributes of `v` (of a back face under two-sided
@@ -701,6 +716,7 @@ impl JobList {
         self.jobs.clear();
         self.attrs.clear();
         self.triangle_area = 0.0;
+        self.scattered = None;
     }
 
     /// Empties the list for a draw of another attribute mask and pixel
@@ -788,6 +804,34 @@ const BINNED_JOB_BATCH: usize = 65_536;
 /// that each of them reaches. Four fullscreen quads in four draws at 2048²
 /// and 4096², one thread: 3–4 % slower binned.
 const BINNED_MIN_JOBS: usize = 64;
+
+/// The mean move of a batch's triangles from one to the next, in rows, up
+/// to which the batch is not binned ([`scattered`]).
+const COHERENT_ROW_JUMP: f64 = 32.0;
+
+/// Whether the triangles of `jobs` jump about the rows: from one to the
+/// next, the first rows of their bounding boxes move by more than
+/// [`COHERENT_ROW_JUMP`] on average. A mesh drawn in its order moves along
+/// its rows, in the cache without bands (binned, the 50,000-triangle
+/// meshes at 2048² drew 6–11 % slower); a soup of triangles in no order
+/// does not. (Summed as each triangle was added, the 100,000 triangles
+/// drew 3 % slower; here it is one pass over a batch's jobs, once.)
+fn scattered(jobs: &[Job]) -> bool {
+    let (mut jumps, mut last, mut triangles) = (0.0f64, None::<f64>, 0usize);
+    for job in jobs {
+        if let Job::Triangle(t) = job {
+            let y0 = triangle_bounds(t).2;
+            if y0.is_finite() {
+                if let Some(l) = last {
+                    jumps += (y0 - l).abs();
+                }
+                last = Some(y0);
+                triangles += 1;
+            }
+        }
+    }
+    jumps > COHERENT_ROW_JUMP * triangles as f64
+}
 
 /// Primitives gathered before they are rasterized together.
 const JOB_BATCH: usize = 4096;
@@ -1119,8 +1163,8 @@ impl<'scope, 'env> Batches<'scope, 'env> {
     /// leaving `jobs` empty.
     fn submit(&mut self, jobs: &mut JobList, last: bool) {
         self.submitted += 1;
-        // A binned draw shares each batch's bands between the threads.
-        if self.worker.is_none() && !last && self.submitted >= 2 && thread_count() > 1 && self.target.cache_rows.is_none() {
+        // A binned batch's bands are shared between the threads.
+        if self.worker.is_none() && !last && self.submitted >= 2 && thread_count() > 1 && !jobs.to_bin() {
             self.start_worker();
         }
         if let Some(w) = &self.worker {
@@ -1244,7 +1288,7 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &RenderTa
     // The weight the batch was gathered with, taken once per draw.
     let weight = jobs.pixel_weight;
     let work: f64 = if one_thread() { 0.0 } else { weight * jobs.jobs.iter().map(|j| job_area(j, &rect)).sum::<f64>() };
-    if let Some(rows) = t.cache_rows.filter(|&r| r > 0 && y1 > y0 && jobs.len() >= BINNED_MIN_JOBS) {
+    if let Some(rows) = t.cache_rows.filter(|&r| r > 0 && y1 > y0 && jobs.to_bin()) {
         let cuts: Vec<(i32, i32)> = (y0..y1).step_by(rows as usize).map(|b0| (b0, b0.saturating_add(rows).min(y1))).collect();
         let bins = bin_triangles(&jobs.jobs, y0, rows, cuts.len());
         let n = threads_for(work).min(cuts.len());
