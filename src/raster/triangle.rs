@@ -577,8 +577,8 @@ crate::cpu::multiversioned! {
     /// overwritten by the next run (or never read), so that a run of a few
     /// fragments is one vector operation rather than a loop of its own.
     /// The same exact `f64` sums as [`barycentric`]'s where its values are
-    /// small, so the same bits; a run whose values are not, or whose last
-    /// eight would pass the end of the arrays, goes to [`barycentric`].
+    /// small, so the same bits; a run whose values are not goes to
+    /// [`barycentric`].
     fn packed_barycentric(e: &[Edge; 3], segments: &[Segment], inv_area: f64, l1: &mut [f64; SPAN_MAX], l2: &mut [f64; SPAN_MAX]) {
         let mut first = 0;
         for s in segments {
@@ -590,13 +590,24 @@ crate::cpu::multiversioned! {
             }
             for (edge, out) in [(&e[1], &mut *l1), (&e[2], &mut *l2)] {
                 let (w, step) = (edge.at(x, y), edge.step_x());
-                let end = first + n.next_multiple_of(8);
-                if end <= SPAN_MAX && exact_in_f64(w, step, n.next_multiple_of(8)) {
+                let padded = n.next_multiple_of(8);
+                if exact_in_f64(w, step, padded) {
                     let (wf, sf) = (w as f64, step as f64);
-                    for (chunk, lanes) in out[first..end].chunks_exact_mut(8).zip(LANE.chunks_exact(8)) {
+                    // Whole chunks up to the arrays' end; a last one that
+                    // would pass it is made in a chunk of its own and its
+                    // run's part copied (n < padded ≤ SPAN_MAX there).
+                    let whole = if first + padded <= SPAN_MAX { padded } else { n & !7 };
+                    for (chunk, lanes) in out[first..first + whole].chunks_exact_mut(8).zip(LANE.chunks_exact(8)) {
                         for (o, &k) in chunk.iter_mut().zip(lanes) {
                             *o = (wf + k * sf) * inv_area;
                         }
+                    }
+                    if whole < n {
+                        let mut tail = [0.0f64; 8];
+                        for (o, &k) in tail.iter_mut().zip(&LANE[whole..whole + 8]) {
+                            *o = (wf + k * sf) * inv_area;
+                        }
+                        out[first + whole..first + n].copy_from_slice(&tail[..n - whole]);
                     }
                 } else {
                     barycentric(w, step, inv_area, &mut out[first..first + n]);
