@@ -814,8 +814,8 @@ const COHERENT_ROW_JUMP: f64 = 32.0;
 /// [`COHERENT_ROW_JUMP`] on average. A mesh drawn in its order moves along
 /// its rows, in the cache without bands (binned, the 50,000-triangle
 /// meshes at 2048² drew 6–11 % slower); a soup of triangles in no order
-/// does not. (Summed as each triangle was added, the 100,000 triangles
-/// drew 3 % slower; here it is one pass over a batch's jobs, once.)
+/// does not. One pass over a batch's jobs, once a batch would be full
+/// (not a sum kept as each triangle is added, which costs every draw).
 fn scattered(jobs: &[Job]) -> bool {
     let (mut jumps, mut last, mut triangles) = (0.0f64, None::<f64>, 0usize);
     for job in jobs {
