@@ -239,8 +239,10 @@ impl Row<'_> {
         self.flush_pack(sink, &mut pack);
     }
 
-    /// Sends `pack`'s rows as one packed span and empties it. Not inlined:
-    /// its three callers in the packing loop made the loop slower.
+    /// Sends `pack`'s rows as one packed span and empties it. Out of line,
+    /// so that the packing loop, which calls it from three places, stays
+    /// small (inlined thrice: within noise, 100,000 triangles at 1024²
+    /// 106.9 against 103.5 ms, the lit mesh 27.4 against 27.9).
     #[inline(never)]
     fn flush_pack(&mut self, sink: &mut impl FragmentSink, pack: &mut Pack) {
         let segments = &pack.segments[..pack.rows];

@@ -1276,10 +1276,11 @@ fn pixel_weight(fs: &FragmentState, textures: &TextureSetup) -> f64 {
 /// drawn by one thread (its own first, then any left) with every job
 /// clipped to it, in submission order, so the result is the same for any
 /// number of threads (each pixel sees the same fragments in the same order).
-/// A batch of a binned draw ([`cache_band_rows`]; of at least
-/// [`BINNED_MIN_JOBS`] jobs) is cut into bands whose rows fit the cache,
-/// on any number of threads, each drawing only the triangles that may
-/// reach it ([`bin_triangles`]).
+/// A batch to be binned ([`JobList::to_bin`]: on a framebuffer larger
+/// than the cache, [`cache_band_rows`], at least [`BINNED_MIN_JOBS`]
+/// scattered jobs) is cut into bands whose rows fit the cache, on any
+/// number of threads, each drawing only the jobs that may reach it
+/// ([`bin_triangles`]).
 /// Returns the samples that passed (for occlusion queries).
 fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &RenderTarget) -> u64 {
     let all = PixelRect { x0: i32::MIN, y0: i32::MIN, x1: i32::MAX, y1: i32::MAX };
