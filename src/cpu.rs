@@ -211,24 +211,28 @@ pub(crate) use multiversioned;
 /// faulted on).
 #[inline(always)]
 pub fn prefetch<T>(p: *const T) {
+    prefetch_to::<TO_L1, T>(p);
+}
+
+/// [`prefetch`] into the second-level cache, not the first: for more
+/// memory than that holds.
+#[inline(always)]
+pub fn prefetch_l2<T>(p: *const T) {
+    prefetch_to::<TO_L2, T>(p);
+}
+
+/// The prefetch hints `_MM_HINT_T0` and `_MM_HINT_T1`.
+const TO_L1: i32 = 3;
+const TO_L2: i32 = 2;
+
+/// The prefetch instruction with hint `HINT` (none off x86-64).
+#[inline(always)]
+fn prefetch_to<const HINT: i32, T>(p: *const T) {
     #[cfg(target_arch = "x86_64")]
     // SAFETY: a prefetch reads nothing architecturally visible and does not
     // fault, whatever the address.
     unsafe {
-        std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(p.cast());
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = p;
-}
-
-/// A hint that the cache line at `p` is read soon, into the second-level
-/// cache (not the first: for more memory than that holds).
-#[inline(always)]
-pub fn prefetch_l2<T>(p: *const T) {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: as for `prefetch`.
-    unsafe {
-        std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T1 }>(p.cast());
+        std::arch::x86_64::_mm_prefetch::<HINT>(p.cast());
     }
     #[cfg(not(target_arch = "x86_64"))]
     let _ = p;
@@ -236,6 +240,12 @@ pub fn prefetch_l2<T>(p: *const T) {
 
 #[cfg(test)]
 mod tests {
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn prefetch_hints_are_the_intrinsics() {
+        assert_eq!((super::TO_L1, super::TO_L2), (std::arch::x86_64::_MM_HINT_T0, std::arch::x86_64::_MM_HINT_T1));
+    }
+
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn simd_detection_agrees_with_the_standard_library() {

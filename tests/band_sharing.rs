@@ -12,11 +12,7 @@ use softgl::*;
 /// Small triangles (about 10–40 pixels) with their corners' rows in
 /// `rows`: positions (x, y, z) and RGBA colours, from a fixed seed.
 fn triangles(seed: u64, n: usize, width: f32, rows: (f32, f32)) -> (Vec<f32>, Vec<u8>) {
-    let mut s = seed;
-    let mut next = move || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (s >> 33) as f32 / (1u64 << 31) as f32
-    };
+    let mut next = uniform_from(seed);
     let (mut xyz, mut rgba) = (Vec::new(), Vec::new());
     for _ in 0..n {
         let (cx, cy) = (next() * width, rows.0 + next() * (rows.1 - rows.0));
@@ -49,14 +45,7 @@ fn draw(off: &Offscreen, xyz: &[f32], rgba: &[u8], per_draw: usize) -> Vec<u8> {
 
 #[test]
 fn shared_band_draws_give_the_bytes_of_single_batch_draws_wherever_the_rows_are_cut() {
-    std::env::set_var("SOFTGL_THREADS", "2");
-    let off = Offscreen::new(256, 256);
-    off.pixel_projection();
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
+    let off = two_thread_blended_arrays(256, 256);
     // Everywhere, then only near the bottom and only near the top, so that
     // the measured times pull the cut one way and then the other.
     let scenes = [(1, (0.0, 256.0)), (2, (0.0, 40.0)), (3, (200.0, 256.0)), (4, (0.0, 256.0))];

@@ -18,11 +18,7 @@ const HEIGHT: i32 = 1024;
 /// framebuffer's edges, with positions (x, y, z) and RGBA colours, from a
 /// fixed seed.
 fn triangles(seed: u64, n: usize) -> (Vec<f32>, Vec<u8>) {
-    let mut s = seed;
-    let mut next = move || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (s >> 33) as f32 / (1u64 << 31) as f32
-    };
+    let mut next = uniform_from(seed);
     let (mut xyz, mut rgba) = (Vec::new(), Vec::new());
     for _ in 0..n {
         let (cx, cy) = (next() * (WIDTH + 100) as f32 - 50.0, next() * (HEIGHT + 100) as f32 - 50.0);
@@ -75,14 +71,7 @@ fn picture(off: &Offscreen, xyz: &[f32], rgba: &[u8], halves: bool) -> Vec<u8> {
 
 #[test]
 fn binned_draws_give_the_bytes_of_unbinned_draws() {
-    std::env::set_var("SOFTGL_THREADS", "2");
-    let off = Offscreen::new(WIDTH, HEIGHT);
-    off.pixel_projection();
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
+    let off = two_thread_blended_arrays(WIDTH, HEIGHT);
     // More triangles than a binned batch holds (65,536), so that the
     // draw is binned batch by batch.
     let (xyz, rgba) = triangles(7, 70_000);

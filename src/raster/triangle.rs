@@ -902,30 +902,29 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_mid_sized_triangle_goes_as_packed_spans_of_several_rows() {
+    /// A shaded triangle with corners `xy` drawn into 64 × 64 pixels by a
+    /// sink that packs spans; and the rows it reached.
+    fn packed_triangle(xy: [(f64, f64); 3]) -> (Recorder, std::collections::BTreeSet<i32>) {
         let attrs = [[10.0, 20.0, 30.0, 255.0], [200.0, 20.0, 30.0, 255.0], [10.0, 90.0, 30.0, 255.0]];
-        let xy = [(5.3, 4.1), (44.7, 9.6), (20.2, 47.9)];
         let c = [0, 1, 2].map(|i| Corner { x: xy[i].0, y: xy[i].1, z: 0.5, inv_w: 1.0, attrs: &attrs[i] });
         let mask = AttrMask::new(&[(slot::COLOR, slot::COLOR + 4)]);
         let rect = PixelRect { x0: 0, y0: 0, x1: 64, y1: 64 };
         let mut r = Recorder { span: Box::new(Span::new()), packs: true, ..Recorder::default() };
         rasterize([&c[0], &c[1], &c[2]], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
-        let rows = r.fragments.iter().map(|f| f.1).collect::<std::collections::BTreeSet<_>>();
+        let rows = r.fragments.iter().map(|f| f.1).collect();
+        (r, rows)
+    }
+
+    #[test]
+    fn a_mid_sized_triangle_goes_as_packed_spans_of_several_rows() {
+        let (r, rows) = packed_triangle([(5.3, 4.1), (44.7, 9.6), (20.2, 47.9)]);
         assert!(rows.len() > 40 && r.fragments.len() > 700, "{} rows, {} fragments", rows.len(), r.fragments.len());
         assert!(r.packed >= r.fragments.len().div_ceil(SPAN_MAX) && r.packed < rows.len() / 2, "{} packed spans for {} rows", r.packed, rows.len());
     }
 
     #[test]
     fn a_small_triangle_goes_as_one_packed_span() {
-        let attrs = [[10.0, 20.0, 30.0, 255.0], [200.0, 20.0, 30.0, 255.0], [10.0, 90.0, 30.0, 255.0]];
-        let xy = [(10.2, 10.1), (17.9, 10.6), (12.4, 16.3)];
-        let c = [0, 1, 2].map(|i| Corner { x: xy[i].0, y: xy[i].1, z: 0.5, inv_w: 1.0, attrs: &attrs[i] });
-        let mask = AttrMask::new(&[(slot::COLOR, slot::COLOR + 4)]);
-        let rect = PixelRect { x0: 0, y0: 0, x1: 64, y1: 64 };
-        let mut r = Recorder { span: Box::new(Span::new()), packs: true, ..Recorder::default() };
-        rasterize([&c[0], &c[1], &c[2]], rect, &mask, None, &mut TriangleScratch::new(), &mut r);
-        let rows = r.fragments.iter().map(|f| f.1).collect::<std::collections::BTreeSet<_>>();
+        let (r, rows) = packed_triangle([(10.2, 10.1), (17.9, 10.6), (12.4, 16.3)]);
         assert!(rows.len() > 2 && r.fragments.len() > 10, "{} rows, {} fragments", rows.len(), r.fragments.len());
         assert_eq!(r.packed, 1);
     }

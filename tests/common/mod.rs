@@ -74,3 +74,31 @@ pub fn texture_2d(width: i32, height: i32, texels: &[u8], filter: GLenum, env_mo
     glEnable(GL_TEXTURE_2D);
     name
 }
+
+/// Numbers in [0, 1) from a fixed seed (a 64-bit linear congruential
+/// generator's top bits), for test scenes that must be the same every run.
+pub fn uniform_from(seed: u64) -> impl FnMut() -> f32 {
+    let mut s = seed;
+    move || {
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (s >> 33) as f32 / (1u64 << 31) as f32
+    }
+}
+
+/// A pixel-exact context of `width` × `height` on two threads, depth-tested
+/// and blended (so both the order of fragments and which ones pass
+/// matter), drawing coloured vertex arrays: the set-up of the tests that
+/// compare ways of sharing a draw between threads. (Each such test file is
+/// a process of its own, so `SOFTGL_THREADS=2` set here holds for every
+/// draw in it.)
+pub fn two_thread_blended_arrays(width: i32, height: i32) -> Offscreen {
+    std::env::set_var("SOFTGL_THREADS", "2");
+    let off = Offscreen::new(width, height);
+    off.pixel_projection();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    off
+}
