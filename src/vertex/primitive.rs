@@ -640,6 +640,12 @@ impl JobList {
         list
     }
 
+    /// A new list for the same draw as this one (its mask, pixel weight
+    /// and binning), empty.
+    fn empty_like(&self) -> Self {
+        JobList { binned: self.binned, ..JobList::new(self.mask, self.pixel_weight) }
+    }
+
     /// A list with no memory reserved.
     fn new_empty(mask: AttrMask, pixel_weight: f64) -> Self {
         let mut sources = [[0; slot::COUNT]; 2];
@@ -1168,7 +1174,7 @@ impl<'scope, 'env> Batches<'scope, 'env> {
             self.start_worker();
         }
         if let Some(w) = &self.worker {
-            let next = self.spare.pop().or_else(|| w.emptied.try_recv().ok()).unwrap_or_else(|| JobList::new(jobs.mask, jobs.pixel_weight));
+            let next = self.spare.pop().or_else(|| w.emptied.try_recv().ok()).unwrap_or_else(|| jobs.empty_like());
             let batch = std::sync::Arc::new(std::mem::replace(jobs, next));
             let t = std::time::Instant::now();
             // A worker that panicked takes no more batches, and its band
