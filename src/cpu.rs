@@ -126,7 +126,10 @@ fn cpu_simd() -> Simd {
 /// body in it cost a full prologue and epilogue per call.
 /// In the body, the constant `WIDE` says whether it is a wide copy (true
 /// in the AVX2 and AVX-512 ones, which have SSE4.1's rounding), for helpers whose best exact form differs between the two,
-/// such as [`crate::numeric::floor_on`].
+/// such as [`crate::numeric::floor_on`]; the constant `AVX512` whether it
+/// is the AVX-512 copy, for helpers written with its intrinsics (masked
+/// loads and stores, [`crate::fragment::runs`]), which the other copies
+/// leave out.
 ///
 /// Written `multiversioned! { avx512 if COND; fn ... }`, the AVX-512 copy
 /// runs only where COND (an expression of the arguments) holds, the AVX2
@@ -161,25 +164,25 @@ macro_rules! multiversioned {
         #[inline]
         $vis fn $name $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
             #[inline(always)]
-            fn body<const WIDE: bool $($(, const $g: $gt)*)?> ($($arg: $ty),*) $(-> $ret)? $body
+            fn body<const WIDE: bool, const AVX512: bool $($(, const $g: $gt)*)?> ($($arg: $ty),*) $(-> $ret)? $body
 
             #[cfg(target_arch = "x86_64")]
             #[target_feature(enable = "avx2")]
             #[inline(never)]
             unsafe fn avx2 $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
-                body::<true $($(, $g)*)?> ($($arg),*)
+                body::<true, false $($(, $g)*)?> ($($arg),*)
             }
 
             #[cfg(target_arch = "x86_64")]
             #[target_feature(enable = "avx2,avx512f,avx512dq,avx512bw,avx512vl")]
             #[inline(never)]
             unsafe fn avx512 $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
-                body::<true $($(, $g)*)?> ($($arg),*)
+                body::<true, true $($(, $g)*)?> ($($arg),*)
             }
 
             #[inline(never)]
             fn baseline $(<$(const $g: $gt),*>)? ($($arg: $ty),*) $(-> $ret)? {
-                body::<false $($(, $g)*)?> ($($arg),*)
+                body::<false, false $($(, $g)*)?> ($($arg),*)
             }
 
             /// The first call: decides the copy, then runs it.

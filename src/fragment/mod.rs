@@ -29,6 +29,7 @@ pub mod fog;
 pub mod generic;
 pub mod logic_op;
 pub mod rgba8;
+pub mod runs;
 pub mod stencil;
 pub mod texturing;
 

@@ -15,7 +15,7 @@
 //! `(s·fs + d·fd) / 255²` rounds to `(s·fs + d·fd + 127) / 255` (no ties:
 //! 255 is odd), clamped to [0, 255].
 
-use super::{depth, FragmentState, Segment, Span, SPAN_MAX};
+use super::{depth, runs, FragmentState, Segment, Span, SPAN_MAX};
 use crate::vertex::slot;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
@@ -286,7 +286,7 @@ crate::cpu::multiversioned! {
         // at 1024², thirty deep, 690 → 635 ms on one thread. (Tested
         // before the colours are converted, such spans cost less and the
         // others more: the meshes of 50,000 triangles 2 % slower.)
-        if DEPTH && !packed_depth_test(fb, fs, span, len, stored, live, segments) {
+        if DEPTH && !packed_depth_test::<AVX512>(fb, fs, span, len, stored, live, segments) {
             return 0;
         }
         let Some(cb) = fb.color.as_mut() else { return 0 };
@@ -297,9 +297,7 @@ crate::cpu::multiversioned! {
         let out: &[[u32; SPAN_MAX]; 4] = match (&fs.blend, BLEND) {
             (Some(b), true) => {
                 for (first, x0, y, n) in runs(segments, len) {
-                    for (w, px) in words[first..first + n].iter_mut().zip(cb.row_mut(y)[4 * x0..4 * (x0 + n)].chunks_exact(4)) {
-                        *w = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-                    }
+                    runs::load_pixels::<AVX512>(&mut words[first..first + n], &cb.row_mut(y)[4 * x0..4 * (x0 + n)]);
                 }
                 let [d0, d1, d2, d3] = dst;
                 let channels = d0[..len].iter_mut().zip(&mut d1[..len]).zip(&mut d2[..len]).zip(&mut d3[..len]);
@@ -318,12 +316,7 @@ crate::cpu::multiversioned! {
             *w = pack(&shift, [r, g, b, a]);
         }
         for (first, x0, y, n) in runs(segments, len) {
-            let pixels = cb.row_mut(y)[4 * x0..4 * (x0 + n)].chunks_exact_mut(4).zip(&words[first..first + n]).zip(&live[first..first + n]);
-            for ((px, &w), &l) in pixels {
-                if l {
-                    px.copy_from_slice(&w.to_le_bytes());
-                }
-            }
+            runs::store_live_pixels::<AVX512>(&mut cb.row_mut(y)[4 * x0..4 * (x0 + n)], &words[first..first + n], &live[first..first + n]);
         }
         live[..len].iter().filter(|&&l| l).count() as u32
     }
@@ -334,20 +327,16 @@ crate::cpu::multiversioned! {
 /// back (unchanged where a test failed). Whether any fragment is still
 /// live (true without a test or a depth buffer).
 #[inline(always)]
-fn packed_depth_test(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, len: usize, stored: &mut [u32; SPAN_MAX], live: &mut [bool; SPAN_MAX], segments: &[Segment]) -> bool {
+fn packed_depth_test<const AVX512: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, len: usize, stored: &mut [u32; SPAN_MAX], live: &mut [bool; SPAN_MAX], segments: &[Segment]) -> bool {
     let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) else { return true };
     let conv = db.to_fixed_fn();
     for (first, x0, y, n) in runs(segments, len) {
-        for (s, &d) in stored[first..first + n].iter_mut().zip(&db.row_mut(y)[x0..x0 + n]) {
-            *s = d;
-        }
+        runs::copy_words::<AVX512>(&mut stored[first..first + n], &db.row_mut(y)[x0..x0 + n]);
     }
     depth::test_span(dt, &conv, &span.z[..len], &mut stored[..len], &mut live[..len]);
     if dt.write {
         for (first, x0, y, n) in runs(segments, len) {
-            for (d, &s) in db.row_mut(y)[x0..x0 + n].iter_mut().zip(&stored[first..first + n]) {
-                *d = s;
-            }
+            runs::copy_words::<AVX512>(&mut db.row_mut(y)[x0..x0 + n], &stored[first..first + n]);
         }
     }
     live[..len].contains(&true)
