@@ -260,15 +260,20 @@ fn runs(segments: &[Segment], len: usize) -> impl Iterator<Item = (usize, usize,
 }
 
 crate::cpu::multiversioned! {
-    avx512 if span.len >= crate::cpu::WIDE_SPAN;
     /// [`process_span`] for a packed span, the fragments of each of
     /// `segments` at consecutive pixels of its row
     /// ([`crate::fragment::FragmentSink::flush_packed`]; a small
     /// primitive's rows, no pixel twice): every loop that computes runs
     /// once over the whole span, element-wise as there, and only the
-    /// buffers' loads and stores go run by run, so the bytes are those of
-    /// the runs sent one by one. Returns how many fragments passed the
-    /// alpha and depth tests.
+    /// buffers' loads and stores go run by run ([`runs`]), so the bytes
+    /// are those of the runs sent one by one. Returns how many fragments
+    /// passed the alpha and depth tests.
+    ///
+    /// The AVX-512 copy runs at any length where the CPU has it (not only
+    /// from [`crate::cpu::WIDE_SPAN`] fragments, as `process_span`): its
+    /// masked run loads and stores pay for the wider loops' set-up. One
+    /// thread, fastest of 60 alternating frames: the mesh of 50,000
+    /// triangles 17.5 → 16.4 ms, the 100,000 triangles 71.7 → 67.1 ms.
     pub fn process_packed<const DEPTH: bool, const BLEND: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work, segments: &[Segment]) -> u32 {
         let Some(layout) = fb.color.as_ref().map(|c| c.layout) else { return 0 };
         let len = span.len.min(SPAN_MAX);
