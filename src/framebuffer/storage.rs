@@ -8,6 +8,7 @@
 
 use std::ops::{Deref, DerefMut};
 
+use super::prefault::HUGE_PAGE;
 use crate::ffi::boundary::ExternalSlice;
 
 #[derive(Debug)]
@@ -19,8 +20,6 @@ pub enum Storage<T> {
     View(ExternalSlice<T>),
 }
 
-/// The size of a transparent huge page on x86-64 and most 64-bit Linux.
-const HUGE_PAGE: usize = 2 << 20;
 
 impl Storage<u32> {
     /// `n` zeros. A buffer of at least two huge pages starts on a huge-page
@@ -39,26 +38,9 @@ impl Storage<u32> {
         let addr = vec.as_ptr() as usize;
         let start = (addr.next_multiple_of(HUGE_PAGE) - addr) / std::mem::size_of::<u32>();
         let start = start.min(pad);
-        advise_huge_pages(&vec[start..start + n]);
+        super::prefault::advise_huge_pages(&vec[start..start + n]);
         Storage::Aligned { vec, start, len: n }
     }
-}
-
-/// Asks for huge pages over the whole huge pages of `s` (no effect
-/// elsewhere, and none if the kernel declines).
-fn advise_huge_pages<T>(s: &[T]) {
-    #[cfg(target_os = "linux")]
-    {
-        let begin = s.as_ptr() as usize;
-        let end = (begin + std::mem::size_of_val(s)) & !(HUGE_PAGE - 1);
-        if end > begin && begin % HUGE_PAGE == 0 {
-            // SAFETY: the range lies inside `s`'s allocation; the advice
-            // changes how its pages are backed, never their contents.
-            unsafe { libc::madvise(begin as *mut libc::c_void, end - begin, libc::MADV_HUGEPAGE) };
-        }
-    }
-    #[cfg(not(target_os = "linux"))]
-    let _ = s;
 }
 
 impl<T> Deref for Storage<T> {
