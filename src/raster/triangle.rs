@@ -645,11 +645,16 @@ crate::cpu::multiversioned! {
 }
 
 crate::cpu::multiversioned! {
-    avx512 if len >= crate::cpu::WIDE_SPAN;
     /// Fills the first `len` fragments of the span from their barycentric
     /// weights (1 − l1 − l2, l1, l2), which it replaces by the
     /// perspective-correct ones. Each value is a function of its own
     /// pixel's weights only, so every loop here is element-wise.
+    ///
+    /// The AVX-512 copy runs at any length where the CPU has it (not only
+    /// from [`crate::cpu::WIDE_SPAN`] fragments): one thread, fastest of 50
+    /// alternating frames, the 100,000 triangles 68.2 → 59.2 ms, the lit
+    /// mesh 19.1 → 18.1, the mesh 16.4 → 15.3; the textured fill 27.4 →
+    /// 26.7, the billboards and DOT3 within 2 % either way.
     fn fill_span(it: &Interpolation, span: &mut Span, len: usize, l1: &mut [f64; SPAN_MAX], l2: &mut [f64; SPAN_MAX]) {
         // Without the weights (nothing varies and z is not read) the
         // loops below only fill constants.
