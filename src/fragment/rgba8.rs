@@ -381,6 +381,23 @@ crate::cpu::multiversioned! {
     fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], constant: Constancy, d: &[[u32; SPAN_MAX]; 4], len: usize, factors: &mut [[u32; SPAN_MAX]; 2], out: &mut [[u32; SPAN_MAX]; 4]) {
         let s_constant = constant.color;
         let [sf, df] = factors;
+        if !(constant.alpha || constant.color) && alpha_weighted_sum(b) {
+            // Both factors lanes of an alpha, the same for every channel:
+            // made once, then the four channels lane by lane (channel by
+            // channel below, each made a factor lane of its own again: the
+            // textured fill, four layers blended by a varying alpha, 31.1
+            // → 27.1 ms at 1024², one thread, fastest of 50).
+            let (fsl, fdl) = (factor_lane(b.src_rgb, 0, s, d, sf, len), factor_lane(b.dst_rgb, 0, s, d, df, len));
+            let [o0, o1, o2, o3] = out;
+            let outs = o0[..len].iter_mut().zip(&mut o1[..len]).zip(&mut o2[..len]).zip(&mut o3[..len]);
+            let srcs = s[0][..len].iter().zip(&s[1][..len]).zip(&s[2][..len]).zip(&s[3][..len]);
+            let dsts = d[0][..len].iter().zip(&d[1][..len]).zip(&d[2][..len]).zip(&d[3][..len]);
+            for (((((((o0, o1), o2), o3), (((&s0, &s1), &s2), &s3)), (((&d0, &d1), &d2), &d3)), &fs), &fd) in outs.zip(srcs).zip(dsts).zip(fsl).zip(fdl) {
+                let term = |s: u32, d: u32| round255((s * fs) as i32 + (d * fd) as i32) as u32;
+                (*o0, *o1, *o2, *o3) = (term(s0, d0), term(s1, d1), term(s2, d2), term(s3, d3));
+            }
+            return;
+        }
         for c in 0..4 {
             let (fs, fd, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.equation_rgb) } else { (b.src_alpha, b.dst_alpha, b.equation_alpha) };
             let (sc, dc, oc) = (&s[c][..len], &d[c][..len], &mut out[c][..len]);
@@ -490,6 +507,16 @@ fn uniform_factor(f: GLenum, c: usize, s: &[[u32; SPAN_MAX]; 4], constant: Const
     }
 }
 
+/// Whether the blend is `s·f_s + d·f_d` on every channel with factors of
+/// an alpha (source or destination, or one minus it): `glBlendFunc` with
+/// such factors (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, the usual
+/// transparency, among them) and the default equation. Each factor is
+/// then one lane for all four channels (table 4.2).
+fn alpha_weighted_sum(b: &BlendState) -> bool {
+    let of_alpha = |f: GLenum| matches!(f, GL_SRC_ALPHA | GL_ONE_MINUS_SRC_ALPHA | GL_DST_ALPHA | GL_ONE_MINUS_DST_ALPHA);
+    b.equation_rgb == GL_FUNC_ADD && b.equation_alpha == GL_FUNC_ADD && b.src_rgb == b.src_alpha && b.dst_rgb == b.dst_alpha && of_alpha(b.src_rgb) && of_alpha(b.dst_rgb)
+}
+
 /// Whether factor `f` (table 4.2) depends on the source colour alone.
 fn of_source_alone(f: GLenum) -> bool {
     matches!(f, GL_ZERO | GL_ONE | GL_SRC_COLOR | GL_ONE_MINUS_SRC_COLOR | GL_SRC_ALPHA | GL_ONE_MINUS_SRC_ALPHA)
@@ -591,7 +618,14 @@ mod tests {
         (
             0..3usize,
             proptest::option::of((GL_NEVER..=GL_ALWAYS, any::<bool>())),
-            proptest::option::of(([0..11usize, 0..10usize, 0..11usize, 0..10usize], [0..5usize, 0..5usize])),
+            // Separate functions and equations for colour and alpha; one
+            // function and equation for both (glBlendFunc's); and one of
+            // alpha factors, added (the usual transparency).
+            proptest::option::of(prop_oneof![
+                2 => ([0..11usize, 0..10usize, 0..11usize, 0..10usize], [0..5usize, 0..5usize]),
+                1 => (0..11usize, 0..10usize, 0..5usize).prop_map(|(s, d, e)| ([s, d, s, d], [e, e])),
+                1 => (6..10usize, 6..10usize).prop_map(|(s, d)| ([s, d, s, d], [0, 0])),
+            ]),
             proptest::option::of((GL_NEVER..=GL_ALWAYS, prop_oneof![(0u32..=255).prop_map(|k| k as f32 / 255.0), -0.5f32..1.5])),
             proptest::collection::vec(any::<u8>(), 4 * n),
             proptest::collection::vec(any::<u32>(), n),
