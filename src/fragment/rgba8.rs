@@ -381,13 +381,15 @@ crate::cpu::multiversioned! {
     fn blend_span(b: &BlendState, s: &[[u32; SPAN_MAX]; 4], constant: Constancy, d: &[[u32; SPAN_MAX]; 4], len: usize, factors: &mut [[u32; SPAN_MAX]; 2], out: &mut [[u32; SPAN_MAX]; 4]) {
         let s_constant = constant.color;
         let [sf, df] = factors;
-        if !(constant.alpha || constant.color) && alpha_weighted_sum(b) {
-            // Both factors lanes of an alpha, the same for every channel:
-            // made once, then the four channels lane by lane (channel by
-            // channel below, each made a factor lane of its own again: the
-            // textured fill, four layers blended by a varying alpha, 31.1
-            // → 27.1 ms at 1024², one thread, fastest of 50).
-            let (fsl, fdl) = (factor_lane(b.src_rgb, 0, s, d, sf, len), factor_lane(b.dst_rgb, 0, s, d, df, len));
+        if !s_constant && alpha_weighted_sum(b) {
+            // Both factors lanes of an alpha, the same for every channel
+            // (filled with its value where it is uniform): made once, then
+            // the four channels lane by lane. Channel by channel below, each
+            // made its factor lanes again, or took its uniform factors
+            // again: one thread at 1024², fastest of 50, the textured
+            // fill, four layers blended by a varying alpha, 31.1 → 27.1 ms,
+            // the blended fill, eight layers of one alpha each, 11.6 → 10.4.
+            let (fsl, fdl) = (alpha_factor_lane(b.src_rgb, s, d, constant, sf, len), alpha_factor_lane(b.dst_rgb, s, d, constant, df, len));
             let [o0, o1, o2, o3] = out;
             let outs = o0[..len].iter_mut().zip(&mut o1[..len]).zip(&mut o2[..len]).zip(&mut o3[..len]);
             let srcs = s[0][..len].iter().zip(&s[1][..len]).zip(&s[2][..len]).zip(&s[3][..len]);
@@ -515,6 +517,20 @@ fn uniform_factor(f: GLenum, c: usize, s: &[[u32; SPAN_MAX]; 4], constant: Const
 fn alpha_weighted_sum(b: &BlendState) -> bool {
     let of_alpha = |f: GLenum| matches!(f, GL_SRC_ALPHA | GL_ONE_MINUS_SRC_ALPHA | GL_DST_ALPHA | GL_ONE_MINUS_DST_ALPHA);
     b.equation_rgb == GL_FUNC_ADD && b.equation_alpha == GL_FUNC_ADD && b.src_rgb == b.src_alpha && b.dst_rgb == b.dst_alpha && of_alpha(b.src_rgb) && of_alpha(b.dst_rgb)
+}
+
+/// The lane of factor `f`, a factor of an alpha ([`alpha_weighted_sum`]),
+/// for every channel: [`factor_lane`]'s, or its uniform value
+/// ([`uniform_factor`]) in every lane of `out`.
+#[inline(always)]
+fn alpha_factor_lane<'a>(f: GLenum, s: &'a [[u32; SPAN_MAX]; 4], d: &'a [[u32; SPAN_MAX]; 4], constant: Constancy, out: &'a mut [u32; SPAN_MAX], len: usize) -> &'a [u32] {
+    match uniform_factor(f, 0, s, constant, len) {
+        Some(v) => {
+            out[..len].fill(v);
+            &out[..len]
+        }
+        None => factor_lane(f, 0, s, d, out, len),
+    }
 }
 
 /// Whether factor `f` (table 4.2) depends on the source colour alone.
