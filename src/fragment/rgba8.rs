@@ -372,8 +372,10 @@ pub fn store_run(fb: &mut Framebuffer, color: [f64; 4], x: i32, y: i32, len: usi
 
 crate::cpu::multiversioned! {
     avx512 if len >= crate::cpu::WIDE_SPAN;
-    /// The blend of a span, channel by channel: the integer form of the
-    /// module's contract, `(s·fs ± d·fd + 127) / 255` clamped.
+    /// The blend of a span, channel by channel (all four lane by lane
+    /// where one pair of alpha factors serves every channel,
+    /// [`alpha_weighted_sum`]): the integer form of the module's contract,
+    /// `(s·fs ± d·fd + 127) / 255` clamped.
     /// `factors` is working memory; the result goes to `out`.
     /// `constant`: which channels of `s` hold the same value at every lane
     /// (a flat or one-colour primitive, or one alpha under shaded colours),
