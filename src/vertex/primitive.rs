@@ -158,6 +158,15 @@ impl<'a> Sequence<'a> {
         out.extend((0..self.len()).map(|i| *self.at(i)));
     }
 
+    /// Where the `i`th vertex is in the store: `order[i]`, or `i`.
+    #[inline]
+    fn index(&self, i: usize) -> u32 {
+        match self.order {
+            Some(o) => o[i],
+            None => i as u32,
+        }
+    }
+
     /// The `i`th vertex (`i` below [`Self::len`]).
     #[inline]
     fn at(&self, i: usize) -> &'a Vertex {
@@ -237,6 +246,9 @@ impl Context {
         };
         jobs.binned = cache_rows.is_some();
         let (chunk, order) = (&mut kept.vertices, &mut kept.order);
+        // Triangles that share their vertices (strips, fans, quads, and any
+        // indexed sequence) map and pack each vertex once per batch.
+        let mut shared_cache = setup.unclipped_in_place.then(|| kept.shared.get_or_insert_with(SharedVertices::new));
         let fb = &mut self.framebuffer;
         let r = &state.rasterization;
         let stipple = r.polygon_stipple.then_some(&r.polygon_stipple_pattern);
@@ -252,6 +264,12 @@ impl Context {
             let mut scratch = Vec::with_capacity(16);
             let mut win = Vec::with_capacity(16);
             let mut primitives = |vertices: Sequence, jobs: &mut JobList, batches: &mut Batches| {
+                // A sequence of its own: its indices name other vertices.
+                let sharing = mode != GL_TRIANGLES || vertices.order.is_some();
+                let mut shared = shared_cache.as_deref_mut().filter(|_| sharing);
+                if let Some(shared) = shared.as_deref_mut() {
+                    shared.forget();
+                }
                 decompose(mode, vertices.len(), |p| {
                     match p {
                         Primitive::Point(i) => draw_point(&setup, vertices.at(i), jobs),
@@ -271,7 +289,12 @@ impl Context {
                             }
                         }
                         Primitive::Triangle { v, provoking, boundary } => {
-                            if !draw_unclipped_triangle(&setup, v.map(|i| vertices.at(i)), &mut win, jobs) {
+                            let tri = v.map(|i| vertices.at(i));
+                            let drawn = match shared.as_deref_mut() {
+                                Some(shared) => draw_shared_triangle(&setup, tri, v.map(|i| vertices.index(i)), shared, &mut win, jobs),
+                                None => draw_unclipped_triangle(&setup, tri, &mut win, jobs),
+                            };
+                            if !drawn {
                                 poly.clear();
                                 for (k, &i) in v.iter().enumerate() {
                                     let mut vert = *vertices.at(i);
@@ -287,6 +310,10 @@ impl Context {
                     }
                     if jobs.is_full() {
                         batches.submit(jobs, false);
+                        // The next batch packs its vertices afresh.
+                        if let Some(shared) = shared.as_deref_mut() {
+                            shared.forget();
+                        }
                     }
                 });
             };
@@ -359,6 +386,12 @@ fn place_and_face<V: Borrow<Vertex>>(setup: &DrawSetup, poly: &[V], win: &mut Ve
     for v in poly {
         win.push(window_position(v.borrow(), setup.viewport)?);
     }
+    facing(setup, win)
+}
+
+/// A placed polygon's facing (§3.5.1, eq. 3.6) and culling, as
+/// [`place_and_face`] decides them.
+fn facing(setup: &DrawSetup, win: &[Position]) -> Option<bool> {
     let n = win.len();
     let area: f64 = (0..n).map(|i| {
         let (a, b) = (&win[i], &win[(i + 1) % n]);
@@ -415,6 +448,109 @@ fn draw_unclipped_triangle(setup: &DrawSetup, tri: [&Vertex; 3], win: &mut Vec<P
         emit_polygon(setup, &tri, front, win, jobs);
     }
     true
+}
+
+/// [`draw_unclipped_triangle`] for a triangle whose vertices are `keys` in
+/// their sequence's store, with their window positions and packed
+/// attributes taken from `shared` where an earlier triangle of the batch
+/// made them (and put there where not). The same positions, facing and
+/// packed values, so the same jobs; only their attributes are stored once
+/// per vertex. With polygon offset, whose z is the polygon's own, the
+/// triangle packs its vertices itself.
+fn draw_shared_triangle(setup: &DrawSetup, tri: [&Vertex; 3], keys: [u32; 3], shared: &mut SharedVertices, win: &mut Vec<Position>, jobs: &mut JobList) -> bool {
+    if !setup.unclipped_in_place || !tri.iter().all(|v| v.inside.unwrap_or_else(|| setup.planes.surely_inside_polygon(v))) {
+        return false;
+    }
+    win.clear();
+    for (v, &key) in tri.iter().zip(&keys) {
+        let Some(p) = shared.position(key, v, setup.viewport) else { return true };
+        win.push(p);
+    }
+    let Some(front) = facing(setup, win) else { return true };
+    if setup.raster.polygon_offset_enabled[2] {
+        emit_polygon(setup, &tri, front, win, jobs);
+        return true;
+    }
+    let back = setup.two_side && !front;
+    let packed: [Packed; 3] = std::array::from_fn(|k| shared.packed(keys[k], win[k], tri[k], back, jobs));
+    jobs.push_triangle(packed);
+    true
+}
+
+/// Vertices that the triangles of one batch share: a direct-mapped cache,
+/// by index in the sequence's store, of each vertex's window position and
+/// packed attributes (front and back), so that a mesh whose vertices
+/// each start several triangles maps and packs each once per batch, not
+/// once per triangle corner. An entry holds for one sequence and one
+/// batch (`epoch`): a new one of either forgets them all. The meshes of
+/// 50,000 indexed triangles (fastest of 75–90 alternating frames): lit,
+/// 17.0 → 16.0 ms on one thread and 9.90 → 9.57 ms on two; per-vertex
+/// colours, within noise on one thread and 8.96 → 8.51 ms on two.
+struct SharedVertices {
+    entries: Vec<SharedVertex>,
+    epoch: u32,
+}
+
+#[derive(Clone, Copy)]
+struct SharedVertex {
+    index: u32,
+    epoch: u32,
+    position: Position,
+    /// The attributes' offset in the batch, front and back face
+    /// ([`NOT_PACKED`]: not yet).
+    at: [u32; 2],
+}
+
+/// Entries of [`SharedVertices`]: a grid mesh drawn row by row reads a
+/// vertex again about two rows of vertices later.
+const SHARED_VERTICES: usize = 2048;
+const NOT_PACKED: u32 = u32::MAX;
+
+impl SharedVertices {
+    fn new() -> Box<SharedVertices> {
+        let none = SharedVertex { index: 0, epoch: 0, position: Position { x: 0.0, y: 0.0, z: 0.0, inv_w: 0.0 }, at: [NOT_PACKED; 2] };
+        Box::new(SharedVertices { entries: vec![none; SHARED_VERTICES], epoch: 1 })
+    }
+
+    /// A new sequence or batch: every entry is stale.
+    fn forget(&mut self) {
+        self.epoch = self.epoch.wrapping_add(1);
+        if self.epoch == 0 {
+            // Wrapped: entries of the old epoch 1 must not look current.
+            for e in &mut self.entries {
+                e.epoch = 0;
+            }
+            self.epoch = 1;
+        }
+    }
+
+    /// The window position of vertex `key` ([`window_position`]), made
+    /// now unless its entry holds it.
+    fn position(&mut self, key: u32, v: &Vertex, vp: &ViewportMap) -> Option<Position> {
+        let epoch = self.epoch;
+        let e = &mut self.entries[key as usize % SHARED_VERTICES];
+        if e.epoch != epoch || e.index != key {
+            *e = SharedVertex { index: key, epoch, position: window_position(v, vp)?, at: [NOT_PACKED; 2] };
+        }
+        Some(e.position)
+    }
+
+    /// Vertex `key` packed at `position` for a front or back face: its
+    /// entry's packing, else packed now (and kept where the entry is still
+    /// this vertex's; another of the triangle's vertices may have taken it).
+    fn packed(&mut self, key: u32, position: Position, v: &Vertex, back: bool, jobs: &mut JobList) -> Packed {
+        let epoch = self.epoch;
+        let e = &mut self.entries[key as usize % SHARED_VERTICES];
+        let mine = e.epoch == epoch && e.index == key;
+        if mine && e.at[usize::from(back)] != NOT_PACKED {
+            return Packed { x: position.x, y: position.y, z: position.z, inv_w: position.inv_w, at: e.at[usize::from(back)] };
+        }
+        let p = jobs.pack(position, v, back);
+        if mine {
+            e.at[usize::from(back)] = p.at;
+        }
+        p
+    }
 }
 
 /// Hands on a placed polygon (`win` its window positions) as the jobs its
@@ -752,6 +888,9 @@ pub struct DrawScratch {
     /// may copy (`Context::draw_indexed`).
     pub previous: Vec<Vertex>,
     jobs: Option<JobList>,
+    /// The shared-vertex cache of the draws that use one
+    /// ([`SharedVertices`]), made once.
+    shared: Option<Box<SharedVertices>>,
 }
 
 /// The most vertices [`DrawScratch`] keeps memory for: one chunk's, as a
@@ -771,7 +910,7 @@ impl DrawScratch {
 
     /// Itself emptied, its vectors kept unless they grew too large.
     pub fn emptied(self) -> Self {
-        DrawScratch { vertices: kept(self.vertices), order: kept(self.order), previous: kept(self.previous), jobs: self.jobs }
+        DrawScratch { vertices: kept(self.vertices), order: kept(self.order), previous: kept(self.previous), jobs: self.jobs, shared: self.shared }
     }
 }
 
