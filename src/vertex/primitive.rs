@@ -76,7 +76,7 @@ pub(crate) fn to_window(v: &Vertex, vp: &ViewportMap) -> Option<WindowVertex> {
 }
 
 /// A vertex's place in window coordinates (§2.11.1) and its 1/w_c.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 struct Position {
     x: f64,
     y: f64,
@@ -248,7 +248,7 @@ impl Context {
         let (chunk, order) = (&mut kept.vertices, &mut kept.order);
         // Triangles that share their vertices (strips, fans, quads, and any
         // indexed sequence) map and pack each vertex once per batch.
-        let mut shared_cache = setup.unclipped_in_place.then(|| kept.shared.get_or_insert_with(SharedVertices::new));
+        let mut shared_cache: Option<&mut SharedVertices> = setup.unclipped_in_place.then(|| &mut **kept.shared.get_or_insert_with(SharedVertices::new));
         let fb = &mut self.framebuffer;
         let r = &state.rasterization;
         let stipple = r.polygon_stipple.then_some(&r.polygon_stipple_pattern);
@@ -289,12 +289,8 @@ impl Context {
                             }
                         }
                         Primitive::Triangle { v, provoking, boundary } => {
-                            let tri = v.map(|i| vertices.at(i));
-                            let drawn = match shared.as_deref_mut() {
-                                Some(shared) => draw_shared_triangle(&setup, tri, v.map(|i| vertices.index(i)), shared, &mut win, jobs),
-                                None => draw_unclipped_triangle(&setup, tri, &mut win, jobs),
-                            };
-                            if !drawn {
+                            let keyed = shared.as_deref_mut().map(|c| (c, v.map(|i| vertices.index(i))));
+                            if !draw_unclipped_triangle(&setup, v.map(|i| vertices.at(i)), keyed, &mut win, jobs) {
                                 poly.clear();
                                 for (k, &i) in v.iter().enumerate() {
                                     let mut vert = *vertices.at(i);
@@ -440,33 +436,30 @@ fn draw_polygon(setup: &DrawSetup, poly: &mut Vec<Vertex>, scratch: &mut Vec<Ver
 /// the same bytes with `SOFTGL_GENERIC=1`, which turns this off). False
 /// when the triangle does not qualify (the caller then takes
 /// `draw_polygon`).
-fn draw_unclipped_triangle(setup: &DrawSetup, tri: [&Vertex; 3], win: &mut Vec<Position>, jobs: &mut JobList) -> bool {
+///
+/// With `shared`, the vertices are `keys` in their sequence's store, and
+/// their window positions and packed attributes come from the cache
+/// where an earlier triangle of the batch made them (and go there where
+/// not): the same positions, facing and packed values, so the same jobs,
+/// only with each vertex's attributes stored once. Under polygon offset,
+/// whose z is each polygon's own, the triangle packs its vertices itself.
+fn draw_unclipped_triangle(setup: &DrawSetup, tri: [&Vertex; 3], shared: Option<(&mut SharedVertices, [u32; 3])>, win: &mut Vec<Position>, jobs: &mut JobList) -> bool {
     if !setup.unclipped_in_place || !tri.iter().all(|v| v.inside.unwrap_or_else(|| setup.planes.surely_inside_polygon(v))) {
         return false;
     }
-    if let Some(front) = place_and_face(setup, &tri, win) {
-        emit_polygon(setup, &tri, front, win, jobs);
-    }
-    true
-}
-
-/// [`draw_unclipped_triangle`] for a triangle whose vertices are `keys` in
-/// their sequence's store, with their window positions and packed
-/// attributes taken from `shared` where an earlier triangle of the batch
-/// made them (and put there where not). The same positions, facing and
-/// packed values, so the same jobs; only their attributes are stored once
-/// per vertex. With polygon offset, whose z is the polygon's own, the
-/// triangle packs its vertices itself.
-fn draw_shared_triangle(setup: &DrawSetup, tri: [&Vertex; 3], keys: [u32; 3], shared: &mut SharedVertices, win: &mut Vec<Position>, jobs: &mut JobList) -> bool {
-    if !setup.unclipped_in_place || !tri.iter().all(|v| v.inside.unwrap_or_else(|| setup.planes.surely_inside_polygon(v))) {
-        return false;
-    }
+    let Some((shared, keys)) = shared else {
+        if let Some(front) = place_and_face(setup, &tri, win) {
+            emit_polygon(setup, &tri, front, win, jobs);
+        }
+        return true;
+    };
     win.clear();
     for (v, &key) in tri.iter().zip(&keys) {
         let Some(p) = shared.position(key, v, setup.viewport) else { return true };
         win.push(p);
     }
     let Some(front) = facing(setup, win) else { return true };
+    // Index 2: the offset of filled polygons, the only mode here.
     if setup.raster.polygon_offset_enabled[2] {
         emit_polygon(setup, &tri, front, win, jobs);
         return true;
@@ -508,7 +501,7 @@ const NOT_PACKED: u32 = u32::MAX;
 
 impl SharedVertices {
     fn new() -> Box<SharedVertices> {
-        let none = SharedVertex { index: 0, epoch: 0, position: Position { x: 0.0, y: 0.0, z: 0.0, inv_w: 0.0 }, at: [NOT_PACKED; 2] };
+        let none = SharedVertex { index: 0, epoch: 0, position: Position::default(), at: [NOT_PACKED; 2] };
         Box::new(SharedVertices { entries: vec![none; SHARED_VERTICES], epoch: 1 })
     }
 
