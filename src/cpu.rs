@@ -35,6 +35,13 @@ pub const WIDE_SPAN: usize = 16;
 /// Which copy the span loops run, once decided: 0 before, else a [`Simd`].
 static SIMD: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
 
+/// Whether this CPU runs the AVX-512 copies of multiversioned functions:
+/// the tests of forms that only those copies take skip elsewhere.
+#[cfg(test)]
+pub(crate) fn runs_avx512() -> bool {
+    simd() == Simd::Avx512
+}
+
 /// The copy the span loops run: the widest the CPU has, capped by
 /// `SOFTGL_SIMD` (`0`: baseline; `avx2`: AVX2 at most), decided once
 /// (deciding twice, on two threads at once, gives the same answer).

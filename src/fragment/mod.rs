@@ -44,6 +44,20 @@ use crate::vertex::slot;
 /// Fragments per span: spans longer than this are cut.
 pub const SPAN_MAX: usize = 64;
 
+/// Lanes per vector step of the lane-wise loops over a span: eight `f64`
+/// in an AVX-512 register.
+pub const PAD: usize = 8;
+
+/// `len` fragments rounded up to whole vector steps ([`PAD`]), at most
+/// [`SPAN_MAX`]. Element-wise stages may compute the lanes from `len` up
+/// to this (from whatever those lanes hold, and never read as results),
+/// so that their loops need no one-by-one remainder
+/// ([`crate::raster::lanes`]).
+#[inline(always)]
+pub fn padded(len: usize) -> usize {
+    len.next_multiple_of(PAD).min(SPAN_MAX)
+}
+
 /// A horizontal run of fragments with their interpolated values.
 pub struct Span {
     pub x: i32,

@@ -137,11 +137,6 @@ unsafe fn store_live_avx512(dst: *mut u32, words: *const u32, live: *const u8, n
 mod tests {
     use super::*;
 
-    /// Whether this CPU runs the AVX-512 forms (as the multiversioned
-    /// copies decide).
-    fn avx512() -> bool {
-        crate::cpu::simd() == crate::cpu::Simd::Avx512
-    }
 
     /// A row of distinct words with a guard word either side of the run.
     fn row(len: usize) -> Vec<u32> {
@@ -150,7 +145,7 @@ mod tests {
 
     #[test]
     fn masked_and_plain_copies_move_the_same_words_and_nothing_past_the_run() {
-        if !avx512() {
+        if !crate::cpu::runs_avx512() {
             return;
         }
         for n in 0..=64 {
@@ -165,7 +160,7 @@ mod tests {
 
     #[test]
     fn masked_and_plain_pixel_loads_read_the_same_words() {
-        if !avx512() {
+        if !crate::cpu::runs_avx512() {
             return;
         }
         for n in 0..=64 {
@@ -179,7 +174,7 @@ mod tests {
 
     #[test]
     fn masked_and_plain_live_stores_write_only_live_pixels_of_the_run() {
-        if !avx512() {
+        if !crate::cpu::runs_avx512() {
             return;
         }
         for n in 0..=64 {

@@ -11,6 +11,7 @@
 //! triangles that share an edge cover each pixel on it exactly once.
 
 pub mod crew;
+pub mod lanes;
 pub mod line;
 pub mod point;
 pub mod triangle;

@@ -19,6 +19,7 @@
 //! rows' runs one after another, each fragment with the values its row's
 //! span would give it.
 
+use super::lanes::{self, LANE};
 use super::{AttrMask, Corner, SUBPIXEL_SCALE};
 use crate::vertex::slot;
 use crate::fragment::{FragmentSink, Segment, Span, SPAN_MAX};
@@ -294,8 +295,8 @@ impl Row<'_> {
             // Exact integer edge values, converted per pixel: the weights of a
             // pixel do not depend on where its span starts.
             if setup.weighted {
-                barycentric(e[1].at(x, py), e[1].step_x(), inv_area, &mut self.l1[..len]);
-                barycentric(e[2].at(x, py), e[2].step_x(), inv_area, &mut self.l2[..len]);
+                span_weights(e[1].at(x, py), e[1].step_x(), inv_area, len, self.l1);
+                span_weights(e[2].at(x, py), e[2].step_x(), inv_area, len, self.l2);
             }
             fill_span(setup, span, len, self.l1, self.l2);
             sink.flush_scratch();
@@ -549,17 +550,6 @@ impl Interpolation {
     }
 }
 
-/// `0, 1, 2, …` as `f64`, for stepping edge values along a span.
-const LANE: [f64; SPAN_MAX] = {
-    let mut l = [0.0; SPAN_MAX];
-    let mut i = 0;
-    while i < SPAN_MAX {
-        l[i] = i as f64;
-        i += 1;
-    }
-    l
-};
-
 /// Whether the edge values `w + i·step` for `i` in `0..=n` come out
 /// exactly when computed in `f64` from the converted `w` and `step`: both
 /// ends and the step below 2⁵² in magnitude (the values between lie
@@ -621,6 +611,19 @@ crate::cpu::multiversioned! {
 }
 
 crate::cpu::multiversioned! {
+    /// [`barycentric`] into the first `len` lanes of `out`; where the
+    /// values are exact in `f64` (to [`crate::fragment::padded`]`(len)`),
+    /// [`lanes::edge_weights`], which writes the lanes on to there.
+    fn span_weights(w: i64, step: i64, inv_area: f64, len: usize, out: &mut [f64; SPAN_MAX]) {
+        if exact_in_f64(w, step, crate::fragment::padded(len)) {
+            lanes::edge_weights::<AVX512>(w as f64, step as f64, inv_area, len, out);
+        } else {
+            barycentric(w, step, inv_area, &mut out[..len.min(SPAN_MAX)]);
+        }
+    }
+}
+
+crate::cpu::multiversioned! {
     avx512 if out.len() >= crate::cpu::WIDE_SPAN;
     /// `out[i] = (w + i·step) · inv_area`: the weight an edge function gives
     /// each fragment of a span, the integer edge value converted once. When
@@ -648,7 +651,9 @@ crate::cpu::multiversioned! {
     /// Fills the first `len` fragments of the span from their barycentric
     /// weights (1 − l1 − l2, l1, l2), which it replaces by the
     /// perspective-correct ones. Each value is a function of its own
-    /// pixel's weights only, so every loop here is element-wise.
+    /// pixel's weights only, so every loop here is element-wise
+    /// ([`lanes`]; the AVX-512 copy computes the lanes on to
+    /// [`crate::fragment::padded`]`(len)`, which hold no result).
     ///
     /// The AVX-512 copy runs at any length where the CPU has it (not only
     /// from [`crate::cpu::WIDE_SPAN`] fragments): one thread, fastest of 50
@@ -659,35 +664,18 @@ crate::cpu::multiversioned! {
         // Without the weights (nothing varies and z is not read) the
         // loops below only fill constants.
         if it.depth {
-            // Over zipped slices: no bounds check per fragment, so it
-            // vectorises.
-            for ((z, &a), &b) in span.z[..len].iter_mut().zip(&l1[..len]).zip(&l2[..len]) {
-                *z = it.z0 + a * it.dz[0] + b * it.dz[1];
-            }
+            lanes::plane::<AVX512>(&mut span.z, l1, l2, [it.z0, it.dz[0], it.dz[1]], len);
         }
         // Perspective-correct weights (§3.5.1, equation 3.4).
         if it.perspective {
-            // Zipped, as above: indexed, the loop kept the bounds checks'
-            // exit and ran its last one to eight fragments one by one.
-            let weights = l1[..len].iter_mut().zip(&mut l2[..len]);
-            for ((a, b), w) in weights.zip(&mut span.inv_w[..len]) {
-                let t0 = (1.0 - *a - *b) * it.q[0];
-                let t1 = *a * it.q[1];
-                let t2 = *b * it.q[2];
-                let sum = t0 + t1 + t2;
-                let inv = 1.0 / sum;
-                *w = sum;
-                *a = t1 * inv;
-                *b = t2 * inv;
-            }
+            lanes::perspective::<AVX512>(l1, l2, &mut span.inv_w, it.q, len);
         } else {
             span.inv_w[0] = it.q[0];
             span.inv_w_compact = true;
         }
-        let (m1, m2) = (&l1[..len], &l2[..len]);
-        for (&s, &[a0, d1, d2]) in it.slots[..it.varying].iter().zip(&it.base[..it.varying]) {
-            for ((o, &b1), &b2) in span.attrs[s][..len].iter_mut().zip(m1).zip(m2) {
-                *o = a0 + b1 * d1 + b2 * d2;
+        for (&s, &base) in it.slots[..it.varying].iter().zip(&it.base[..it.varying]) {
+            if let Some(lane) = span.attrs.get_mut(s) {
+                lanes::plane::<AVX512>(lane, l1, l2, base, len);
             }
         }
         // A constant slot: what the formula gives for it (weights are
