@@ -66,7 +66,9 @@ pub struct ActiveUnit<'a> {
 /// pipeline so that no span allocates or clears it. Lanes of units that
 /// apply no texture are never read (those units' readers do not blend).
 pub struct Scratch {
-    st: [[f64; 2]; SPAN_MAX],
+    /// The divided coordinates s and t, lane by lane.
+    s: [f64; SPAN_MAX],
+    t: [f64; SPAN_MAX],
     lambda: [f64; SPAN_MAX],
     texels: [[f64; 4]; SPAN_MAX],
     textures: [Lanes; MAX_TEXTURE_UNITS],
@@ -95,7 +97,8 @@ impl Scratch {
     pub fn new() -> Box<Scratch> {
         let lanes = [[0.0; SPAN_MAX]; 4];
         Box::new(Scratch {
-            st: [[0.0; 2]; SPAN_MAX],
+            s: [0.0; SPAN_MAX],
+            t: [0.0; SPAN_MAX],
             lambda: [0.0; SPAN_MAX],
             texels: [[0.0; 4]; SPAN_MAX],
             textures: [lanes; MAX_TEXTURE_UNITS],
@@ -355,7 +358,7 @@ impl<'a> TextureSetup<'a> {
         }
         let len = span.len.min(SPAN_MAX);
         let n = len.next_multiple_of(16).min(SPAN_MAX);
-        let Scratch { st, lambda, .. } = scratch;
+        let Scratch { s, t, lambda, .. } = scratch;
         let FixedScratch { taps, texels: fixed_texels, colour } = fixed;
         let [a, b] = colour;
         env_fixed::primary_span(span, n, a);
@@ -365,8 +368,8 @@ impl<'a> TextureSetup<'a> {
                 unit.filter_span(span, taps, fixed_texels);
             } else if let Some(a) = self.units.get(*i) {
                 // λ as the exact path evaluates it, then the levels in fixed point.
-                coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, unit.sampler(), span, &mut st[..len], &mut lambda[..len]);
-                unit.filter_levels(st, lambda, len, taps, fixed_texels);
+                coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, unit.sampler(), span, &mut s[..len], &mut t[..len], &mut lambda[..len]);
+                unit.filter_levels(s, t, lambda, len, taps, fixed_texels);
             }
             env_fixed::combine_span(d, fixed_texels, prev, next, n);
             std::mem::swap(&mut prev, &mut next);
@@ -432,33 +435,41 @@ fn sample_span(a: &ActiveUnit, span: &Span, w: &mut Scratch, live: &[bool; SPAN_
     let len = span.len.min(SPAN_MAX);
     let Some(smp) = &a.fast else { return };
     let base = slot::TEX + 4 * a.unit;
-    if a.lod_free {
-        // A q constant over the triangle (exactly its vertices' value at
-        // every fragment) is read from fragment 0, compact or not.
-        let q = (span.constant & (1 << (base + 3)) != 0).then_some(span.attrs[base + 3][0]);
-        let (s, t) = (&span.attrs[base][..len], &span.attrs[base + 1][..len]);
-        match q {
-            // x / 1 = x, and q = 0 takes the coordinates undivided.
-            Some(q) if q == 1.0 || q == 0.0 => undivided_coords(s, t, &mut w.st[..len]),
-            Some(q) => divided_by(s, t, q, &mut w.st[..len]),
-            None => divided_coords(s, t, &span.attrs[base + 3][..len], &mut w.st[..len]),
-        }
-        w.lambda[..len].fill(0.0);
-    } else {
-        coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, smp, span, &mut w.st[..len], &mut w.lambda[..len]);
-    }
     // The coordinates up to a multiple of four fragments: the sampler may
     // compute (and never use) taps past the span's end.
     let padded = len.next_multiple_of(4).min(SPAN_MAX);
-    smp.sample_span(&w.st[..padded], &w.lambda[..len], &live[..len], &mut w.texels[..len]);
+    let (s, t): (&[f64], &[f64]) = if a.lod_free {
+        // A q constant over the triangle (exactly its vertices' value at
+        // every fragment) is read from fragment 0, compact or not.
+        let q = (span.constant & (1 << (base + 3)) != 0).then_some(span.attrs[base + 3][0]);
+        let (s, t) = (&span.attrs[base], &span.attrs[base + 1]);
+        w.lambda[..len].fill(0.0);
+        match q {
+            // x / 1 = x, and q = 0 takes the coordinates undivided: the
+            // span's own lanes, read where they are.
+            Some(q) if q == 1.0 || q == 0.0 => (&s[..padded], &t[..padded]),
+            Some(q) => {
+                divided_by(&s[..len], &t[..len], q, &mut w.s[..len], &mut w.t[..len]);
+                (&w.s[..padded], &w.t[..padded])
+            }
+            None => {
+                divided_coords(&s[..len], &t[..len], &span.attrs[base + 3][..len], &mut w.s[..len], &mut w.t[..len]);
+                (&w.s[..padded], &w.t[..padded])
+            }
+        }
+    } else {
+        coords_and_lambdas(a.unit, a.lod_eval, a.lod_bias as f32, smp, span, &mut w.s[..len], &mut w.t[..len], &mut w.lambda[..len]);
+        (&w.s[..padded], &w.t[..padded])
+    };
+    smp.sample_span(s, t, &w.lambda[..len], &live[..len], &mut w.texels[..len]);
 }
 
 crate::cpu::multiversioned! {
     /// `(s/q, t/q)` lane by lane (undivided where q = 0), as
     /// [`sample_unit`] takes them where the level of detail cannot matter.
-    fn divided_coords(s: &[f64], t: &[f64], q: &[f64], st: &mut [[f64; 2]]) {
-        for (((o, &s), &t), &q) in st.iter_mut().zip(s).zip(t).zip(q) {
-            *o = if q != 0.0 { [s / q, t / q] } else { [s, t] };
+    fn divided_coords(s: &[f64], t: &[f64], q: &[f64], s_out: &mut [f64], t_out: &mut [f64]) {
+        for ((((os, ot), &s), &t), &q) in s_out.iter_mut().zip(t_out.iter_mut()).zip(s).zip(t).zip(q) {
+            (*os, *ot) = if q != 0.0 { (s / q, t / q) } else { (s, t) };
         }
     }
 }
@@ -466,18 +477,10 @@ crate::cpu::multiversioned! {
 crate::cpu::multiversioned! {
     /// `(s/q, t/q)` lane by lane for one q ≠ 0: [`divided_coords`] where
     /// every q is that one.
-    fn divided_by(s: &[f64], t: &[f64], q: f64, st: &mut [[f64; 2]]) {
-        for ((o, &s), &t) in st.iter_mut().zip(s).zip(t) {
-            *o = [s / q, t / q];
+    fn divided_by(s: &[f64], t: &[f64], q: f64, s_out: &mut [f64], t_out: &mut [f64]) {
+        for (((os, ot), &s), &t) in s_out.iter_mut().zip(t_out.iter_mut()).zip(s).zip(t) {
+            (*os, *ot) = (s / q, t / q);
         }
-    }
-}
-
-/// `(s, t)` lane by lane: [`divided_coords`] where every q is 1 (x / 1 = x
-/// for every `f64`) or 0 (undivided).
-fn undivided_coords(s: &[f64], t: &[f64], st: &mut [[f64; 2]]) {
-    for ((o, &s), &t) in st.iter_mut().zip(s).zip(t) {
-        *o = [s, t];
     }
 }
 
@@ -485,28 +488,28 @@ crate::cpu::multiversioned! {
     /// Each fragment's divided `(s, t)` and λ for the specialised sampler:
     /// [`coords_and_derivatives`] and [`Sampler2D::lambda`] lane by lane, as
     /// [`TextureSetup::shade`] computes them one fragment at a time.
-    fn coords_and_lambdas(unit: usize, eval: LodEvaluation, bias: f32, smp: &Sampler2D<'_>, span: &Span, st: &mut [[f64; 2]], lambda: &mut [f64]) {
+    fn coords_and_lambdas(unit: usize, eval: LodEvaluation, bias: f32, smp: &Sampler2D<'_>, span: &Span, s: &mut [f64], t: &mut [f64], lambda: &mut [f64]) {
         // One loop per evaluation, each with `eval` a constant in it.
         match eval {
-            LodEvaluation::PerQuad => lanes::<true>(unit, bias, smp, span, st, lambda),
-            LodEvaluation::PerFragment => lanes::<false>(unit, bias, smp, span, st, lambda),
+            LodEvaluation::PerQuad => lanes::<true>(unit, bias, smp, span, s, t, lambda),
+            LodEvaluation::PerFragment => lanes::<false>(unit, bias, smp, span, s, t, lambda),
         }
     }
 }
 
 /// [`coords_and_lambdas`]'s loop for one evaluation (`QUAD`: per quad).
 #[inline(always)]
-fn lanes<const QUAD: bool>(unit: usize, bias: f32, smp: &Sampler2D<'_>, span: &Span, st: &mut [[f64; 2]], lambda: &mut [f64]) {
+fn lanes<const QUAD: bool>(unit: usize, bias: f32, smp: &Sampler2D<'_>, span: &Span, s: &mut [f64], t: &mut [f64], lambda: &mut [f64]) {
     let eval = if QUAD { LodEvaluation::PerQuad } else { LodEvaluation::PerFragment };
     // Indices below SPAN_MAX, and the unit's slots checked once, leave the
     // loop without bounds checks, so that it vectorises.
-    let n = st.len().min(lambda.len()).min(SPAN_MAX);
+    let n = s.len().min(t.len()).min(lambda.len()).min(SPAN_MAX);
     if slot::TEX + 4 * unit + 3 >= slot::COUNT {
         return;
     }
     for i in 0..n {
         let (coord, deriv) = coords_and_derivatives(unit, eval, span, i);
-        st[i] = [coord[0], coord[1]];
+        (s[i], t[i]) = (coord[0], coord[1]);
         lambda[i] = smp.lambda(&deriv, bias, eval);
     }
 }

@@ -58,8 +58,8 @@ pub(super) const fn wrap_of(k: u8) -> Wrap {
     }
 }
 
-/// A span of fragments sampled: `st[i]`, `lambda[i]` → `out[i]` where `live[i]`.
-type SpanFn = fn(&Sampler2D<'_>, &[[f64; 2]], &[f64], &[bool], &mut [[f64; 4]]);
+/// A span of fragments sampled: `(s[i], t[i])`, `lambda[i]` → `out[i]` where `live[i]`.
+type SpanFn = fn(&Sampler2D<'_>, &[f64], &[f64], &[f64], &[bool], &mut [[f64; 4]]);
 
 /// A 2D texture prepared for sampling a draw's fragments.
 #[derive(Clone, Debug)]
@@ -181,14 +181,14 @@ impl<'a> Sampler2D<'a> {
         self.base..=self.q
     }
 
-    /// Samples a span: `out[i]` is `sample(tex, [st[i].0, st[i].1, r], lambda[i])`
+    /// Samples a span: `out[i]` is `sample(tex, [s[i], t[i], r], lambda[i])`
     /// for any r (a 2D texture without comparison does not read it), for
     /// each fragment with `live[i]`; the others get opaque black unsampled.
-    /// The span is `out.len()` fragments; `st` may be longer, and its
+    /// The span is `out.len()` fragments; `s` and `t` may be longer, and their
     /// entries past them, whatever their values, change no result.
     #[inline]
-    pub fn sample_span(&self, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
-        (self.span)(self, st, lambda, live, out)
+    pub fn sample_span(&self, s: &[f64], t: &[f64], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
+        (self.span)(self, s, t, lambda, live, out)
     }
 }
 
@@ -197,14 +197,14 @@ crate::cpu::multiversioned! {
     /// `level_base` with LINEAR (both filters LINEAR, or every λ on the
     /// magnification side with a LINEAR magnification filter), else in runs
     /// of fragments that read the same levels ([`mip_span`]).
-    fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
+    fn span_fn<const WS: u8, const WT: u8>(smp: &Sampler2D<'_>, s: &[f64], t: &[f64], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
         let magnified = || lambda.iter().all(|&l| !(l > smp.c));
         let one_bilinear = smp.mag_linear && (smp.params.min_filter == GL_LINEAR || magnified());
         if one_bilinear {
-            level_span::<WS, WT, WIDE>(&smp.levels[smp.base], true, st, live, out);
+            level_span::<WS, WT, WIDE>(&smp.levels[smp.base], true, s, t, live, out);
             return;
         }
-        mip_span::<WS, WT, WIDE>(smp, st, lambda, live, out);
+        mip_span::<WS, WT, WIDE>(smp, s, t, lambda, live, out);
     }
 }
 
@@ -243,36 +243,36 @@ pub(super) fn linear_taps_lane<const W: u8, const WIDE: bool>(s: f64, n: i32) ->
 /// ([`taps`]; vectorised), then the weighted sums. Lanes with `live` false
 /// get opaque black.
 #[inline(always)]
-fn level_span<const WS: u8, const WT: u8, const WIDE: bool>(lv: &Level<'_>, linear: bool, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
+fn level_span<const WS: u8, const WT: u8, const WIDE: bool>(lv: &Level<'_>, linear: bool, s: &[f64], t: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
     // The filter as a constant in each copy of the loops, so that both vectorise.
     if linear {
-        level_span_of::<WS, WT, true, WIDE>(lv, st, live, out)
+        level_span_of::<WS, WT, true, WIDE>(lv, s, t, live, out)
     } else {
-        level_span_of::<WS, WT, false, WIDE>(lv, st, live, out)
+        level_span_of::<WS, WT, false, WIDE>(lv, s, t, live, out)
     }
 }
 
 /// [`level_span`] for one filter (`LINEAR` or NEAREST).
 #[inline(always)]
-fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool>(lv: &Level<'_>, st: &[[f64; 2]], live: &[bool], out: &mut [[f64; 4]]) {
-    let n = st.len().min(live.len()).min(out.len()).min(SPAN_MAX);
+fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool>(lv: &Level<'_>, s: &[f64], t: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
+    let n = s.len().min(t.len()).min(live.len()).min(out.len()).min(SPAN_MAX);
     if lv.texels.is_empty() {
         // Not an accepted level (every one has texels); nothing to read.
         out[..n].fill([0.0, 0.0, 0.0, 1.0]);
         return;
     }
-    // The taps of coordinates past the span's end, where `st` has them, up
+    // The taps of coordinates past the span's end, where `s` and `t` have them, up
     // to a multiple of four: computed and never read, so that the
     // vectorised loop below needs no scalar remainder (any coordinate,
     // NaN and infinities included, gives indices inside the image).
-    let padded = n.next_multiple_of(4).min(st.len()).min(SPAN_MAX);
+    let padded = n.next_multiple_of(4).min(s.len()).min(t.len()).min(SPAN_MAX);
     // Written for the first `padded` fragments, then read for the first n
     // only: left uninitialised, so that no span clears three kilobytes first.
     let mut index = [[std::mem::MaybeUninit::<i32>::uninit(); SPAN_MAX]; 4];
     let mut weight = [[std::mem::MaybeUninit::<f64>::uninit(); SPAN_MAX]; 4];
     for k in 0..padded {
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
-        let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(st[k][0]), nan0(st[k][1])], LINEAR);
+        let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(s[k]), nan0(t[k])], LINEAR);
         for tap in 0..4 {
             index[tap][k].write(i[tap]);
             weight[tap][k].write(w[tap]);
@@ -373,8 +373,8 @@ const fn choice_key(l1: u32, l2: u32, two: bool, linear: bool) -> u32 {
 /// (§3.8.8), as `sample` computes them. Lanes with `live` false get opaque
 /// black (they join the run they are in, so as not to break it).
 #[inline(always)]
-fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, st: &[[f64; 2]], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
-    let n = st.len().min(lambda.len()).min(live.len()).min(out.len()).min(SPAN_MAX);
+fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, s: &[f64], t: &[f64], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
+    let n = s.len().min(t.len()).min(lambda.len()).min(live.len()).min(out.len()).min(SPAN_MAX);
     let mut choice = [0u32; SPAN_MAX];
     let mut frac = [0.0f64; SPAN_MAX];
     let (lambda, live) = (&lambda[..n], &live[..n]);
@@ -391,10 +391,10 @@ fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, s
         let level = |d: usize| smp.levels[(c.levels[d] as usize).min(MAX_LEVELS - 1)];
         // The coordinates from the run's start to the span's, which the
         // taps may read past the run's end ([`level_span_of`]).
-        let (st, live, frac) = (&st[k..], &live[k..end], &frac[k..end]);
-        level_span::<WS, WT, WIDE>(&level(0), c.linear, st, live, &mut out[k..end]);
+        let (s, t, live, frac) = (&s[k..], &t[k..], &live[k..end], &frac[k..end]);
+        level_span::<WS, WT, WIDE>(&level(0), c.linear, s, t, live, &mut out[k..end]);
         if c.two {
-            level_span::<WS, WT, WIDE>(&level(1), c.linear, st, live, &mut second[k..end]);
+            level_span::<WS, WT, WIDE>(&level(1), c.linear, s, t, live, &mut second[k..end]);
             for (((t, t2), &f), &on) in out[k..end].iter_mut().zip(&second[k..end]).zip(frac).zip(live) {
                 if on {
                     for ch in 0..4 {
@@ -563,9 +563,10 @@ mod tests {
             prop_assert_eq!(accepted.is_some(), wraps_ok && base_exists);
             let Some(smp) = accepted else { return Ok(()) };
             let st: Vec<[f64; 2]> = c.points.iter().map(|p| p.0).chain(c.tail.iter().copied()).collect();
+            let (s, t): (Vec<f64>, Vec<f64>) = st.iter().map(|c| (c[0], c[1])).unzip();
             let lambdas: Vec<f64> = c.points.iter().map(|p| p.1).collect();
             let mut out = vec![[0.0f64; 4]; c.points.len()];
-            smp.sample_span(&st, &lambdas, &c.live, &mut out);
+            smp.sample_span(&s, &t, &lambdas, &c.live, &mut out);
             for (k, (st, l)) in c.points.iter().enumerate() {
                 let want = if c.live[k] { sample(&tex, [st[0], st[1], 0.25], *l) } else { [0.0, 0.0, 0.0, 1.0] };
                 prop_assert_eq!(out[k].map(f64::to_bits), want.map(f64::to_bits), "at {:?}, λ {}", st, l);

@@ -87,7 +87,7 @@ struct Level<'a> {
 }
 
 type FilterFn = fn(&FixedUnit<'_>, &Span, &mut Taps, &mut Lanes32);
-type MipFn = fn(&FixedUnit<'_>, &[[f64; 2]], &[f64], usize, &mut Taps, &mut Lanes32);
+type MipFn = fn(&FixedUnit<'_>, &[f64], &[f64], &[f64], usize, &mut Taps, &mut Lanes32);
 
 /// A texture unit's texture prepared for the fixed-point sampler over a
 /// draw.
@@ -165,13 +165,13 @@ impl<'a> FixedUnit<'a> {
     }
 
     /// The filtered texels of `len` fragments with divided coordinates
-    /// `st` and levels of detail `lambda` (both of [`SPAN_MAX`] entries,
+    /// `s`, `t` and levels of detail `lambda` (each of [`SPAN_MAX`] entries,
     /// those past `len` any values) into `out`: the levels and filters
     /// each λ selects, as the exact sampler selects them, and for two
     /// levels `(1 − frac)·τ₁ + frac·τ₂` (§3.8.8). Lanes past `len` mean
     /// nothing.
-    pub fn filter_levels(&self, st: &[[f64; 2]], lambda: &[f64], len: usize, taps: &mut Taps, out: &mut Lanes32) {
-        (self.mip)(self, st, lambda, len, taps, out);
+    pub fn filter_levels(&self, s: &[f64], t: &[f64], lambda: &[f64], len: usize, taps: &mut Taps, out: &mut Lanes32) {
+        (self.mip)(self, s, t, lambda, len, taps, out);
     }
 }
 
@@ -338,15 +338,15 @@ unsafe fn gather_avx2(texels: &[u32], index: &[u32], out: &mut [u32], last: u32)
     }
 }
 
-/// Lanes `k..k + m` of `taps.coord` from divided coordinates `st`, for a
-/// level of `w × h` texels.
+/// Lanes `k..k + m` of `taps.coord` from divided coordinates `s`, `t`,
+/// for a level of `w × h` texels.
 #[inline(always)]
-fn coords_from_st<const WS: u8, const WT: u8>(st: &[[f64; 2]], w: i32, h: i32, k: usize, m: usize, taps: &mut TapLanes) {
+fn coords_from_st<const WS: u8, const WT: u8>(s: &[f64], t: &[f64], w: i32, h: i32, k: usize, m: usize, taps: &mut TapLanes) {
     let [cs, ct] = &mut taps.coord;
-    let end = (k + m).min(SPAN_MAX).min(st.len());
-    for ((xs, xt), st) in cs[k..end].iter_mut().zip(ct[k..end].iter_mut()).zip(&st[k..end]) {
-        *xs = texel_coord::<WS>(st[0], w);
-        *xt = texel_coord::<WT>(st[1], h);
+    let end = (k + m).min(SPAN_MAX).min(s.len()).min(t.len());
+    for (((xs, xt), &s), &t) in cs[k..end].iter_mut().zip(ct[k..end].iter_mut()).zip(&s[k..end]).zip(&t[k..end]) {
+        *xs = texel_coord::<WS>(s, w);
+        *xt = texel_coord::<WT>(t, h);
     }
 }
 
@@ -479,8 +479,8 @@ crate::cpu::multiversioned! {
     /// [`FixedUnit::filter_levels`] for wrap modes `WS` and `WT`: each
     /// fragment's choice of levels, then for each run of fragments with
     /// the same choice its level(s), as the exact sampler runs them.
-    fn filter_mip<const WS: u8, const WT: u8>(u: &FixedUnit<'_>, st: &[[f64; 2]], lambda: &[f64], len: usize, taps: &mut Taps, out: &mut Lanes32) {
-        let len = len.min(lambda.len()).min(st.len()).min(SPAN_MAX);
+    fn filter_mip<const WS: u8, const WT: u8>(u: &FixedUnit<'_>, s: &[f64], t: &[f64], lambda: &[f64], len: usize, taps: &mut Taps, out: &mut Lanes32) {
+        let len = len.min(lambda.len()).min(s.len()).min(t.len()).min(SPAN_MAX);
         let mut choice = [0u32; SPAN_MAX];
         let mut frac = [0.0f64; SPAN_MAX];
         let live = [true; SPAN_MAX];
@@ -498,7 +498,7 @@ crate::cpu::multiversioned! {
             let level = |d: usize| u.levels[(c.levels[d] as usize).min(MAX_LEVELS - 1)];
             let first = level(0);
             let Taps { lanes, second } = taps;
-            coords_from_st::<WS, WT>(st, first.width, first.height, k, m, lanes);
+            coords_from_st::<WS, WT>(s, t, first.width, first.height, k, m, lanes);
             if c.linear {
                 filter_lanes::<WS, WT, true, WIDE>(&first, k, m, lanes, out);
             } else {
@@ -506,7 +506,7 @@ crate::cpu::multiversioned! {
             }
             if c.two {
                 let next = level(1);
-                coords_from_st::<WS, WT>(st, next.width, next.height, k, m, lanes);
+                coords_from_st::<WS, WT>(s, t, next.width, next.height, k, m, lanes);
                 if c.linear {
                     filter_lanes::<WS, WT, true, WIDE>(&next, k, m, lanes, second);
                 } else {
@@ -630,13 +630,13 @@ mod tests {
             tex.params.wrap = [WRAPS[ws], WRAPS[wt], GL_REPEAT];
             tex.params.base_level = base_level.min(tex.faces[0].iter().flatten().count() as i32 - 1);
             let unit = FixedUnit::new(&tex, 0).expect("an accepted texture");
-            let (mut st, mut lambda) = ([[0.0f64; 2]; SPAN_MAX], [0.0f64; SPAN_MAX]);
+            let (mut ss, mut ts, mut lambda) = ([0.0f64; SPAN_MAX], [0.0f64; SPAN_MAX], [0.0f64; SPAN_MAX]);
             for (k, &(s, t, l)) in frags.iter().enumerate() {
-                st[k] = [s, t];
+                (ss[k], ts[k]) = (s, t);
                 lambda[k] = l;
             }
             let mut out = [[0.0f32; SPAN_MAX]; 4];
-            unit.filter_levels(&st, &lambda, frags.len(), &mut Taps::new(), &mut out);
+            unit.filter_levels(&ss, &ts, &lambda, frags.len(), &mut Taps::new(), &mut out);
             let nearest = tex.params.min_filter != GL_LINEAR_MIPMAP_LINEAR && tex.params.min_filter != GL_LINEAR || !mag_linear;
             for (k, &(s, t, l)) in frags.iter().enumerate() {
                 let want = sample(&tex, [s, t, 0.0], l);
