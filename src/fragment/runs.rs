@@ -137,7 +137,6 @@ unsafe fn store_live_avx512(dst: *mut u32, words: *const u32, live: *const u8, n
 mod tests {
     use super::*;
 
-
     /// A row of distinct words with a guard word either side of the run.
     fn row(len: usize) -> Vec<u32> {
         (0..len as u32 + 2).map(|i| 0x1000_0000 + i * 0x0101_0101).collect()
