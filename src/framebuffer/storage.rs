@@ -8,7 +8,7 @@
 
 use std::ops::{Deref, DerefMut};
 
-use super::prefault::HUGE_PAGE;
+use super::prefault::{advise_huge_pages, HUGE_PAGE};
 use crate::ffi::boundary::ExternalSlice;
 
 #[derive(Debug)]
@@ -19,7 +19,6 @@ pub enum Storage<T> {
     Aligned { vec: Vec<T>, start: usize, len: usize },
     View(ExternalSlice<T>),
 }
-
 
 impl Storage<u32> {
     /// `n` zeros. A buffer of at least two huge pages starts on a huge-page
@@ -38,7 +37,7 @@ impl Storage<u32> {
         let addr = vec.as_ptr() as usize;
         let start = (addr.next_multiple_of(HUGE_PAGE) - addr) / std::mem::size_of::<u32>();
         let start = start.min(pad);
-        super::prefault::advise_huge_pages(&vec[start..start + n]);
+        advise_huge_pages(&vec[start..start + n]);
         Storage::Aligned { vec, start, len: n }
     }
 }

@@ -184,8 +184,8 @@ impl<'a> Sampler2D<'a> {
     /// Samples a span: `out[i]` is `sample(tex, [s[i], t[i], r], lambda[i])`
     /// for any r (a 2D texture without comparison does not read it), for
     /// each fragment with `live[i]`; the others get opaque black unsampled.
-    /// The span is `out.len()` fragments; `s` and `t` may be longer, and their
-    /// entries past them, whatever their values, change no result.
+    /// The span is `out.len()` fragments; `s` and `t` may be longer, and
+    /// their entries past them, whatever their values, change no result.
     #[inline]
     pub fn sample_span(&self, s: &[f64], t: &[f64], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
         (self.span)(self, s, t, lambda, live, out)
@@ -261,8 +261,8 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
         out[..n].fill([0.0, 0.0, 0.0, 1.0]);
         return;
     }
-    // The taps of coordinates past the span's end, where `s` and `t` have them, up
-    // to a multiple of four: computed and never read, so that the
+    // The taps of coordinates past the span's end, where `s` and `t` have
+    // them, up to a multiple of four: computed and never read, so that the
     // vectorised loop below needs no scalar remainder (any coordinate,
     // NaN and infinities included, gives indices inside the image).
     let padded = n.next_multiple_of(4).min(s.len()).min(t.len()).min(SPAN_MAX);
