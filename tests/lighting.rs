@@ -380,3 +380,96 @@ fn a_material_change_inside_a_block_lights_only_the_vertices_after_it() {
     glDeleteLists(list, 1);
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
+
+/// A lit grid drawn from arrays, whose vertices are lit eight at a time
+/// (over several chunks, the grid's 2,025 vertices no multiple of eight),
+/// gives the bytes of the same triangles between glBegin and glEnd under
+/// colour material, whose vertices are lit one at a time: a directional
+/// light, a positional one with attenuation and a spotlight, two-sided
+/// lighting (every other row of triangles wound backwards), a local
+/// viewer and the separate specular colour, with integral and fractional
+/// exponents.
+#[test]
+fn lit_array_draws_give_the_bytes_of_the_same_triangles_lit_vertex_by_vertex() {
+    const N: usize = 45;
+    let o = Offscreen::new(96, 96);
+    o.pixel_projection();
+    let mut rng = Rng(0x5eed_1234_abcd);
+    let (mut xyz, mut rgba, mut nrm) = (Vec::new(), Vec::new(), Vec::new());
+    for j in 0..N {
+        for i in 0..N {
+            let (x, y) = (i as f32 * 2.2, j as f32 * 2.2);
+            xyz.extend([x, y, ((i * 7 + j * 3) % 11) as f32 * 0.05 - 0.25]);
+            rgba.extend(rng.color());
+            let n = [rng.f() as f32 - 0.5, rng.f() as f32 - 0.5, 0.2 + rng.f() as f32];
+            nrm.extend(n);
+        }
+    }
+    let mut indices: Vec<u32> = Vec::new();
+    for j in 0..N - 1 {
+        for i in 0..N - 1 {
+            let k = (j * N + i) as u32;
+            let (a, b, c, d) = (k, k + 1, k + N as u32 + 1, k + N as u32);
+            if j % 2 == 0 {
+                indices.extend([a, b, c, a, c, d]);
+            } else {
+                indices.extend([a, c, b, a, d, c]);
+            }
+        }
+    }
+    glEnable(GL_LIGHTING);
+    glEnable(GL_NORMALIZE);
+    glEnable(GL_COLOR_MATERIAL);
+    let lights = [
+        L { specular: [0.7, 0.7, 0.7, 1.0], ..white_light_at([0.3, 0.5, 1.0, 0.0]) },
+        L { att: [1.0, 0.01, 0.0005], diffuse: [0.9, 0.6, 0.3, 1.0], specular: [0.9, 0.6, 0.3, 1.0], ..white_light_at([60.0, 40.0, 50.0, 1.0]) },
+        L { spot_dir: [0.3, -0.4, -1.0], spot_exp: 3.0, cutoff: 35.0, specular: [0.5, 0.5, 0.8, 1.0], ..white_light_at([25.0, 70.0, 40.0, 1.0]) },
+    ];
+    for (i, l) in lights.iter().enumerate() {
+        set_light(i as u32, l);
+    }
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as GLint);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE as GLint);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR as GLint);
+    unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, [0.6f32, 0.6, 0.5, 1.0].as_ptr()) };
+    let arrays = || {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
+        glColorPointer(4, GL_FLOAT, 0, rgba.as_ptr().cast());
+        glNormalPointer(GL_FLOAT, 0, nrm.as_ptr().cast());
+        unsafe { glDrawElements(GL_TRIANGLES, indices.len() as GLsizei, GL_UNSIGNED_INT, indices.as_ptr().cast()) };
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glDisableClientState(GL_COLOR_ARRAY);
+        glDisableClientState(GL_NORMAL_ARRAY);
+        glFinish();
+        o.buf.clone()
+    };
+    let one_by_one = || {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_TRIANGLES);
+        for &k in &indices {
+            let k = k as usize;
+            unsafe {
+                glColor4fv(rgba[4 * k..].as_ptr());
+                glNormal3fv(nrm[3 * k..].as_ptr());
+                glVertex3fv(xyz[3 * k..].as_ptr());
+            }
+        }
+        glEnd();
+        glFinish();
+        o.buf.clone()
+    };
+    for (shininess, spot_exp) in [(20.0, 3.0), (7.5, 2.5)] {
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+        glLightf(GL_LIGHT2, GL_SPOT_EXPONENT, spot_exp);
+        let (blocks, single) = (arrays(), one_by_one());
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        let covered = blocks.chunks(4).filter(|p| p[..3] != [0, 0, 0]).count();
+        let distinct: std::collections::HashSet<&[u8]> = blocks.chunks(4).collect();
+        assert!(covered > 90 * 90 && distinct.len() > 1000, "the grid covers the canvas in many colours ({covered} pixels, {} colours)", distinct.len());
+        assert!(blocks == single, "shininess {shininess}: lit in blocks differs from lit one by one at {} pixels", blocks.chunks(4).zip(single.chunks(4)).filter(|(a, b)| a != b).count());
+    }
+}

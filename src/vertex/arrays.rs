@@ -11,7 +11,7 @@ use super::immediate::Normalize;
 use super::derived::Derived;
 use super::primitive::{NoChunks, VertexSource, CHUNK_MULTIPLE};
 use super::lighting::Lighting;
-use super::transform::push_transformed_vertex;
+use super::transform::LitLater;
 use super::Vertex;
 use crate::context::Context;
 use crate::ffi::enums::*;
@@ -166,8 +166,10 @@ impl Context {
         let mut cache: Vec<Option<Cached>> = if may_repeat { vec![None; size] } else { Vec::new() };
         let mut cur = self.state.current.clone();
         let fetchers: Vec<Fetcher> = Fetcher::of(mem).collect();
-        // The draw changes no lighting state: prepared once.
-        let lighting = Lighting::new(&self.state.lighting);
+        // The draw changes no lighting state: prepared once. Lit vertices
+        // get their colours eight at a time, before their chunk is drawn.
+        let lighting = &Lighting::new(&self.state.lighting);
+        let mut later = LitLater::default();
         // Where elements can repeat, each vertex is tested against the
         // polygon clip planes once, here, rather than by every triangle
         // that shares it.
@@ -177,10 +179,10 @@ impl Context {
         // repeat its position to `order` (else the store is the order).
         // False: it does not load. Built where it is stored, not returned
         // through temporaries: a vertex is a few hundred bytes.
-        let mut element = move |derived: &Derived, i: usize, chunk: u32, store: &mut Vec<Vertex>, order: &mut Vec<u32>, previous: &[Vertex]| -> bool {
+        let mut element = move |derived: &Derived, i: usize, chunk: u32, store: &mut Vec<Vertex>, order: &mut Vec<u32>, previous: &[Vertex], later: &mut LitLater| -> bool {
             if !may_repeat {
                 let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
-                push_transformed_vertex(store, derived, p, &cur, &lighting);
+                later.push_vertex(store, derived, p, &cur, lighting);
                 return true;
             }
             if let Some(Some(c)) = cache.get_mut(i % size) {
@@ -198,7 +200,7 @@ impl Context {
                 }
             }
             let Some(p) = load_element(&mut cur, fetchers.iter().copied(), i) else { return false };
-            push_transformed_vertex(store, derived, p, &cur, &lighting);
+            later.push_vertex(store, derived, p, &cur, lighting);
             let at = store.len() as u32 - 1;
             let Some(v) = store.last_mut() else { return false };
             v.inside = Some(planes.surely_inside_polygon(v));
@@ -226,11 +228,12 @@ impl Context {
                     store.clear();
                     order.clear();
                     for i in indices.by_ref().take(DRAW_CHUNK) {
-                        if !element(derived, i, chunk, store, order, &previous) {
+                        if !element(derived, i, chunk, store, order, &previous, &mut later) {
                             more = false;
                             break;
                         }
                     }
+                    later.flush(store, derived, lighting);
                     let produced = more && !store.is_empty();
                     // A cut-short chunk is dropped whole (it may end inside
                     // a primitive).
@@ -253,11 +256,12 @@ impl Context {
         for i in indices {
             // An index past the checked memory: drop the whole draw rather
             // than read outside the client's arrays.
-            if !element(&self.derived, i, 0, &mut store, &mut order, &[]) {
+            if !element(&self.derived, i, 0, &mut store, &mut order, &[], &mut later) {
                 self.draw_scratch.keep(store, order);
                 return Ok(());
             }
         }
+        later.flush(&mut store, &self.derived, lighting);
         if may_repeat {
             self.draw_from(mode, VertexSource::<NoChunks>::Ordered(&store, &order));
         } else {

@@ -36,7 +36,7 @@ use super::arrays::DRAW_CHUNK;
 use super::immediate::VertexCommand;
 use super::primitive::VertexSource;
 use super::lighting::Lighting;
-use super::transform::push_transformed_vertex;
+use super::transform::LitLater;
 use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
@@ -72,8 +72,11 @@ impl Context {
         let mut commands = commands.into_iter();
         // The current values as the commands leave them, vertex by vertex.
         let mut cur = self.state.current.clone();
-        // The commands change no lighting state: prepared once.
+        // The commands change no lighting state: prepared once. Lit
+        // vertices get their colours eight at a time, before their chunk
+        // is drawn.
         let lighting = Lighting::new(&self.state.lighting);
+        let mut later = LitLater::default();
         self.draw_from(
             mode,
             VertexSource::Chunks(|derived: &_, store: &mut Vec<_>, order: &mut Vec<u32>| {
@@ -81,7 +84,7 @@ impl Context {
                 order.clear();
                 for cmd in commands.by_ref() {
                     if let VertexCommand::Vertex(obj) = cmd {
-                        push_transformed_vertex(store, derived, obj, &cur, &lighting);
+                        later.push_vertex(store, derived, obj, &cur, &lighting);
                         if store.len() >= DRAW_CHUNK {
                             break;
                         }
@@ -90,6 +93,7 @@ impl Context {
                         let _ = cmd.set_current(&mut cur);
                     }
                 }
+                later.flush(store, derived, &lighting);
                 !store.is_empty()
             }),
         );

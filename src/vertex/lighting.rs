@@ -8,13 +8,17 @@
 //! eye coordinates, its eye-space normal and the current colour (for
 //! `GL_COLOR_MATERIAL`, §2.14.3). Hands on: unclamped colours;
 //! the vertex stage clamps and converts them (§2.14.6, §2.14.9). Evaluated
-//! in `f64`.
+//! in `f64`; [`lanes`] evaluates the same equation for eight vertices at
+//! once, to the same bits.
 
 use glam::{DVec3, DVec4};
 
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
 use crate::state::lighting::{Light, LightingState, Material, MAX_LIGHTS};
+
+mod lanes;
+pub use lanes::{light_lanes, LightBlock, LANES};
 
 /// The lit colours of one vertex.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -122,25 +126,32 @@ impl Lighting {
         }
     }
 
-    /// The material of face `f` with colour material applied (§2.14.3).
-    fn material(&self, f: usize, color: [f32; 4]) -> Material {
-        let mut m = self.material[f];
-        let Some((face, mode)) = self.color_material else { return m };
+    /// Which of face `f`'s emission, ambient, diffuse and specular colours
+    /// colour material replaces with the current colour (§2.14.3).
+    fn color_material_targets(&self, f: usize) -> [bool; 4] {
+        let Some((face, mode)) = self.color_material else { return [false; 4] };
         let applies = match face {
             GL_FRONT => f == 0,
             GL_BACK => f == 1,
             _ => true,
         };
-        if applies {
-            match mode {
-                GL_EMISSION => m.emission = color,
-                GL_AMBIENT => m.ambient = color,
-                GL_DIFFUSE => m.diffuse = color,
-                GL_SPECULAR => m.specular = color,
-                _ => {
-                    m.ambient = color;
-                    m.diffuse = color;
-                }
+        match mode {
+            _ if !applies => [false; 4],
+            GL_EMISSION => [true, false, false, false],
+            GL_AMBIENT => [false, true, false, false],
+            GL_DIFFUSE => [false, false, true, false],
+            GL_SPECULAR => [false, false, false, true],
+            _ => [false, true, true, false],
+        }
+    }
+
+    /// The material of face `f` with colour material applied (§2.14.3).
+    fn material(&self, f: usize, color: [f32; 4]) -> Material {
+        let mut m = self.material[f];
+        let [emission, ambient, diffuse, specular] = self.color_material_targets(f);
+        for (replaced, c) in [(emission, &mut m.emission), (ambient, &mut m.ambient), (diffuse, &mut m.diffuse), (specular, &mut m.specular)] {
+            if replaced {
+                *c = color;
             }
         }
         m
@@ -208,11 +219,44 @@ impl Lighting {
 
 /// `x^y` with the conventions of the lighting equation: 0⁰ = 1.
 fn power(x: f64, y: f64) -> f64 {
+    power_lanes([x], y)[0]
+}
+
+/// [`power`] of each of `x`, one exponent for all (a material's shininess
+/// or a light's spot exponent, which lie in [0, 128], §2.14.2). An
+/// integral exponent is taken by repeated squaring, the same products in
+/// every lane whatever their number, so that a vertex's colours do not
+/// depend on how many are lit together; its relative error is below
+/// 2⁸ ulp (2⁻⁴⁴; `powf`'s is below one ulp), some 2³⁶ times finer than an
+/// 8-bit step. Other exponents take `powf` lane by lane.
+#[inline(always)]
+fn power_lanes<const N: usize>(x: [f64; N], y: f64) -> [f64; N] {
     if y == 0.0 {
-        1.0
-    } else {
-        x.powf(y)
+        return [1.0; N];
     }
+    if y.fract() == 0.0 && (1.0..=128.0).contains(&y) {
+        let mut n = y as u32;
+        let (mut result, mut base) = ([1.0; N], x);
+        loop {
+            if n & 1 != 0 {
+                for (r, b) in result.iter_mut().zip(&base) {
+                    *r *= b;
+                }
+            }
+            n >>= 1;
+            if n == 0 {
+                return result;
+            }
+            for b in &mut base {
+                *b *= *b;
+            }
+        }
+    }
+    let mut out = x;
+    for v in &mut out {
+        *v = v.powf(y);
+    }
+    out
 }
 
 /// The lighting equation for one vertex.

@@ -1,14 +1,17 @@
 //! The vertex transformation (GL 1.5 §2.11) and the matrix commands that
 //! set it up: object coordinates → clip coordinates by
 //! projection · modelview, with the current attributes copied into the
-//! vertex's slots.
+//! vertex's slots and the colours lit (§2.14), one vertex at a time or,
+//! in a draw whose lighting cannot change between vertices, eight at a
+//! time ([`LitLater`]).
 //!
-//! Reads: [`super::derived::Derived::mvp`], the current attributes.
+//! Reads: [`super::derived::Derived::mvp`], the current attributes, the
+//! prepared lighting.
 
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec4};
 
 use super::derived::Derived;
-use super::lighting::{self, Lighting};
+use super::lighting::{self, LightBlock, Lighting, LitColors};
 use super::texgen;
 use super::{slot, Vertex};
 use crate::context::Context;
@@ -76,27 +79,55 @@ pub fn push_transformed_vertex(out: &mut Vec<Vertex>, d: &Derived, obj: [f32; 4]
 #[inline]
 fn transform_vertex_into(d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &Lighting, v: &mut Vertex) {
     let o = wide(obj);
-    let clip = d.mvp * o;
-    let attrs = &mut v.attrs;
     let mut eye = None;
     let mut eye_and_normal = || *eye.get_or_insert_with(|| (d.modelview * o, texgen::eye_normal(d, cur.normal)));
-    let (front, back) = if lighting.enabled {
+    let colors = if lighting.enabled {
         let (e, n) = eye_and_normal();
-        let lit = lighting::light_vertex(lighting, e, n, cur.color);
-        ((lit.primary[0], lit.secondary[0]), (lit.primary[1], lit.secondary[1]))
+        lighting::light_vertex(lighting, e, n, cur.color)
     } else {
         let (c, s) = (wide(cur.color).to_array(), wide(cur.secondary_color).to_array());
-        ((c, s), (c, s))
+        LitColors { primary: [c, c], secondary: [s, s] }
     };
-    let color_scale = d.color_scale;
-    let finals = |(primary, secondary): ([f64; 4], [f64; 4])| (final_color(primary, color_scale), final_color(secondary, color_scale));
-    let front = finals(front);
-    // The back colours differ from the front ones only with two-sided lighting.
-    let back = if lighting.enabled && lighting.two_side { finals(back) } else { front };
-    for (base, (primary, secondary)) in [(slot::COLOR, front), (slot::BACK_COLOR, back)] {
-        attrs[base..base + 4].copy_from_slice(&primary);
-        attrs[base + 4..base + 8].copy_from_slice(&secondary);
+    store_colors(v, &colors, d, lighting);
+    transform_uncolored(d, o, cur, eye_and_normal, v);
+}
+
+/// Appends the vertex [`transform_vertex`] would make, but with its
+/// colours left for a [`LightBlock`] to light (with others) and
+/// [`store_colors`] to store; returns the eye coordinates and eye-space
+/// normal the block takes. For a draw with lighting enabled.
+fn push_unlit_vertex(out: &mut Vec<Vertex>, d: &Derived, obj: [f32; 4], cur: &CurrentState) -> (DVec4, DVec3) {
+    let o = wide(obj);
+    let eye = (d.modelview * o, texgen::eye_normal(d, cur.normal));
+    out.push(unwritten());
+    if let Some(v) = out.last_mut() {
+        transform_uncolored(d, o, cur, || eye, v);
     }
+    eye
+}
+
+/// Stores a vertex's colours as they leave the per-vertex stage: clamped
+/// and converted ([`final_color`]); the back ones copies of the front ones
+/// unless two-sided lighting lit them apart.
+#[inline]
+fn store_colors(v: &mut Vertex, colors: &LitColors, d: &Derived, lighting: &Lighting) {
+    let color_scale = d.color_scale;
+    let finals = |f: usize| (final_color(colors.primary[f], color_scale), final_color(colors.secondary[f], color_scale));
+    let front = finals(0);
+    let back = if lighting.enabled && lighting.two_side { finals(1) } else { front };
+    for (base, (primary, secondary)) in [(slot::COLOR, front), (slot::BACK_COLOR, back)] {
+        v.attrs[base..base + 4].copy_from_slice(&primary);
+        v.attrs[base + 4..base + 8].copy_from_slice(&secondary);
+    }
+}
+
+/// Everything of [`transform_vertex_into`] but the colours: clip
+/// coordinates, texture coordinates, fog and eye distance, edge flag.
+/// `eye_and_normal` is asked only where they are read.
+#[inline(always)]
+fn transform_uncolored(d: &Derived, o: DVec4, cur: &CurrentState, mut eye_and_normal: impl FnMut() -> (DVec4, DVec3), v: &mut Vertex) {
+    let clip = d.mvp * o;
+    let attrs = &mut v.attrs;
     for (u, tc) in cur.tex_coords.iter().enumerate() {
         let tc = match &d.texgen[u] {
             Some(g) => {
@@ -122,6 +153,63 @@ fn transform_vertex_into(d: &Derived, obj: [f32; 4], cur: &CurrentState, lightin
     v.clip = clip.to_array();
     v.edge = cur.edge_flag;
     v.inside = None;
+}
+
+/// Vertices of a draw whose colours are lit eight at a time
+/// ([`lighting::light_lanes`]): each is stored without them
+/// ([`Self::push_vertex`]) and gets them at its position in the store
+/// when the block fills, or when the store is to be drawn
+/// ([`Self::flush`]). For a draw whose lighting state cannot change
+/// between its vertices (an array draw, a recorded block).
+pub struct LitLater {
+    block: LightBlock,
+    at: [usize; lighting::LANES],
+    lit: [LitColors; lighting::LANES],
+}
+
+impl Default for LitLater {
+    fn default() -> Self {
+        let unlit = LitColors { primary: [[0.0; 4]; 2], secondary: [[0.0; 4]; 2] };
+        LitLater { block: LightBlock::default(), at: [0; lighting::LANES], lit: [unlit; lighting::LANES] }
+    }
+}
+
+impl LitLater {
+    /// Appends [`transform_vertex`]'s vertex to `store` (as
+    /// [`push_transformed_vertex`] does); with lighting enabled its colours
+    /// wait for the block, which is lit when full.
+    #[inline]
+    pub fn push_vertex(&mut self, store: &mut Vec<Vertex>, d: &Derived, obj: [f32; 4], cur: &CurrentState, lighting: &Lighting) {
+        if !lighting.enabled {
+            push_transformed_vertex(store, d, obj, cur, lighting);
+            return;
+        }
+        let (eye, normal) = push_unlit_vertex(store, d, obj, cur);
+        self.at[self.block.len()] = store.len() - 1;
+        self.block.push(eye, normal, cur.color);
+        if self.block.is_full() {
+            self.flush(store, d, lighting);
+        }
+    }
+
+    /// Lights the vertices waiting and stores their colours.
+    pub fn flush(&mut self, store: &mut [Vertex], d: &Derived, lighting: &Lighting) {
+        if self.block.is_empty() {
+            return;
+        }
+        lighting::light_lanes(lighting, &self.block, &mut self.lit);
+        for (&at, colors) in self.at.iter().zip(&self.lit).take(self.block.len()) {
+            if let Some(v) = store.get_mut(at) {
+                store_colors(v, colors, d, lighting);
+            }
+        }
+        self.block.clear();
+    }
+
+    /// Forgets the vertices waiting (their store was emptied).
+    pub fn clear(&mut self) {
+        self.block.clear();
+    }
 }
 
 impl Context {
