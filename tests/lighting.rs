@@ -381,16 +381,16 @@ fn a_material_change_inside_a_block_lights_only_the_vertices_after_it() {
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
 
-/// A lit grid drawn from arrays, whose vertices are lit eight at a time
-/// (over several chunks, the grid's 2,025 vertices no multiple of eight),
-/// gives the bytes of the same triangles between glBegin and glEnd under
-/// colour material, whose vertices are lit one at a time: a directional
-/// light, a positional one with attenuation and a spotlight, two-sided
-/// lighting (every other row of triangles wound backwards), a local
-/// viewer and the separate specular colour, with integral and fractional
-/// exponents.
+/// A lit grid drawn from arrays (its vertices lit eight at a time, over
+/// several chunks and from the vertex cache, the grid's 2,025 vertices no
+/// multiple of eight) gives the bytes of the same triangles sent one
+/// vertex at a time between glBegin and glEnd under colour material: a
+/// directional light, a positional one with attenuation and a spotlight,
+/// two-sided lighting (every other row of triangles wound backwards), a
+/// local viewer and the separate specular colour, with integral and
+/// fractional exponents.
 #[test]
-fn lit_array_draws_give_the_bytes_of_the_same_triangles_lit_vertex_by_vertex() {
+fn lit_triangles_give_the_same_bytes_from_arrays_and_from_glbegin_glend() {
     const N: usize = 45;
     let o = Offscreen::new(96, 96);
     o.pixel_projection();
@@ -470,6 +470,71 @@ fn lit_array_draws_give_the_bytes_of_the_same_triangles_lit_vertex_by_vertex() {
         let covered = blocks.chunks(4).filter(|p| p[..3] != [0, 0, 0]).count();
         let distinct: std::collections::HashSet<&[u8]> = blocks.chunks(4).collect();
         assert!(covered > 90 * 90 && distinct.len() > 1000, "the grid covers the canvas in many colours ({covered} pixels, {} colours)", distinct.len());
-        assert!(blocks == single, "shininess {shininess}: lit in blocks differs from lit one by one at {} pixels", blocks.chunks(4).zip(single.chunks(4)).filter(|(a, b)| a != b).count());
+        assert!(blocks == single, "shininess {shininess}: arrays differ from glBegin/glEnd at {} pixels", blocks.chunks(4).zip(single.chunks(4)).filter(|(a, b)| a != b).count());
     }
+}
+
+/// Lit points drawn from arrays, 2,025 of them (lit eight at a time, the
+/// last block short), each take the colour glRasterPos gives the same
+/// vertex, which is lit by itself with the per-vertex equation: the same
+/// lights as above, one-sided, with a local viewer.
+#[test]
+fn lit_points_from_arrays_take_the_colour_glrasterpos_lights_the_same_vertex_with() {
+    const N: usize = 45;
+    let o = Offscreen::new(96, 96);
+    o.pixel_projection();
+    let mut rng = Rng(0x0dd_ba11);
+    let (mut xyz, mut rgba, mut nrm) = (Vec::new(), Vec::new(), Vec::new());
+    for j in 0..N {
+        for i in 0..N {
+            xyz.extend([i as f32 * 2.0 + 0.5, j as f32 * 2.0 + 0.5, rng.f() as f32 - 0.5]);
+            rgba.extend(rng.color());
+            nrm.extend([rng.f() as f32 - 0.5, rng.f() as f32 - 0.5, 0.2 + rng.f() as f32]);
+        }
+    }
+    glEnable(GL_LIGHTING);
+    glEnable(GL_NORMALIZE);
+    glEnable(GL_COLOR_MATERIAL);
+    let lights = [
+        L { specular: [0.7, 0.7, 0.7, 1.0], ..white_light_at([0.3, 0.5, 1.0, 0.0]) },
+        L { att: [1.0, 0.01, 0.0005], diffuse: [0.9, 0.6, 0.3, 1.0], specular: [0.9, 0.6, 0.3, 1.0], ..white_light_at([60.0, 40.0, 50.0, 1.0]) },
+        L { spot_dir: [0.3, -0.4, -1.0], spot_exp: 3.0, cutoff: 35.0, specular: [0.5, 0.5, 0.8, 1.0], ..white_light_at([25.0, 70.0, 40.0, 1.0]) },
+    ];
+    for (i, l) in lights.iter().enumerate() {
+        set_light(i as u32, l);
+    }
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE as GLint);
+    unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, [0.6f32, 0.6, 0.5, 1.0].as_ptr()) };
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
+    glColorPointer(4, GL_FLOAT, 0, rgba.as_ptr().cast());
+    glNormalPointer(GL_FLOAT, 0, nrm.as_ptr().cast());
+    glDrawArrays(GL_POINTS, 0, (N * N) as GLsizei);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    let mut wrong = Vec::new();
+    let mut distinct = std::collections::HashSet::new();
+    for k in 0..N * N {
+        unsafe {
+            glColor4fv(rgba[4 * k..].as_ptr());
+            glNormal3fv(nrm[3 * k..].as_ptr());
+            glRasterPos3fv(xyz[3 * k..].as_ptr());
+        }
+        let mut c = [0.0f32; 4];
+        unsafe { glGetFloatv(GL_CURRENT_RASTER_COLOR, c.as_mut_ptr()) };
+        let want = c.map(|v| (v * 255.0).round() as u8);
+        let got = o.pixel(2 * (k % N) as i32, 2 * (k / N) as i32);
+        distinct.insert(got);
+        if got != want {
+            wrong.push((k, got, want));
+        }
+    }
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert!(distinct.len() > 1000, "the points take many colours ({})", distinct.len());
+    assert!(wrong.is_empty(), "{} of {} points differ from their raster colour, the first {:?}", wrong.len(), N * N, &wrong[..wrong.len().min(4)]);
 }

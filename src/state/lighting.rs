@@ -320,10 +320,12 @@ impl crate::context::Context {
 
     /// `glMaterial`, which may come between `glBegin` and `glEnd`: the
     /// block's vertices after it are lit with the new material (the block
-    /// prepares its lighting again, [`crate::vertex::lighting::Lighting`]).
+    /// prepares its lighting again, [`crate::vertex::lighting::Lighting`]),
+    /// those before it with the old one.
     pub fn material(&mut self, face: GLenum, pname: GLenum, v: &[f32]) -> GlResult {
         self.state.lighting.set_material(face, pname, v)?;
         if let Some(asm) = self.assembly.as_mut() {
+            asm.light_waiting(&self.derived);
             asm.lighting = None;
         }
         Ok(())

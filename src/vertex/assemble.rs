@@ -115,11 +115,23 @@ pub struct Assembly {
     /// The lighting state prepared for the block's vertices, from its
     /// first vertex until a `glMaterial` ([`crate::context::Context::material`]).
     pub lighting: Option<super::lighting::Lighting>,
+    /// The lit vertices of `vertices` still waiting for their colours,
+    /// which are stored before the vertices are drawn or the prepared
+    /// lighting changes ([`Self::light_waiting`]).
+    pub later: super::transform::LitLater,
 }
 
 impl Assembly {
     pub fn new(mode: GLenum) -> Self {
-        Assembly { mode, vertices: Vec::new(), record: None, lighting: None }
+        Assembly { mode, vertices: Vec::new(), record: None, lighting: None, later: Default::default() }
+    }
+
+    /// Stores the colours of the vertices waiting for them, lit with the
+    /// block's prepared lighting (none wait without it).
+    pub fn light_waiting(&mut self, d: &super::derived::Derived) {
+        if let Some(lighting) = &self.lighting {
+            self.later.flush(&mut self.vertices, d, lighting);
+        }
     }
 
     /// How many leading vertices form complete primitives that no later

@@ -8,7 +8,6 @@
 
 use super::assemble::{is_primitive_mode, Assembly};
 use super::lighting::Lighting;
-use super::transform::push_transformed_vertex;
 use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
@@ -126,6 +125,7 @@ impl Context {
     pub fn end(&mut self) -> GlResult {
         let mut asm = self.assembly.take().ok_or(GL_INVALID_OPERATION)?;
         if !self.end_recorded(&mut asm) {
+            asm.light_waiting(&self.derived);
             self.draw(asm.mode, &asm.vertices);
         }
         Ok(())
@@ -147,8 +147,11 @@ impl Context {
         let Some(asm) = self.assembly.as_mut() else { return Ok(()) };
         let cur = cur.unwrap_or(&self.state.current);
         let lighting = asm.lighting.get_or_insert_with(|| Lighting::new(&self.state.lighting));
-        push_transformed_vertex(&mut asm.vertices, &self.derived, obj, cur, lighting);
+        // Lit eight at a time, before the block is drawn or its lighting
+        // prepared again.
+        asm.later.push_vertex(&mut asm.vertices, &self.derived, obj, cur, lighting);
         if asm.vertices.len() >= EARLY_DRAW_THRESHOLD && asm.flushable() > 0 {
+            asm.light_waiting(&self.derived);
             // Drawn where they are (the block is taken out for the draw and
             // put back with the vertices of its unfinished primitive).
             if let Some(mut asm) = self.assembly.take() {

@@ -2,8 +2,8 @@
 //! set it up: object coordinates → clip coordinates by
 //! projection · modelview, with the current attributes copied into the
 //! vertex's slots and the colours lit (§2.14), one vertex at a time or,
-//! in a draw whose lighting cannot change between vertices, eight at a
-//! time ([`LitLater`]).
+//! where the lighting cannot change between vertices, eight at a time
+//! ([`LitLater`]).
 //!
 //! Reads: [`super::derived::Derived::mvp`], the current attributes, the
 //! prepared lighting.
@@ -160,7 +160,9 @@ fn transform_uncolored(d: &Derived, o: DVec4, cur: &CurrentState, mut eye_and_no
 /// ([`Self::push_vertex`]) and gets them at its position in the store
 /// when the block fills, or when the store is to be drawn
 /// ([`Self::flush`]). For a draw whose lighting state cannot change
-/// between its vertices (an array draw, a recorded block).
+/// between its vertices (an array draw, a recorded block), or up to where
+/// it changes (a `glBegin`/`glEnd` block, up to a `glMaterial`).
+#[derive(Debug)]
 pub struct LitLater {
     block: LightBlock,
     at: [usize; lighting::LANES],
