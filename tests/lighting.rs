@@ -381,6 +381,55 @@ fn a_material_change_inside_a_block_lights_only_the_vertices_after_it() {
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
 
+/// Lighting, normalisation and colour material on, with three lights: a
+/// directional one, a positional one with attenuation and a spotlight,
+/// each with a specular colour, and a specular material.
+fn three_lights() {
+    glEnable(GL_LIGHTING);
+    glEnable(GL_NORMALIZE);
+    glEnable(GL_COLOR_MATERIAL);
+    let lights = [
+        L { specular: [0.7, 0.7, 0.7, 1.0], ..white_light_at([0.3, 0.5, 1.0, 0.0]) },
+        L { att: [1.0, 0.01, 0.0005], diffuse: [0.9, 0.6, 0.3, 1.0], specular: [0.9, 0.6, 0.3, 1.0], ..white_light_at([60.0, 40.0, 50.0, 1.0]) },
+        L { spot_dir: [0.3, -0.4, -1.0], spot_exp: 3.0, cutoff: 35.0, specular: [0.5, 0.5, 0.8, 1.0], ..white_light_at([25.0, 70.0, 40.0, 1.0]) },
+    ];
+    for (i, l) in lights.iter().enumerate() {
+        set_light(i as u32, l);
+    }
+    unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, [0.6f32, 0.6, 0.5, 1.0].as_ptr()) };
+}
+
+/// An `n` × `n` grid of vertices placed by `place(i, j)`, each with a
+/// random colour and a random normal facing the viewer more or less
+/// (unnormalised): positions, RGBA colours and normals as flat arrays.
+fn grid(n: usize, seed: u64, place: impl Fn(usize, usize, &mut Rng) -> [f32; 3]) -> (Vec<f32>, Vec<f32>, Vec<f32>) {
+    let mut rng = Rng(seed);
+    let (mut xyz, mut rgba, mut nrm) = (Vec::new(), Vec::new(), Vec::new());
+    for j in 0..n {
+        for i in 0..n {
+            xyz.extend(place(i, j, &mut rng));
+            rgba.extend(rng.color());
+            nrm.extend([rng.f() as f32 - 0.5, rng.f() as f32 - 0.5, 0.2 + rng.f() as f32]);
+        }
+    }
+    (xyz, rgba, nrm)
+}
+
+/// Runs `draw` with vertex, colour (`f32` RGBA) and normal arrays enabled
+/// over `xyz`, `rgba` and `nrm`, and disables them after.
+fn draw_from_arrays(xyz: &[f32], rgba: &[f32], nrm: &[f32], draw: impl FnOnce()) {
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
+    glColorPointer(4, GL_FLOAT, 0, rgba.as_ptr().cast());
+    glNormalPointer(GL_FLOAT, 0, nrm.as_ptr().cast());
+    draw();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+}
+
 /// A lit grid drawn from arrays (its vertices lit eight at a time, over
 /// several chunks and from the vertex cache, the grid's 2,025 vertices no
 /// multiple of eight) gives the bytes of the same triangles sent one
@@ -394,17 +443,7 @@ fn lit_triangles_give_the_same_bytes_from_arrays_and_from_glbegin_glend() {
     const N: usize = 45;
     let o = Offscreen::new(96, 96);
     o.pixel_projection();
-    let mut rng = Rng(0x5eed_1234_abcd);
-    let (mut xyz, mut rgba, mut nrm) = (Vec::new(), Vec::new(), Vec::new());
-    for j in 0..N {
-        for i in 0..N {
-            let (x, y) = (i as f32 * 2.2, j as f32 * 2.2);
-            xyz.extend([x, y, ((i * 7 + j * 3) % 11) as f32 * 0.05 - 0.25]);
-            rgba.extend(rng.color());
-            let n = [rng.f() as f32 - 0.5, rng.f() as f32 - 0.5, 0.2 + rng.f() as f32];
-            nrm.extend(n);
-        }
-    }
+    let (xyz, rgba, nrm) = grid(N, 0x5eed_1234_abcd, |i, j, _| [i as f32 * 2.2, j as f32 * 2.2, ((i * 7 + j * 3) % 11) as f32 * 0.05 - 0.25]);
     let mut indices: Vec<u32> = Vec::new();
     for j in 0..N - 1 {
         for i in 0..N - 1 {
@@ -417,33 +456,13 @@ fn lit_triangles_give_the_same_bytes_from_arrays_and_from_glbegin_glend() {
             }
         }
     }
-    glEnable(GL_LIGHTING);
-    glEnable(GL_NORMALIZE);
-    glEnable(GL_COLOR_MATERIAL);
-    let lights = [
-        L { specular: [0.7, 0.7, 0.7, 1.0], ..white_light_at([0.3, 0.5, 1.0, 0.0]) },
-        L { att: [1.0, 0.01, 0.0005], diffuse: [0.9, 0.6, 0.3, 1.0], specular: [0.9, 0.6, 0.3, 1.0], ..white_light_at([60.0, 40.0, 50.0, 1.0]) },
-        L { spot_dir: [0.3, -0.4, -1.0], spot_exp: 3.0, cutoff: 35.0, specular: [0.5, 0.5, 0.8, 1.0], ..white_light_at([25.0, 70.0, 40.0, 1.0]) },
-    ];
-    for (i, l) in lights.iter().enumerate() {
-        set_light(i as u32, l);
-    }
+    three_lights();
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as GLint);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE as GLint);
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR as GLint);
-    unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, [0.6f32, 0.6, 0.5, 1.0].as_ptr()) };
     let arrays = || {
         glClear(GL_COLOR_BUFFER_BIT);
-        glEnableClientState(GL_VERTEX_ARRAY);
-        glEnableClientState(GL_COLOR_ARRAY);
-        glEnableClientState(GL_NORMAL_ARRAY);
-        glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
-        glColorPointer(4, GL_FLOAT, 0, rgba.as_ptr().cast());
-        glNormalPointer(GL_FLOAT, 0, nrm.as_ptr().cast());
-        unsafe { glDrawElements(GL_TRIANGLES, indices.len() as GLsizei, GL_UNSIGNED_INT, indices.as_ptr().cast()) };
-        glDisableClientState(GL_VERTEX_ARRAY);
-        glDisableClientState(GL_COLOR_ARRAY);
-        glDisableClientState(GL_NORMAL_ARRAY);
+        draw_from_arrays(&xyz, &rgba, &nrm, || unsafe { glDrawElements(GL_TRIANGLES, indices.len() as GLsizei, GL_UNSIGNED_INT, indices.as_ptr().cast()) });
         glFinish();
         o.buf.clone()
     };
@@ -483,40 +502,12 @@ fn lit_points_from_arrays_take_the_colour_glrasterpos_lights_the_same_vertex_wit
     const N: usize = 45;
     let o = Offscreen::new(96, 96);
     o.pixel_projection();
-    let mut rng = Rng(0x0dd_ba11);
-    let (mut xyz, mut rgba, mut nrm) = (Vec::new(), Vec::new(), Vec::new());
-    for j in 0..N {
-        for i in 0..N {
-            xyz.extend([i as f32 * 2.0 + 0.5, j as f32 * 2.0 + 0.5, rng.f() as f32 - 0.5]);
-            rgba.extend(rng.color());
-            nrm.extend([rng.f() as f32 - 0.5, rng.f() as f32 - 0.5, 0.2 + rng.f() as f32]);
-        }
-    }
-    glEnable(GL_LIGHTING);
-    glEnable(GL_NORMALIZE);
-    glEnable(GL_COLOR_MATERIAL);
-    let lights = [
-        L { specular: [0.7, 0.7, 0.7, 1.0], ..white_light_at([0.3, 0.5, 1.0, 0.0]) },
-        L { att: [1.0, 0.01, 0.0005], diffuse: [0.9, 0.6, 0.3, 1.0], specular: [0.9, 0.6, 0.3, 1.0], ..white_light_at([60.0, 40.0, 50.0, 1.0]) },
-        L { spot_dir: [0.3, -0.4, -1.0], spot_exp: 3.0, cutoff: 35.0, specular: [0.5, 0.5, 0.8, 1.0], ..white_light_at([25.0, 70.0, 40.0, 1.0]) },
-    ];
-    for (i, l) in lights.iter().enumerate() {
-        set_light(i as u32, l);
-    }
+    let (xyz, rgba, nrm) = grid(N, 0x0dd_ba11, |i, j, rng| [i as f32 * 2.0 + 0.5, j as f32 * 2.0 + 0.5, rng.f() as f32 - 0.5]);
+    three_lights();
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE as GLint);
-    unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, [0.6f32, 0.6, 0.5, 1.0].as_ptr()) };
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0);
     glClear(GL_COLOR_BUFFER_BIT);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glEnableClientState(GL_NORMAL_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, xyz.as_ptr().cast());
-    glColorPointer(4, GL_FLOAT, 0, rgba.as_ptr().cast());
-    glNormalPointer(GL_FLOAT, 0, nrm.as_ptr().cast());
-    glDrawArrays(GL_POINTS, 0, (N * N) as GLsizei);
-    glDisableClientState(GL_VERTEX_ARRAY);
-    glDisableClientState(GL_COLOR_ARRAY);
-    glDisableClientState(GL_NORMAL_ARRAY);
+    draw_from_arrays(&xyz, &rgba, &nrm, || glDrawArrays(GL_POINTS, 0, (N * N) as GLsizei));
     let mut wrong = Vec::new();
     let mut distinct = std::collections::HashSet::new();
     for k in 0..N * N {
