@@ -3,7 +3,9 @@
 //! - The lecture's blending programs (`c-tests/lecture/*.c`) are compiled with
 //!   `cc -std=c99 -Wall -Wextra -Werror` against `include/` and
 //!   `libsoftgl.so`, run, and their whole images compared exactly with images
-//!   built here from the scene descriptions and the spec's blend arithmetic.
+//!   built here from the scene descriptions and the spec's blend arithmetic;
+//!   every lecture program's picture is, pixel for pixel, its copy in
+//!   `docs/images/` that the README shows.
 //! - Differential: the same sources built against Mesa's libOSMesa agree with
 //!   softgl within 1 per channel everywhere except on primitive edges (pixels
 //!   whose 3x3 neighbourhood, in Mesa's image or softgl's, holds a step of more
@@ -442,6 +444,32 @@ fn lecture_fragments_appear_verbatim_in_the_c_programs() {
             if let Some(notes) = &notes {
                 assert!(notes.contains(&f), "the lecture has no fragment {f}");
             }
+        }
+    }
+}
+
+// ---------------------------------------------------------------- lecture: the README's pictures
+
+/// The README shows the lecture's pictures from `docs/images/`, as copies
+/// of what `cargo run --release --bin lecture` writes: each program's
+/// image, alpha set opaque as the command saves it, is that copy's pixels
+/// exactly. (When a change moves a picture on purpose, the command's
+/// output is copied over them.)
+#[test]
+fn every_lecture_picture_matches_its_copy_the_readme_shows() {
+    let programs = cprog::lecture_programs().expect("lecture programs");
+    assert!(programs.len() >= 10, "the lecture's programs: {}", programs.len());
+    for src in programs {
+        let name = stem(&src);
+        let mut actual = render("readme_pictures", &src, &Link::Softgl(lib_dir()), &[]).image;
+        for px in actual.pixels_mut() {
+            px.0[3] = 255;
+        }
+        let copy = cprog::repo_root().join("docs").join("images").join(format!("{name}.png"));
+        let expected = images::load_png(&copy).unwrap_or_else(|e| panic!("{}: {e}", copy.display()));
+        let dir = work_dir("readme_pictures").join(&name);
+        if let Err(msg) = images::check(&name, &expected, &actual, 0, &dir) {
+            panic!("{msg} (docs/images/{name}.png is stale: copy out/lecture/{name}.png over it after `cargo run --release --bin lecture`)");
         }
     }
 }
