@@ -1286,18 +1286,10 @@ fn draw_elements_with_shared_vertices_gives_the_image_of_the_same_vertices_unsha
 /// triangles beyond the near and far planes are cut).
 #[test]
 fn draw_elements_clips_shared_vertices_as_it_clips_unshared_ones() {
-    const N: usize = 25;
+    const N: usize = CLIPPED_GRID;
     let o = Offscreen::new(96, 96);
     o.pixel_projection();
-    let (mut xyz, mut rgba) = (Vec::new(), Vec::new());
-    for j in 0..N {
-        for i in 0..N {
-            // Eye z from −1.6 to 1.6 across the grid: the view volume keeps −1 ≤ z ≤ 1.
-            let z = (i as f32 / (N - 1) as f32) * 3.2 - 1.6;
-            xyz.extend([i as f32 * 4.0, j as f32 * 4.0, z]);
-            rgba.extend([200, (j * 10) as u8, (i * 10) as u8, 255]);
-        }
-    }
+    let (xyz, rgba) = clipped_grid();
     let mut indices: Vec<u32> = Vec::new();
     for j in 0..N - 1 {
         for i in 0..N - 1 {
@@ -1305,9 +1297,7 @@ fn draw_elements_clips_shared_vertices_as_it_clips_unshared_ones() {
             indices.extend([k, k + 1, k + N as u32 + 1, k, k + N as u32 + 1, k + N as u32]);
         }
     }
-    // Keep y ≥ 20 (eye coordinates are pixels here).
-    unsafe { glClipPlane(GL_CLIP_PLANE0, [0.0f64, 1.0, 0.0, -20.0].as_ptr()) };
-    glEnable(GL_CLIP_PLANE0);
+    clip_below_row_20();
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
     let draw = |xyz: &[f32], rgba: &[u8], elements: Option<&[u32]>| {
@@ -1334,6 +1324,84 @@ fn draw_elements_clips_shared_vertices_as_it_clips_unshared_ones() {
     assert!(!drawn(48, 10), "below the clip plane nothing is drawn");
     assert!(!drawn(2, 60) && !drawn(94, 60), "beyond the far and near planes nothing is drawn");
     assert!(shared == unshared, "glDrawElements clips differently from glDrawArrays on the same vertices");
+}
+
+/// Vertices per side of [`clipped_grid`].
+const CLIPPED_GRID: usize = 25;
+
+/// A grid of 25 × 25 vertices 4 pixels apart (for `pixel_projection` on
+/// 96 × 96) whose eye z runs from −1.6 to 1.6 across it, past both the near
+/// and the far plane, each with its own colour: positions, RGBA bytes.
+fn clipped_grid() -> (Vec<f32>, Vec<u8>) {
+    const N: usize = CLIPPED_GRID;
+    let (mut xyz, mut rgba) = (Vec::new(), Vec::new());
+    for j in 0..N {
+        for i in 0..N {
+            // Eye z from −1.6 to 1.6 across the grid: the view volume keeps −1 ≤ z ≤ 1.
+            let z = (i as f32 / (N - 1) as f32) * 3.2 - 1.6;
+            xyz.extend([i as f32 * 4.0, j as f32 * 4.0, z]);
+            rgba.extend([200, (j * 10) as u8, (i * 10) as u8, 255]);
+        }
+    }
+    (xyz, rgba)
+}
+
+/// A client clip plane keeping y ≥ 20 (eye coordinates are pixels here).
+fn clip_below_row_20() {
+    unsafe { glClipPlane(GL_CLIP_PLANE0, [0.0f64, 1.0, 0.0, -20.0].as_ptr()) };
+    glEnable(GL_CLIP_PLANE0);
+}
+
+/// The clipped grid's rows as strips and quads between glBegin and glEnd,
+/// where a block of eight vertices or more has each vertex tested against
+/// the clip planes once for all its triangles: each mode gives the image of
+/// the same vertices from glDrawArrays (which tests them per triangle), and
+/// the clipping shows.
+#[test]
+fn glbegin_strips_and_quads_clip_shared_vertices_as_arrays_do() {
+    const N: usize = CLIPPED_GRID;
+    let o = Offscreen::new(96, 96);
+    o.pixel_projection();
+    let (xyz, rgba) = clipped_grid();
+    clip_below_row_20();
+    for (mode, name) in [(GL_TRIANGLE_STRIP, "GL_TRIANGLE_STRIP"), (GL_QUAD_STRIP, "GL_QUAD_STRIP"), (GL_QUADS, "GL_QUADS")] {
+        // Each row of quads as its vertices in the mode's order.
+        let rows: Vec<Vec<usize>> = (0..N - 1)
+            .map(|j| {
+                let (a, c) = (|i: usize| j * N + i, |i: usize| (j + 1) * N + i);
+                if mode == GL_QUADS {
+                    (0..N - 1).flat_map(|i| [a(i), a(i + 1), c(i + 1), c(i)]).collect()
+                } else {
+                    (0..N).flat_map(|i| [c(i), a(i)]).collect()
+                }
+            })
+            .collect();
+        glClear(GL_COLOR_BUFFER_BIT);
+        for row in &rows {
+            glBegin(mode);
+            for &k in row {
+                unsafe {
+                    glColor4ubv(rgba[4 * k..].as_ptr());
+                    glVertex3fv(xyz[3 * k..].as_ptr());
+                }
+            }
+            glEnd();
+        }
+        let immediate = snapshot(&o);
+        glClear(GL_COLOR_BUFFER_BIT);
+        for row in &rows {
+            let x: Vec<f32> = row.iter().flat_map(|&k| xyz[3 * k..3 * k + 3].to_vec()).collect();
+            let c: Vec<u8> = row.iter().flat_map(|&k| rgba[4 * k..4 * k + 4].to_vec()).collect();
+            draw_coloured_arrays(mode, &x, c.as_ptr().cast(), GL_UNSIGNED_BYTE);
+        }
+        let arrays = snapshot(&o);
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        let drawn = |x: i32, y: i32| immediate[4 * (y * 96 + x) as usize] != 0;
+        assert!(drawn(48, 60), "{name}: the middle of the grid is drawn");
+        assert!(!drawn(48, 10), "{name}: below the clip plane nothing is drawn");
+        assert!(!drawn(2, 60) && !drawn(94, 60), "{name}: beyond the far and near planes nothing is drawn");
+        assert!(immediate == arrays, "{name}: glBegin/glEnd clips differently from glDrawArrays at {} pixels", immediate.chunks(4).zip(arrays.chunks(4)).filter(|(a, b)| a != b).count());
+    }
 }
 
 /// An 8 × 8 two-colour checker, bound to unit `unit` and enabled there.

@@ -17,6 +17,10 @@ use crate::state::GlResult;
 /// Vertices kept before independent primitives are drawn early.
 const EARLY_DRAW_THRESHOLD: usize = 1024;
 
+/// Vertices from which a block of strips, fans or quads has each vertex
+/// tested against the clip planes once ([`Context::test_shared_vertices`]).
+const SHARED_TEST_MIN: usize = 8;
+
 /// A command of immediate mode with its values converted (§2.7): a vertex,
 /// or a current attribute. Display lists record these as values too, so
 /// that a `glBegin`/`glEnd` block can be replayed as one draw
@@ -126,9 +130,27 @@ impl Context {
         let mut asm = self.assembly.take().ok_or(GL_INVALID_OPERATION)?;
         if !self.end_recorded(&mut asm) {
             asm.light_waiting(&self.derived);
+            self.test_shared_vertices(&mut asm);
             self.draw(asm.mode, &asm.vertices);
         }
         Ok(())
+    }
+
+    /// Tests each vertex of a block whose triangles share vertices (strips,
+    /// fans, quads) against the draw's polygon clip planes once, for every
+    /// triangle that shares it, as an array draw does, rather than once per
+    /// triangle (a strip's vertex serves three). Blocks of fewer than
+    /// [`SHARED_TEST_MIN`] vertices keep the per-triangle test, which costs
+    /// less than making the planes.
+    fn test_shared_vertices(&self, asm: &mut Assembly) {
+        let shared = matches!(asm.mode, GL_TRIANGLE_STRIP | GL_TRIANGLE_FAN | GL_QUADS | GL_QUAD_STRIP);
+        if !shared || asm.vertices.len() < SHARED_TEST_MIN || !super::primitive::unclipped_in_place(&self.state) {
+            return;
+        }
+        let planes = super::primitive::polygon_clip_planes(&self.state, &self.derived);
+        for v in &mut asm.vertices {
+            v.inside = Some(planes.surely_inside_polygon(v));
+        }
     }
 
     /// `glVertex`: outside `glBegin`/`glEnd` it has no effect (§2.6.3 leaves

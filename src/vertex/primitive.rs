@@ -63,11 +63,16 @@ impl<'a> DrawSetup<'a> {
                 factor: state.rasterization.line_stipple_factor as u32,
                 start: 0,
             }),
-            unclipped_in_place: state.rasterization.shade_model != GL_FLAT
-                && state.rasterization.polygon_mode == [GL_FILL, GL_FILL]
-                && !crate::fragment::force_generic(),
+            unclipped_in_place: unclipped_in_place(state),
         }
     }
+}
+
+/// Whether a draw's triangles that need no clipping skip the copy into a
+/// polygon, and so read their vertices' [`Vertex::inside`]
+/// ([`DrawSetup::unclipped_in_place`]).
+pub(crate) fn unclipped_in_place(state: &crate::state::State) -> bool {
+    state.rasterization.shade_model != GL_FLAT && state.rasterization.polygon_mode == [GL_FILL, GL_FILL] && !crate::fragment::force_generic()
 }
 
 pub(crate) fn to_window(v: &Vertex, vp: &ViewportMap) -> Option<WindowVertex> {
