@@ -1287,9 +1287,7 @@ fn draw_elements_with_shared_vertices_gives_the_image_of_the_same_vertices_unsha
 #[test]
 fn draw_elements_clips_shared_vertices_as_it_clips_unshared_ones() {
     const N: usize = CLIPPED_GRID;
-    let o = Offscreen::new(96, 96);
-    o.pixel_projection();
-    let (xyz, rgba) = clipped_grid();
+    let (o, xyz, rgba) = clipped_grid();
     let mut indices: Vec<u32> = Vec::new();
     for j in 0..N - 1 {
         for i in 0..N - 1 {
@@ -1297,7 +1295,6 @@ fn draw_elements_clips_shared_vertices_as_it_clips_unshared_ones() {
             indices.extend([k, k + 1, k + N as u32 + 1, k, k + N as u32 + 1, k + N as u32]);
         }
     }
-    clip_below_row_20();
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
     let draw = |xyz: &[f32], rgba: &[u8], elements: Option<&[u32]>| {
@@ -1319,21 +1316,24 @@ fn draw_elements_clips_shared_vertices_as_it_clips_unshared_ones() {
     }
     let unshared = draw(&x2, &c2, None);
     assert_eq!(glGetError(), GL_NO_ERROR);
-    let drawn = |x: i32, y: i32| shared[4 * (y * 96 + x) as usize] != 0;
-    assert!(drawn(48, 60), "the middle of the grid is drawn");
-    assert!(!drawn(48, 10), "below the clip plane nothing is drawn");
-    assert!(!drawn(2, 60) && !drawn(94, 60), "beyond the far and near planes nothing is drawn");
+    assert_grid_clipped(&shared, "glDrawElements");
     assert!(shared == unshared, "glDrawElements clips differently from glDrawArrays on the same vertices");
 }
 
 /// Vertices per side of [`clipped_grid`].
 const CLIPPED_GRID: usize = 25;
 
-/// A grid of 25 × 25 vertices 4 pixels apart (for `pixel_projection` on
-/// 96 × 96) whose eye z runs from −1.6 to 1.6 across it, past both the near
-/// and the far plane, each with its own colour: positions, RGBA bytes.
-fn clipped_grid() -> (Vec<f32>, Vec<u8>) {
+/// A 96 × 96 canvas in pixel projection with a client clip plane keeping
+/// y ≥ 20 (eye coordinates are pixels here), and a grid of 25 × 25
+/// vertices 4 pixels apart whose eye z runs from −1.6 to 1.6 across it,
+/// past both the near and the far plane, each with its own colour: the
+/// canvas, positions, RGBA bytes.
+fn clipped_grid() -> (Offscreen, Vec<f32>, Vec<u8>) {
     const N: usize = CLIPPED_GRID;
+    let o = Offscreen::new(96, 96);
+    o.pixel_projection();
+    unsafe { glClipPlane(GL_CLIP_PLANE0, [0.0f64, 1.0, 0.0, -20.0].as_ptr()) };
+    glEnable(GL_CLIP_PLANE0);
     let (mut xyz, mut rgba) = (Vec::new(), Vec::new());
     for j in 0..N {
         for i in 0..N {
@@ -1343,13 +1343,16 @@ fn clipped_grid() -> (Vec<f32>, Vec<u8>) {
             rgba.extend([200, (j * 10) as u8, (i * 10) as u8, 255]);
         }
     }
-    (xyz, rgba)
+    (o, xyz, rgba)
 }
 
-/// A client clip plane keeping y ≥ 20 (eye coordinates are pixels here).
-fn clip_below_row_20() {
-    unsafe { glClipPlane(GL_CLIP_PLANE0, [0.0f64, 1.0, 0.0, -20.0].as_ptr()) };
-    glEnable(GL_CLIP_PLANE0);
+/// The clipping shows in an image of [`clipped_grid`]: its middle is drawn,
+/// nothing below the clip plane, nothing beyond the near and far planes.
+fn assert_grid_clipped(image: &[u8], what: &str) {
+    let drawn = |x: i32, y: i32| image[4 * (y * 96 + x) as usize] != 0;
+    assert!(drawn(48, 60), "{what}: the middle of the grid is drawn");
+    assert!(!drawn(48, 10), "{what}: below the clip plane nothing is drawn");
+    assert!(!drawn(2, 60) && !drawn(94, 60), "{what}: beyond the far and near planes nothing is drawn");
 }
 
 /// The clipped grid's rows as strips and quads between glBegin and glEnd,
@@ -1360,10 +1363,7 @@ fn clip_below_row_20() {
 #[test]
 fn glbegin_strips_and_quads_clip_shared_vertices_as_arrays_do() {
     const N: usize = CLIPPED_GRID;
-    let o = Offscreen::new(96, 96);
-    o.pixel_projection();
-    let (xyz, rgba) = clipped_grid();
-    clip_below_row_20();
+    let (o, xyz, rgba) = clipped_grid();
     for (mode, name) in [(GL_TRIANGLE_STRIP, "GL_TRIANGLE_STRIP"), (GL_QUAD_STRIP, "GL_QUAD_STRIP"), (GL_QUADS, "GL_QUADS")] {
         // Each row of quads as its vertices in the mode's order.
         let rows: Vec<Vec<usize>> = (0..N - 1)
@@ -1396,10 +1396,7 @@ fn glbegin_strips_and_quads_clip_shared_vertices_as_arrays_do() {
         }
         let arrays = snapshot(&o);
         assert_eq!(glGetError(), GL_NO_ERROR);
-        let drawn = |x: i32, y: i32| immediate[4 * (y * 96 + x) as usize] != 0;
-        assert!(drawn(48, 60), "{name}: the middle of the grid is drawn");
-        assert!(!drawn(48, 10), "{name}: below the clip plane nothing is drawn");
-        assert!(!drawn(2, 60) && !drawn(94, 60), "{name}: beyond the far and near planes nothing is drawn");
+        assert_grid_clipped(&immediate, name);
         assert!(immediate == arrays, "{name}: glBegin/glEnd clips differently from glDrawArrays at {} pixels", immediate.chunks(4).zip(arrays.chunks(4)).filter(|(a, b)| a != b).count());
     }
 }
