@@ -268,16 +268,20 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
     let padded = n.next_multiple_of(4).min(s.len()).min(t.len()).min(SPAN_MAX);
     // Written for the first `padded` fragments, then read for the first n
     // only: left uninitialised, so that no span clears three kilobytes first.
-    let mut index = [[std::mem::MaybeUninit::<i32>::uninit(); SPAN_MAX]; 4];
+    // Each tap's texel as a byte offset into the level (index × 16, below
+    // 2²⁹), shifted in the vectorised loop, so that the sums below load
+    // each texel straight from its offset.
+    let mut offset = [[std::mem::MaybeUninit::<u32>::uninit(); SPAN_MAX]; 4];
     let mut weight = [[std::mem::MaybeUninit::<f64>::uninit(); SPAN_MAX]; 4];
     for k in 0..padded {
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
         let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(s[k]), nan0(t[k])], LINEAR);
         for tap in 0..4 {
-            index[tap][k].write(i[tap]);
+            offset[tap][k].write((i[tap] as u32) << TEXEL_SHIFT);
             weight[tap][k].write(w[tap]);
         }
     }
+    let base = lv.texels.as_ptr().cast::<u8>();
     for k in 0..n {
         // A branch, not a select: fragment by fragment, each tap is one
         // load of its four channels (a loop vectorised across fragments
@@ -286,11 +290,12 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
             out[k] = [0.0, 0.0, 0.0, 1.0];
             continue;
         }
-        // SAFETY: k < n, so both were written above; the index lies in
-        // 0 .. texels.len() ([`taps`]).
+        // SAFETY: k < n, so both were written above; the offset is that of
+        // an index in 0 .. texels.len() ([`taps`]), so it addresses a whole
+        // texel of the level.
         let product = |tap: usize| -> [f64; 4] {
-            let (i, w) = unsafe { (index[tap][k].assume_init(), weight[tap][k].assume_init()) };
-            let t = unsafe { *lv.texels.get_unchecked(i as usize) };
+            let (o, w) = unsafe { (offset[tap][k].assume_init(), weight[tap][k].assume_init()) };
+            let t = unsafe { *base.add(o as usize).cast::<[f32; 4]>() };
             t.map(|c| w * c as f64)
         };
         // The sum from +0 in tap order, as `filter` adds: the first
@@ -306,6 +311,10 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
         out[k] = acc;
     }
 }
+
+/// log₂ of a stored texel's size in bytes.
+const TEXEL_SHIFT: u32 = std::mem::size_of::<[f32; 4]>().trailing_zeros();
+const _: () = assert!(1 << TEXEL_SHIFT == std::mem::size_of::<[f32; 4]>());
 
 /// The taps of the generic sampler's `filter` on a borderless 2D level
 /// whose indices the wrap modes keep inside it, as four texel indices and
