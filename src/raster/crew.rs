@@ -28,7 +28,7 @@
 //!   from how much work a batch or a clear is shared
 //!   (`SOFTGL_THREAD_MIN_PIXELS`; [`thread_threshold`], [`threads_for`],
 //!   with what a plain write counts, [`PLAIN_PIXEL_WEIGHT`]), into how many
-//!   bands ([`BANDS_PER_THREAD`]), and the crew itself, started once per
+//!   bands a clear ([`BANDS_PER_THREAD`]), and the crew itself, started once per
 //!   process ([`crew`]).
 
 use std::cell::UnsafeCell;
@@ -82,9 +82,9 @@ pub(crate) fn thread_threshold() -> f64 {
 /// triangles, whose bounding boxes each cover it, thread from 512² up.
 pub(crate) const PLAIN_PIXEL_WEIGHT: f64 = 0.0625;
 
-/// Bands per thread that shared work is cut into: a batch's rows
-/// (`vertex/primitive.rs`) or a clear's
-/// ([`Framebuffer::clear_in_bands`](crate::framebuffer::Framebuffer::clear_in_bands)).
+/// Bands per thread that a clear's rows are cut into
+/// ([`Framebuffer::clear_in_bands`](crate::framebuffer::Framebuffer::clear_in_bands));
+/// a batch's are cut by its estimated work (`vertex/primitive.rs`).
 pub(crate) const BANDS_PER_THREAD: usize = 4;
 
 /// The threads to share `work` pixels of work between (a textured pixel

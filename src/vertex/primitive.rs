@@ -19,7 +19,7 @@ use crate::fragment::texturing::TextureSetup;
 use crate::fragment::{FragmentSink as _, FragmentPipeline, FragmentState};
 use crate::framebuffer::Band;
 use crate::framebuffer::clear::PixelRect;
-use crate::raster::crew::{crew, one_thread, thread_count, thread_threshold, threads_for, BANDS_PER_THREAD, PLAIN_PIXEL_WEIGHT};
+use crate::raster::crew::{crew, one_thread, thread_count, thread_threshold, threads_for, PLAIN_PIXEL_WEIGHT};
 use crate::raster::{self, AttrMask, Corner, WindowVertex};
 use crate::state::rasterization::RasterizationState;
 use crate::vertex::derived::ViewportMap;
@@ -1011,6 +1011,32 @@ const TEXTURED_PIXEL_WEIGHT: f64 = 3.0;
 /// reaches fewer rows).
 const MIN_BAND_ROWS: i32 = 16;
 
+/// Bands per thread a shared batch is cut into by [`render`], in shares of
+/// the thread's run that shrink by [`BAND_SHRINK`] from one to the next
+/// ([`band_shares`]).
+const DRAW_BANDS_PER_THREAD: usize = 6;
+
+/// Each band of a thread's run holds this fraction of the work of the one
+/// before it. A draw ends when its last band does, and a thread that has
+/// run out of bands can only wait for it: with the runs' bands shrinking,
+/// the last ones are the smallest, about 3 % of a two-thread draw (one in
+/// eight with four equal bands a thread before). Logged per band on two
+/// threads, the billboards' batch ended with one thread idle for 10–15 %
+/// of the draw with equal bands (each thread drew its own four, too large
+/// for the other to take one over), the DOT3 scene's strips 1–22 %.
+const BAND_SHRINK: f64 = 0.7;
+
+/// The shares of a batch's estimated work each of `n · per_thread` bands
+/// is cut to hold: thread t's run (bands `t · per_thread ..`, which
+/// [`draw_bands`] hands it first) holds 1/n of it, in shares shrinking by
+/// [`BAND_SHRINK`]. They sum to 1 (up to rounding, which the last band
+/// absorbs: [`balanced_bands`] gives it every row left).
+fn band_shares(n: usize, per_thread: usize) -> Vec<f64> {
+    let run: Vec<f64> = (0..per_thread).map(|i| BAND_SHRINK.powi(i as i32)).collect();
+    let sum: f64 = run.iter().sum();
+    (0..n).flat_map(|_| run.iter().map(move |r| r / (sum * n as f64))).collect()
+}
+
 /// Pixels of work per primitive below which a batch is drawn on one
 /// thread (unless `SOFTGL_THREAD_MIN_PIXELS=0` asks for threads always).
 const SMALL_JOB_PIXELS: f64 = 256.0;
@@ -1044,12 +1070,14 @@ fn job_area(job: &Job, rect: &PixelRect) -> f64 {
     w * h
 }
 
-/// Rows `y0..y1` (at least `2n` of them) cut into `n` consecutive bands
-/// of at least one row each, with about equal work: each job's bounding
-/// box spreads its width over its rows (a difference array, so the cost is
-/// one pass over the jobs and one over the rows). Where the cuts fall
-/// changes no pixel, only how the threads share the batch.
-fn balanced_bands(jobs: &[Job], rect: &PixelRect, y0: i32, y1: i32, n: usize) -> Vec<(i32, i32)> {
+/// Rows `y0..y1` (at least `2n` of them, n = `shares.len()`) cut into n
+/// consecutive bands of at least one row each, band k holding about
+/// `shares[k]` of the work (the shares sum to 1): each job's bounding box
+/// spreads its width over its rows (a difference array, so the cost is one
+/// pass over the jobs and one over the rows). Where the cuts fall changes
+/// no pixel, only how the threads share the batch.
+fn balanced_bands(jobs: &[Job], rect: &PixelRect, y0: i32, y1: i32, shares: &[f64]) -> Vec<(i32, i32)> {
+    let n = shares.len();
     let rows = (y1 - y0).max(0) as usize;
     let mut diff = vec![0.0f64; rows + 1];
     for job in jobs {
@@ -1070,12 +1098,13 @@ fn balanced_bands(jobs: &[Job], rect: &PixelRect, y0: i32, y1: i32, n: usize) ->
     }
     let total: f64 = work.iter().sum();
     let mut bands = Vec::with_capacity(n);
-    let (mut start, mut row, mut done) = (0usize, 0usize, 0.0f64);
+    let (mut start, mut row, mut done, mut share) = (0usize, 0usize, 0.0f64, 0.0f64);
     for k in 1..=n {
+        share += shares[k - 1];
         let end = if k == n {
             rows
         } else {
-            let goal = total * k as f64 / n as f64;
+            let goal = total * share;
             // At least one row for this band and for each one after it.
             let (lo, hi) = (start + 1, rows - (n - k));
             while row < hi && (row < lo || done + work[row] <= goal) {
@@ -1415,7 +1444,7 @@ fn pixel_weight(fs: &FragmentState, textures: &TextureSetup) -> f64 {
 }
 
 /// Rasterizes a batch of jobs, on several threads when it is large enough:
-/// the rows are cut into bands ([`BANDS_PER_THREAD`] per thread), each
+/// the rows are cut into bands ([`DRAW_BANDS_PER_THREAD`] per thread), each
 /// drawn by one thread (its own first, then any left) with every job
 /// clipped to it, in submission order, so the result is the same for any
 /// number of threads (each pixel sees the same fragments in the same order).
@@ -1448,13 +1477,17 @@ fn render(jobs: &JobList, fb: &mut crate::framebuffer::Framebuffer, t: &RenderTa
     let n = if small_jobs { 1 } else { threads_for(work) };
     // More bands than threads, taken in turn by whichever thread is free,
     // so that a thread slowed down (by the machine, or by costlier pixels
-    // than the estimate knew) holds up the others by one band at most.
-    let chunks = (n * BANDS_PER_THREAD).min(((y1 - y0) / MIN_BAND_ROWS).max(0) as usize);
+    // than the estimate knew) holds up the others by one band at most,
+    // and the last bands the smallest ([`band_shares`]).
+    let wanted = n * DRAW_BANDS_PER_THREAD;
+    let chunks = wanted.min(((y1 - y0) / MIN_BAND_ROWS).max(0) as usize);
     if n <= 1 || chunks < n {
         return rasterize_jobs(jobs, fb, t, all, None);
     }
-    // Bands of the rows the batch may touch, of about equal work.
-    let cuts = balanced_bands(&jobs.jobs, &rect, y0, y1, chunks);
+    // Bands of the rows the batch may touch, holding their shares of the
+    // estimated work (equal ones where the rows allow fewer bands).
+    let shares = if chunks == wanted { band_shares(n, DRAW_BANDS_PER_THREAD) } else { vec![1.0 / chunks as f64; chunks] };
+    let cuts = balanced_bands(&jobs.jobs, &rect, y0, y1, &shares);
     match draw_bands(jobs, fb, t, &cuts, n, None) {
         Some(samples) => samples,
         None => rasterize_jobs(jobs, fb, t, all, None),
@@ -1588,3 +1621,53 @@ fn cache_band_rows(fb: &crate::framebuffer::Framebuffer, rect: &PixelRect) -> Op
     (per_row > 0 && rows.saturating_mul(per_row) > BINNED_FOOTPRINT).then(|| ((CACHE_BAND_BYTES / per_row) as i32).max(MIN_BAND_ROWS))
 }
 
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A triangle whose bounding box is `x0..x1` by `y0..y1`.
+    fn triangle(x0: f64, x1: f64, y0: f64, y1: f64) -> Job {
+        let v = |x: f64, y: f64| Packed { x, y, z: 0.0, inv_w: 1.0, at: 0 };
+        Job::Triangle([v(x0, y0), v(x1, y0), v(x0, y1)])
+    }
+
+    #[test]
+    fn each_threads_run_of_bands_holds_its_share_in_shrinking_parts() {
+        for n in 1..=4 {
+            let shares = band_shares(n, DRAW_BANDS_PER_THREAD);
+            assert_eq!(shares.len(), n * DRAW_BANDS_PER_THREAD);
+            assert!((shares.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+            for run in shares.chunks(DRAW_BANDS_PER_THREAD) {
+                assert!((run.iter().sum::<f64>() - 1.0 / n as f64).abs() < 1e-12);
+                assert!(run.windows(2).all(|w| (w[1] / w[0] - BAND_SHRINK).abs() < 1e-12));
+            }
+        }
+    }
+
+    #[test]
+    fn bands_cover_the_rows_in_order_and_follow_their_shares_of_the_work() {
+        let rect = PixelRect { x0: 0, y0: 0, x1: 1000, y1: 1000 };
+        let shares = band_shares(2, DRAW_BANDS_PER_THREAD);
+        // Work spread evenly over rows 100..900: band heights follow the
+        // shares there (and the rows outside go to the first and last).
+        let even = [triangle(0.0, 999.0, 100.0, 899.0)];
+        let bands = balanced_bands(&even, &rect, 0, 1000, &shares);
+        assert_eq!(bands.len(), shares.len());
+        assert_eq!(bands.first().map(|b| b.0), Some(0));
+        assert_eq!(bands.last().map(|b| b.1), Some(1000));
+        assert!(bands.windows(2).all(|w| w[0].1 == w[1].0 && w[0].0 < w[0].1));
+        for (k, (&(b0, b1), share)) in bands.iter().zip(&shares).enumerate().skip(1).take(shares.len() - 2) {
+            let rows = (b1 - b0) as f64;
+            assert!((rows - 800.0 * share).abs() <= 2.0, "band {k}: {rows} rows for a share of {share}");
+        }
+        // Nearly all the work in ten rows (every row counts one pixel
+        // besides): every band still gets a row, and most cuts fall
+        // within those rows.
+        let thin = [triangle(0.0, 999.0, 500.0, 509.0)];
+        let bands = balanced_bands(&thin, &rect, 0, 1000, &shares);
+        assert!(bands.iter().all(|b| b.1 > b.0));
+        let inside = bands.iter().skip(1).filter(|b| (500..=511).contains(&b.0)).count();
+        assert!(inside >= shares.len() - 3, "{bands:?}");
+    }
+}
