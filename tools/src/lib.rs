@@ -11,6 +11,8 @@
 //!   programs print, medians, growth exponents, image error, Markdown.
 //! - [`blend`] is the exact 8-bit reference for the blend functions the
 //!   lecture uses (GL 1.5 §4.1.8 on values already rounded to 8 bits).
+//! - [`steadiness`] times a fixed piece of work on every core at once, so
+//!   that a benchmark run shows how steady the machine was while it ran.
 //!
 //! Nothing here panics on a failed build or run: errors come back as
 //! [`cprog::Error`] with the command and its output, for the caller to report.
@@ -19,3 +21,4 @@ pub mod bench;
 pub mod blend;
 pub mod cprog;
 pub mod images;
+pub mod steadiness;

@@ -27,6 +27,7 @@ use std::time::Instant;
 use softgl_tools::bench::{self, sig3, ImageErrors, ProgramOutput, Table};
 use softgl_tools::cprog::{self, Link};
 use softgl_tools::images::{self, RgbaImage};
+use softgl_tools::steadiness;
 
 /// Scenes of the benchmark that need what softgl does not have yet: file
 /// stem, title, what is missing. A scene becomes available by adding its
@@ -516,10 +517,16 @@ fn run_all(config: &Config) -> cprog::Result<()> {
     progress("measuring memory bandwidth");
     let bandwidth = measure_bandwidth(config.bandwidth_mib);
 
+    // The cores' speed before, between and after the main table's rounds.
+    let mut probes: Vec<(String, Vec<(usize, f64)>)> = vec![("before round 1".into(), steadiness::probe(nproc))];
+
     // The main table: rounds of A B C … per scene.
     let size = (config.size, config.size);
     let mut cells: Cells = BTreeMap::new();
     for round in 0..config.rounds {
+        if round > 0 {
+            probes.push((format!("after round {round}"), steadiness::probe(nproc)));
+        }
         for scene in &scenes {
             for imp in imps.iter().chain(&fastest) {
                 let Some(exe) = scene.exe(imp) else { continue };
@@ -563,6 +570,8 @@ fn run_all(config: &Config) -> cprog::Result<()> {
             }
         }
     }
+
+    probes.push((format!("after round {}", config.rounds), steadiness::probe(nproc)));
 
     // The reference images, and every implementation's error against them.
     let mut ref_cells: BTreeMap<String, Cell> = BTreeMap::new();
@@ -745,6 +754,7 @@ fn run_all(config: &Config) -> cprog::Result<()> {
         }
         progress("one-shot processes measured");
     }
+    probes.push(("at the end".into(), steadiness::probe(nproc)));
 
     let ctx = Report {
         config,
@@ -763,6 +773,7 @@ fn run_all(config: &Config) -> cprog::Result<()> {
         count_sweep: &count_sweep,
         one_shot: &one_shot,
         bandwidth,
+        probes: &probes,
         renderers: &runner.renderers,
         rss_fallbacks: runner.rss_fallbacks,
         notices: &notices,
@@ -844,6 +855,8 @@ struct Report<'a> {
     one_shot: &'a [(Imp, Vec<OneShot>, Option<String>)],
     rss_fallbacks: usize,
     bandwidth: Bandwidth,
+    /// The cores' probe times ([`steadiness::probe`]) at each point of the run.
+    probes: &'a [(String, Vec<(usize, f64)>)],
     renderers: &'a BTreeMap<String, (String, String)>,
     notices: &'a [String],
     elapsed_s: f64,
@@ -1010,6 +1023,42 @@ impl Report<'_> {
         s
     }
 
+    /// The cores' probe times through the run, and their spread.
+    fn steadiness_section(&self, md: &mut String) {
+        md.push_str("## Machine steadiness
+
+");
+        let Some(spread) = steadiness::spread(self.probes) else {
+            md.push_str("No core could be probed.
+
+");
+            return;
+        };
+        writeln!(
+            md,
+            "The same integer work ({} dependent shift-xor-multiplies, no memory) on every core at \
+             once, one thread pinned to each, before the first round, after each round of the \
+             tables above and at the end of the run: ms per core. On a machine that keeps its \
+             speed the times agree; here the slowest was **{:.2}×** the fastest. Where a core \
+             slowed, the runs then in progress ran slower on it, and the ratios of that round \
+             are less sure (each ratio compares implementations run in turn within minutes).\n",
+            steadiness::PROBE_STEPS,
+            spread
+        )
+        .unwrap();
+        let cores: BTreeSet<usize> = self.probes.iter().flat_map(|(_, p)| p.iter().map(|c| c.0)).collect();
+        let mut header: Vec<String> = vec!["when".into()];
+        header.extend(cores.iter().map(|c| format!("core {c} ms")));
+        let mut t = Table::new(header);
+        for (when, p) in self.probes {
+            let mut row = vec![when.clone()];
+            row.extend(cores.iter().map(|c| p.iter().find(|x| x.0 == *c).map_or("–".into(), |x| format!("{:.1}", x.1))));
+            t.row(row);
+        }
+        md.push_str(&t.render());
+        md.push('\n');
+    }
+
     fn markdown(&self, plot_note: Option<&str>) -> String {
         let mut md = String::new();
         let c = self.config;
@@ -1045,6 +1094,14 @@ impl Report<'_> {
              Mesa's include edge placement (pixels its rasterizer covers differently).\n"
         )
         .unwrap();
+        if let Some(spread) = steadiness::spread(self.probes) {
+            writeln!(
+                md,
+                "The cores' speed during the run: the slowest probe took {spread:.2}× the fastest \
+                 (see Machine steadiness).\n"
+            )
+            .unwrap();
+        }
         md.push_str("Implementations (GL_RENDERER, GL_VERSION as each program printed them):\n\n");
         for (label, (r, v)) in self.renderers {
             writeln!(md, "- {label}: `{r}`, `{v}`").unwrap();
@@ -1272,6 +1329,8 @@ impl Report<'_> {
         }
         md.push_str(&t.render());
         md.push('\n');
+
+        self.steadiness_section(&mut md);
 
         // Bandwidth.
         let bw = &self.bandwidth;
