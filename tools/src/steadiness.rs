@@ -9,8 +9,12 @@
 //!   a run gives the same times, while on a shared host (a virtual machine
 //!   whose cores its host lends elsewhere) or under frequency changes they
 //!   spread, and the speed ratios measured between them are less sure.
-//! - [`spread`] is the slowest probe over the fastest, over every core and
-//!   every probe of a run (1 for a machine that held its speed).
+//!   Then each core writes memory of its own with `memset`, all at once:
+//!   a host whose memory other machines share slows that pass, not the
+//!   integer work.
+//! - [`spread`] is the slowest over the fastest of each measure, over
+//!   every core and every probe of a run (1 for a machine that held its
+//!   speed).
 //!
 //! The benchmark probes before its first round, after each round of the
 //! main table and at its end; nothing here judges a run, the report shows
@@ -61,9 +65,26 @@ fn chain(steps: u64) -> u64 {
     x
 }
 
-/// One probe: `(core, ms)` for each core the process may use, at most
-/// `max_cores` of them, all running at once.
-pub fn probe(max_cores: usize) -> Vec<(usize, f64)> {
+/// Bytes each core writes in a probe's memory pass: more than the
+/// last-level caches of the machines measured, so that it reaches memory.
+pub const PROBE_BYTES: usize = 64 << 20;
+
+/// One core's part of a probe.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CoreProbe {
+    pub core: usize,
+    /// The integer work's time, in milliseconds.
+    pub alu_ms: f64,
+    /// One pass of `memset` over [`PROBE_BYTES`], every core at once, in
+    /// GB/s.
+    pub memset_gbs: f64,
+}
+
+/// One probe of each core the process may use (at most `max_cores` of
+/// them), all at once: first the integer work, then, together again, one
+/// pass of `memset` over memory of its own (touched beforehand, so that
+/// the pass writes and does not fault).
+pub fn probe(max_cores: usize) -> Vec<CoreProbe> {
     let cores: Vec<usize> = allowed_cores(max_cores).into_iter().take(max_cores.max(1)).collect();
     let start = std::sync::Barrier::new(cores.len());
     std::thread::scope(|scope| {
@@ -73,27 +94,32 @@ pub fn probe(max_cores: usize) -> Vec<(usize, f64)> {
                 let start = &start;
                 scope.spawn(move || {
                     let pinned = pin_to(core);
+                    let mut memory = vec![1u8; PROBE_BYTES];
                     start.wait();
                     let t = Instant::now();
                     std::hint::black_box(chain(PROBE_STEPS));
-                    (pinned, t.elapsed().as_secs_f64() * 1e3)
+                    let alu_ms = t.elapsed().as_secs_f64() * 1e3;
+                    start.wait();
+                    let t = Instant::now();
+                    memory.fill(2);
+                    std::hint::black_box(&mut memory);
+                    let memset_gbs = PROBE_BYTES as f64 / t.elapsed().as_secs_f64() / 1e9;
+                    pinned.then_some(CoreProbe { core, alu_ms, memset_gbs })
                 })
             })
             .collect();
-        cores
-            .iter()
-            .zip(handles)
-            .filter_map(|(&core, h)| h.join().ok().filter(|r| r.0).map(|r| (core, r.1)))
-            .collect()
+        handles.into_iter().filter_map(|h| h.join().ok().flatten()).collect()
     })
 }
 
-/// The slowest probe time over the fastest, over all probes and cores;
-/// `None` without any.
-pub fn spread(probes: &[(String, Vec<(usize, f64)>)]) -> Option<f64> {
-    let times = probes.iter().flat_map(|(_, p)| p.iter().map(|c| c.1));
-    let (lo, hi) = times.fold((f64::INFINITY, 0.0f64), |(lo, hi), t| (lo.min(t), hi.max(t)));
-    (lo.is_finite() && lo > 0.0).then(|| hi / lo)
+/// The slowest over the fastest, over all probes and cores, of the integer
+/// work's time and of the memory pass's rate: `(alu, memset)`, each 1 for
+/// a machine that held its speed; `None` without any probe.
+pub fn spread(probes: &[(String, Vec<CoreProbe>)]) -> Option<(f64, f64)> {
+    let range = |v: &mut dyn Iterator<Item = f64>| v.fold((f64::INFINITY, 0.0f64), |(lo, hi), t| (lo.min(t), hi.max(t)));
+    let (alu_lo, alu_hi) = range(&mut probes.iter().flat_map(|(_, p)| p.iter().map(|c| c.alu_ms)));
+    let (mem_lo, mem_hi) = range(&mut probes.iter().flat_map(|(_, p)| p.iter().map(|c| c.memset_gbs)));
+    (alu_lo.is_finite() && alu_lo > 0.0 && mem_lo > 0.0).then(|| (alu_hi / alu_lo, mem_hi / mem_lo))
 }
 
 #[cfg(test)]
@@ -104,12 +130,12 @@ mod tests {
     fn a_probe_times_every_allowed_core_and_the_spread_compares_them() {
         let p = probe(64);
         assert!(!p.is_empty());
-        assert!(p.iter().all(|&(_, ms)| ms > 0.0 && ms.is_finite()));
-        let cores: Vec<usize> = p.iter().map(|c| c.0).collect();
+        assert!(p.iter().all(|c| c.alu_ms > 0.0 && c.alu_ms.is_finite() && c.memset_gbs > 0.0 && c.memset_gbs.is_finite()));
+        let cores: Vec<usize> = p.iter().map(|c| c.core).collect();
         assert!(cores.windows(2).all(|w| w[0] < w[1]), "{cores:?}");
-        let probes = vec![("a".to_string(), vec![(0, 10.0), (1, 12.0)]), ("b".to_string(), vec![(0, 15.0)])];
-        assert_eq!(spread(&probes), Some(1.5));
+        let c = |core, alu_ms, memset_gbs| CoreProbe { core, alu_ms, memset_gbs };
+        let probes = vec![("a".to_string(), vec![c(0, 10.0, 20.0), c(1, 12.0, 30.0)]), ("b".to_string(), vec![c(0, 15.0, 24.0)])];
+        assert_eq!(spread(&probes), Some((1.5, 1.5)));
         assert_eq!(spread(&[]), None);
     }
-
 }

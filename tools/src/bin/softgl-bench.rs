@@ -518,7 +518,7 @@ fn run_all(config: &Config) -> cprog::Result<()> {
     let bandwidth = measure_bandwidth(config.bandwidth_mib);
 
     // The cores' speed before, between and after the main table's rounds.
-    let mut probes: Vec<(String, Vec<(usize, f64)>)> = vec![("before round 1".into(), steadiness::probe(nproc))];
+    let mut probes: Vec<(String, Vec<steadiness::CoreProbe>)> = vec![("before round 1".into(), steadiness::probe(nproc))];
 
     // The main table: rounds of A B C … per scene.
     let size = (config.size, config.size);
@@ -856,7 +856,7 @@ struct Report<'a> {
     rss_fallbacks: usize,
     bandwidth: Bandwidth,
     /// The cores' probe times ([`steadiness::probe`]) at each point of the run.
-    probes: &'a [(String, Vec<(usize, f64)>)],
+    probes: &'a [(String, Vec<steadiness::CoreProbe>)],
     renderers: &'a BTreeMap<String, (String, String)>,
     notices: &'a [String],
     elapsed_s: f64,
@@ -1025,34 +1025,36 @@ impl Report<'_> {
 
     /// The cores' probe times through the run, and their spread.
     fn steadiness_section(&self, md: &mut String) {
-        md.push_str("## Machine steadiness
-
-");
-        let Some(spread) = steadiness::spread(self.probes) else {
-            md.push_str("No core could be probed.
-
-");
+        md.push_str("## Machine steadiness\n\n");
+        let Some((alu, mem)) = steadiness::spread(self.probes) else {
+            md.push_str("No core could be probed.\n\n");
             return;
         };
         writeln!(
             md,
-            "The same integer work ({} dependent shift-xor-multiplies, no memory) on every core at \
-             once, one thread pinned to each, before the first round, after each round of the \
-             tables above and at the end of the run: ms per core. On a machine that keeps its \
-             speed the times agree; here the slowest was **{:.2}×** the fastest. Where a core \
-             slowed, the runs then in progress ran slower on it, and the ratios of that round \
-             are less sure (each ratio compares implementations run in turn within minutes).\n",
+            "Every core at once, one thread pinned to each, before the first round, after each \
+             round of the tables above and at the end of the run: the same integer work ({} \
+             dependent shift-xor-multiplies, no memory), in ms, then one `memset` pass over {} \
+             MiB of its own memory, in GB/s. On a machine that keeps its speed each column \
+             keeps its value; here the slowest integer work took **{:.2}×** the fastest, and \
+             the fastest memory pass ran **{:.2}×** the slowest. Where a core or the memory \
+             slowed, the runs then in progress ran slower, and the ratios of that round are \
+             less sure (each ratio compares implementations run in turn within minutes).\n",
             steadiness::PROBE_STEPS,
-            spread
+            steadiness::PROBE_BYTES >> 20,
+            alu,
+            mem
         )
         .unwrap();
-        let cores: BTreeSet<usize> = self.probes.iter().flat_map(|(_, p)| p.iter().map(|c| c.0)).collect();
+        let cores: BTreeSet<usize> = self.probes.iter().flat_map(|(_, p)| p.iter().map(|c| c.core)).collect();
         let mut header: Vec<String> = vec!["when".into()];
-        header.extend(cores.iter().map(|c| format!("core {c} ms")));
+        header.extend(cores.iter().map(|c| format!("core {c}: ms · GB/s")));
         let mut t = Table::new(header);
         for (when, p) in self.probes {
             let mut row = vec![when.clone()];
-            row.extend(cores.iter().map(|c| p.iter().find(|x| x.0 == *c).map_or("–".into(), |x| format!("{:.1}", x.1))));
+            row.extend(cores.iter().map(|&c| {
+                p.iter().find(|x| x.core == c).map_or("–".into(), |x| format!("{:.1} · {:.1}", x.alu_ms, x.memset_gbs))
+            }));
             t.row(row);
         }
         md.push_str(&t.render());
@@ -1094,11 +1096,12 @@ impl Report<'_> {
              Mesa's include edge placement (pixels its rasterizer covers differently).\n"
         )
         .unwrap();
-        if let Some(spread) = steadiness::spread(self.probes) {
+        if let Some((alu, mem)) = steadiness::spread(self.probes) {
             writeln!(
                 md,
-                "The cores' speed during the run: the slowest probe took {spread:.2}× the fastest \
-                 (see Machine steadiness).\n"
+                "The machine's speed during the run (see Machine steadiness): the slowest core \
+                 probe took {alu:.2}× the fastest, and the fastest memory pass ran {mem:.2}× the \
+                 slowest.\n"
             )
             .unwrap();
         }
