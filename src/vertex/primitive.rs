@@ -1621,7 +1621,6 @@ fn cache_band_rows(fb: &crate::framebuffer::Framebuffer, rect: &PixelRect) -> Op
     (per_row > 0 && rows.saturating_mul(per_row) > BINNED_FOOTPRINT).then(|| ((CACHE_BAND_BYTES / per_row) as i32).max(MIN_BAND_ROWS))
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
