@@ -483,7 +483,9 @@ impl FragmentSink for FragmentPipeline<'_> {
             if !live[..self.span.len.min(SPAN_MAX)].contains(&true) {
                 return;
             }
-            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), scratch, &live);
+            // On the 8-bit path the colour is only rounded to 8 bits next.
+            let rounded = matches!(self.state.path, SpanPath::Rgba8(_));
+            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), rounded, scratch, &live);
             // The 8-bit path reads compact slots as they are; the generic
             // one gets every slot texturing left compact expanded.
             if matches!(self.state.path, SpanPath::Generic) {

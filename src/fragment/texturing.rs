@@ -266,10 +266,14 @@ impl<'a> TextureSetup<'a> {
     /// `scratch` is working memory for the specialised path. Fragments
     /// with `live[i]` false (which a later test is known to discard) need
     /// no texture: they are not sampled, and their colour is left
-    /// unspecified.
-    pub fn apply_to_span(&self, span: &mut Span, levels: f64, scratch: &mut Scratch, live: &[bool; SPAN_MAX]) {
+    /// unspecified. `rounded`: what follows only rounds the colour to the
+    /// nearest of `levels` (the 8-bit path's conversion); the specialised
+    /// path then hands on colours that round as the generic path's do,
+    /// which may differ from them by under 1/100 of a level
+    /// ([`env_span::direct_span`]).
+    pub fn apply_to_span(&self, span: &mut Span, levels: f64, rounded: bool, scratch: &mut Scratch, live: &[bool; SPAN_MAX]) {
         if self.all_fast {
-            self.apply_fast(span, levels, scratch, live);
+            self.apply_fast(span, levels, rounded, scratch, live);
             return;
         }
         for i in 0..span.len.min(SPAN_MAX) {
@@ -289,13 +293,15 @@ impl<'a> TextureSetup<'a> {
     /// specialised samplers and the combiners evaluated lane by lane
     /// ([`env_span`]): the same coordinates, λ, texels and combiner
     /// arithmetic as [`Self::shade`] gives each fragment.
-    fn apply_fast(&self, span: &mut Span, s: f64, w: &mut Scratch, live: &[bool; SPAN_MAX]) {
+    fn apply_fast(&self, span: &mut Span, s: f64, rounded: bool, w: &mut Scratch, live: &[bool; SPAN_MAX]) {
         let len = span.len.min(SPAN_MAX);
         let rescale = env::Rescale::new(s, self.exact_rescale);
         if !self.chain.is_empty() {
-            for &(i, d) in &self.chain {
+            // Only the last unit's colour goes straight to the rounding.
+            let last = self.chain.len() - 1;
+            for (k, &(i, d)) in self.chain.iter().enumerate() {
                 sample_span(&self.units[i], span, w, live);
-                direct_into_colour(span, &d, &w.texels[..len], s, rescale, len);
+                direct_into_colour(span, &d, &w.texels[..len], s, rescale, len, rounded && k == last);
             }
             return;
         }
@@ -338,7 +344,7 @@ impl<'a> TextureSetup<'a> {
         // The direct unit: from its texels and the colour so far (the
         // previous unit's result, or the primary colour) into the colour.
         if let Some((_, d)) = direct {
-            direct_into_colour(span, d, &texels[..len], s, rescale, len);
+            direct_into_colour(span, d, &texels[..len], s, rescale, len, rounded);
         }
     }
 
@@ -409,7 +415,8 @@ impl<'a> TextureSetup<'a> {
 /// before it (the span's colour) into the span's colour. A compact colour
 /// (see [`TextureSetup::compact_slots_read`]) is read from fragment 0;
 /// every lane is written. Part of it compact is expanded first.
-fn direct_into_colour(span: &mut Span, d: &Direct, texels: &[[f64; 4]], s: f64, rescale: env::Rescale, len: usize) {
+/// `rounded` as for [`env_span::direct_span`].
+fn direct_into_colour(span: &mut Span, d: &Direct, texels: &[[f64; 4]], s: f64, rescale: env::Rescale, len: usize, rounded: bool) {
     let colour_slots = 0xF << slot::COLOR;
     let compact = match (span.compact & colour_slots) >> slot::COLOR {
         0 => env_span::Compact::None,
@@ -421,7 +428,7 @@ fn direct_into_colour(span: &mut Span, d: &Direct, texels: &[[f64; 4]], s: f64, 
         }
     };
     if let Some(color) = span.attrs[slot::COLOR..].first_chunk_mut::<4>() {
-        env_span::direct_span(d, texels, s, rescale, len, compact, color);
+        env_span::direct_span(d, texels, s, rescale, len, compact, rounded, color);
         span.constant &= !colour_slots;
         span.compact &= !colour_slots;
     }
@@ -820,13 +827,26 @@ mod tests {
         for (l, &d) in live.iter_mut().zip(&c.dead) {
             *l = !d;
         }
-        generic.apply_to_span(&mut a, c.levels, &mut scratch, &live);
-        fast.apply_to_span(&mut b, c.levels, &mut scratch, &live);
+        let mut rounded = span(c);
+        rounded.expand_compact_keeping(fast.compact_slots_read(), fast.reads_inv_w_compact());
+        generic.apply_to_span(&mut a, c.levels, false, &mut scratch, &live);
+        fast.apply_to_span(&mut b, c.levels, false, &mut scratch, &live);
+        fast.apply_to_span(&mut rounded, c.levels, true, &mut scratch, &live);
         let bits = |sp: &Span, k: usize| -> Vec<Option<u64>> {
             (0..c.len).map(|i| live[i].then(|| sp.attrs[slot::COLOR + k][i].to_bits())).collect()
         };
         for k in 0..4 {
             prop_assert_eq!(bits(&a, k), bits(&b, k), "channel {}", k);
+        }
+        // For a colour that is only rounded to 8 bits next, the bytes the
+        // 8-bit path converts it to.
+        if c.levels == 255.0 {
+            let bytes = |sp: &Span, k: usize| -> Vec<Option<u32>> {
+                (0..c.len).map(|i| live[i].then(|| crate::fragment::rgba8::to_u8(sp.attrs[slot::COLOR + k][i]))).collect()
+            };
+            for k in 0..4 {
+                prop_assert_eq!(bytes(&a, k), bytes(&rounded, k), "channel {} rounded", k);
+            }
         }
         // The colour slots a path still calls constant (with no unit to
         // blend the specialised path keeps the primary colour's flags) are.
@@ -1056,7 +1076,8 @@ mod tests {
                 pipe.samples_passed += crate::fragment::process_converted(pipe.fb, pipe.state, &pipe.span, &mut pipe.work) as u64;
             } else {
                 let mut scratch = Scratch::new();
-                textures.apply_to_span(&mut pipe.span, 255.0, &mut scratch, &[true; SPAN_MAX]);
+                let rounded = matches!(pipe.state.path, crate::fragment::SpanPath::Rgba8(_));
+                textures.apply_to_span(&mut pipe.span, 255.0, rounded, &mut scratch, &[true; SPAN_MAX]);
                 pipe.samples_passed += crate::fragment::process_span(pipe.fb, pipe.state, &pipe.span, &mut pipe.work) as u64;
             }
             samples += pipe.samples_passed;

@@ -374,7 +374,8 @@ impl Direct {
 }
 
 /// [`env::to_levels_on`] with its test of `s` taken out of the caller's
-/// loop: `SNAP` is `s > 1`.
+/// loop: `SNAP` is `s > 1` (for [`direct_span`]'s REPLACE into a colour
+/// that is only rounded, false).
 #[inline(always)]
 fn level_of<const WIDE: bool, const SNAP: bool>(c: f64, s: f64) -> f64 {
     if SNAP { env::snap_to_level_on::<WIDE>(c * s) } else { c * s }
@@ -398,25 +399,40 @@ crate::cpu::multiversioned! {
     /// `f64` operations as there (a product is commutative, bit for bit),
     /// channel by channel. RGB is written before alpha, the only primary
     /// component that an RGB term of another channel may read.
-    pub fn direct_span(d: &Direct, texels: &[[f64; 4]], s: f64, rescale: Rescale, len: usize, compact: Compact, color: &mut Lanes) {
+    ///
+    /// `rounded`: the caller only rounds the result to the nearest level
+    /// (an 8-bit colour buffer's conversion, with nothing in between). A
+    /// unit whose every term is its texel or the primary colour (REPLACE)
+    /// then skips the snap of its texels to the levels they stand for
+    /// ([`env::to_levels`]): it moves a value only to its nearest integer,
+    /// and by under 1/1000 (4/1000 scaled), so the rounding gives the same
+    /// level either way; the values handed on differ from the generic
+    /// path's only there, by that much.
+    pub fn direct_span(d: &Direct, texels: &[[f64; 4]], s: f64, rescale: Rescale, len: usize, compact: Compact, rounded: bool, color: &mut Lanes) {
+        use Term::{Primary as P, Texel as T};
+        let texel_only = matches!(d.terms, [T(0), T(1), T(2), T(3)] | [T(0), T(1), T(2), P(3)]);
+        let snap = s > 1.0 && !(rounded && texel_only);
         match rescale {
-            Rescale::Divide => direct_span_by::<WIDE>(d, texels, s, len, compact, color, |x| Rescale::Divide.of(x, s)),
-            Rescale::Multiply(r) => direct_span_by::<WIDE>(d, texels, s, len, compact, color, |x| Rescale::Multiply(r).of(x, s)),
+            Rescale::Divide => direct_span_by::<WIDE>(d, texels, s, snap, len, compact, color, |x| Rescale::Divide.of(x, s)),
+            Rescale::Multiply(r) => direct_span_by::<WIDE>(d, texels, s, snap, len, compact, color, |x| Rescale::Multiply(r).of(x, s)),
         }
     }
 }
 
-/// [`direct_span`] with the rescaling `by` ([`Rescale::of`]): in one pass
-/// over the fragments where each channel reads its own components (the
-/// classic modes on RGBA and RGB textures), else channel by channel.
+/// [`direct_span`] with the rescaling `by` ([`Rescale::of`]) and texels
+/// snapped to levels or not (`snap`: `s > 1`, unless `direct_span` found
+/// the snap unneeded): in one pass over the fragments where each channel
+/// reads its own components (the classic modes on RGBA and RGB textures),
+/// else channel by channel.
 #[inline(always)]
-fn direct_span_by<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, len: usize, compact: Compact, color: &mut Lanes, by: impl Fn(f64) -> f64) {
+#[allow(clippy::too_many_arguments)]
+fn direct_span_by<const WIDE: bool>(d: &Direct, texels: &[[f64; 4]], s: f64, snap: bool, len: usize, compact: Compact, color: &mut Lanes, by: impl Fn(f64) -> f64) {
     // The test of `s` in `to_levels` taken out of the loop, and which of
     // the colour's channels are compact.
     const NONE: u8 = Compact::None as u8;
     const ALPHA: u8 = Compact::Alpha as u8;
     const ALL: u8 = Compact::All as u8;
-    match (s > 1.0, compact) {
+    match (snap, compact) {
         (true, Compact::None) => direct_span_of::<WIDE, true, NONE>(d, texels, s, len, color, by),
         (true, Compact::Alpha) => direct_span_of::<WIDE, true, ALPHA>(d, texels, s, len, color, by),
         (true, Compact::All) => direct_span_of::<WIDE, true, ALL>(d, texels, s, len, color, by),
@@ -435,7 +451,7 @@ pub enum Compact {
     All,
 }
 
-/// [`direct_span_by`] for `s > 1` (`SNAP`) or not, and a colour whose
+/// [`direct_span_by`] with texels snapped to levels (`SNAP`) or not, and a colour whose
 /// channels are held in each lane or, as `COMPACT` (a [`Compact`]) says,
 /// in fragment 0's.
 #[inline(always)]
@@ -475,7 +491,7 @@ const PRODUCT: u8 = 2;
 
 /// [`direct_span_by`] where channel c's term reads texel and colour
 /// component c, of kind `RGB` for red, green and blue and `ALPHA` for
-/// alpha (`SNAP`: `s > 1`; `COMPACT` as for [`direct_span_of`]): all
+/// alpha (`SNAP` and `COMPACT` as for [`direct_span_of`]): all
 /// four channels of a fragment in one iteration, so that the texels'
 /// components load together.
 #[inline(always)]
@@ -660,4 +676,72 @@ fn primary_lane(color: &mut Lanes, c: usize, l: usize) -> (&mut Lane, Option<&La
     }
     let (lo, hi) = color.split_at_mut(c.max(l));
     if c < l { (&mut lo[c], Some(&hi[0])) } else { (&mut hi[0], Some(&lo[l])) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::*;
+
+    /// REPLACE on an RGBA texture as the unit's direct form.
+    fn replace() -> Direct {
+        let env = env::TexEnv { mode: GL_REPLACE, ..Default::default() };
+        let k = env::Combiner::new(&env, BaseFormat::Rgba, 0);
+        Direct::new(&k, BaseFormat::Rgba, 0, true).expect("REPLACE has a direct form")
+    }
+
+    /// Texels as an 8-bit image's `f32` components give them, and filtered
+    /// values between levels, near halves and within the snap of a level.
+    fn texels() -> Vec<[f64; 4]> {
+        let mut next = 0x2545_F491_4F6C_DD1Du64;
+        (0..SPAN_MAX)
+            .map(|i| {
+                [0, 1, 2, 3].map(|c| {
+                    next ^= next << 13;
+                    next ^= next >> 7;
+                    next ^= next << 17;
+                    let level = (next % 256) as f64;
+                    let offset = [0.0, 0.0004, -0.0009, 0.4999, 0.5001, 0.25][(i + c) % 6];
+                    let v = if offset == 0.0 { (level as f32 / 255.0) as f64 } else { ((level + offset) / 255.0).min(1.0) };
+                    v.max(0.0)
+                })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn replace_into_a_rounded_colour_skips_the_snap_and_rounds_to_the_same_bytes() {
+        let (d, t) = (replace(), texels());
+        let run = |rounded: bool| {
+            let mut colour: Lanes = [[0.5; SPAN_MAX]; 4];
+            direct_span(&d, &t, 255.0, Rescale::new(255.0, false), SPAN_MAX, Compact::None, rounded, &mut colour);
+            colour
+        };
+        let (exact, rounded) = (run(false), run(true));
+        let mut differ = 0;
+        for c in 0..4 {
+            for i in 0..SPAN_MAX {
+                let (a, b) = (exact[c][i], rounded[c][i]);
+                assert_eq!(crate::fragment::rgba8::to_u8(a), crate::fragment::rgba8::to_u8(b), "channel {c}, fragment {i}: {a} against {b}");
+                assert!((a - b).abs() < 1e-3);
+                differ += (a != b) as usize;
+            }
+        }
+        // The snapped values (levels within 1/1000) come out unsnapped.
+        assert!(differ > 0, "the rounded form snapped too");
+    }
+
+    #[test]
+    fn a_product_is_snapped_even_into_a_rounded_colour() {
+        let env = env::TexEnv { mode: GL_MODULATE, ..Default::default() };
+        let k = env::Combiner::new(&env, BaseFormat::Rgba, 0);
+        let d = Direct::new(&k, BaseFormat::Rgba, 0, true).expect("MODULATE has a direct form");
+        let t = texels();
+        let run = |rounded: bool| {
+            let mut colour: Lanes = [[127.0; SPAN_MAX]; 4];
+            direct_span(&d, &t, 255.0, Rescale::new(255.0, false), SPAN_MAX, Compact::None, rounded, &mut colour);
+            colour.map(|c| c.map(f64::to_bits))
+        };
+        assert_eq!(run(false), run(true));
+    }
 }
