@@ -15,7 +15,12 @@
 //! [`Sampler2D`] accepts, a span goes unit by unit through the specialised
 //! sampler and then through the combiners lane by lane
 //! ([`crate::texture::env_span`]). `SOFTGL_GENERIC=1` keeps every draw on
-//! the first (the tests below compare the two over random states).
+//! the first (the tests below compare the two over random states). One
+//! exception, where only the bytes can be seen: when the 8-bit path only
+//! rounds the colour next, a last REPLACE unit skips snapping its texels
+//! to the levels they stand for, which moves no value across a rounding
+//! (each by under 1/100 of a level), so the bytes are the generic path's
+//! and the colours handed on may differ from its bits there.
 //!
 //! Under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`, a draw into an
 //! 8-bit colour buffer whose blending units all have a direct form
