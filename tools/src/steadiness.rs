@@ -65,9 +65,20 @@ fn chain(steps: u64) -> u64 {
     x
 }
 
-/// Bytes each core writes in a probe's memory pass: more than the
-/// last-level caches of the machines measured, so that it reaches memory.
+/// Bytes each core writes in a probe's memory pass, on up to eight cores
+/// ([`probe_bytes`]): more than the last-level caches of the machines
+/// measured, so that it reaches memory.
 pub const PROBE_BYTES: usize = 64 << 20;
+
+/// Bytes all cores write together at most in a memory pass, so that a
+/// machine of many cores does not hold gigabytes for a probe.
+const PROBE_TOTAL_BYTES: usize = 512 << 20;
+
+/// The bytes each of `cores` cores writes in a memory pass:
+/// [`PROBE_BYTES`], or less on many cores, down to 8 MiB.
+pub fn probe_bytes(cores: usize) -> usize {
+    (PROBE_TOTAL_BYTES / cores.max(1)).clamp(8 << 20, PROBE_BYTES)
+}
 
 /// One core's part of a probe.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -75,7 +86,7 @@ pub struct CoreProbe {
     pub core: usize,
     /// The integer work's time, in milliseconds.
     pub alu_ms: f64,
-    /// One pass of `memset` over [`PROBE_BYTES`], every core at once, in
+    /// One pass of `memset` over [`probe_bytes`], every core at once, in
     /// GB/s.
     pub memset_gbs: f64,
 }
@@ -87,6 +98,7 @@ pub struct CoreProbe {
 pub fn probe(max_cores: usize) -> Vec<CoreProbe> {
     let cores: Vec<usize> = allowed_cores(max_cores).into_iter().take(max_cores.max(1)).collect();
     let start = std::sync::Barrier::new(cores.len());
+    let bytes = probe_bytes(cores.len());
     std::thread::scope(|scope| {
         let handles: Vec<_> = cores
             .iter()
@@ -94,7 +106,7 @@ pub fn probe(max_cores: usize) -> Vec<CoreProbe> {
                 let start = &start;
                 scope.spawn(move || {
                     let pinned = pin_to(core);
-                    let mut memory = vec![1u8; PROBE_BYTES];
+                    let mut memory = vec![1u8; bytes];
                     start.wait();
                     let t = Instant::now();
                     std::hint::black_box(chain(PROBE_STEPS));
@@ -103,7 +115,7 @@ pub fn probe(max_cores: usize) -> Vec<CoreProbe> {
                     let t = Instant::now();
                     memory.fill(2);
                     std::hint::black_box(&mut memory);
-                    let memset_gbs = PROBE_BYTES as f64 / t.elapsed().as_secs_f64() / 1e9;
+                    let memset_gbs = bytes as f64 / t.elapsed().as_secs_f64() / 1e9;
                     pinned.then_some(CoreProbe { core, alu_ms, memset_gbs })
                 })
             })
@@ -137,5 +149,6 @@ mod tests {
         let probes = vec![("a".to_string(), vec![c(0, 10.0, 20.0), c(1, 12.0, 30.0)]), ("b".to_string(), vec![c(0, 15.0, 24.0)])];
         assert_eq!(spread(&probes), Some((1.5, 1.5)));
         assert_eq!(spread(&[]), None);
+        assert_eq!((probe_bytes(2), probe_bytes(64), probe_bytes(1000)), (64 << 20, 8 << 20, 8 << 20));
     }
 }

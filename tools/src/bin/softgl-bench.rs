@@ -1030,6 +1030,7 @@ impl Report<'_> {
             md.push_str("No core could be probed.\n\n");
             return;
         };
+        let cores: BTreeSet<usize> = self.probes.iter().flat_map(|(_, p)| p.iter().map(|c| c.core)).collect();
         writeln!(
             md,
             "Every core at once, one thread pinned to each, before the first round, after each \
@@ -1041,12 +1042,11 @@ impl Report<'_> {
              slowed, the runs then in progress ran slower, and the ratios of that round are \
              less sure (each ratio compares implementations run in turn within minutes).\n",
             steadiness::PROBE_STEPS,
-            steadiness::PROBE_BYTES >> 20,
+            steadiness::probe_bytes(cores.len()) >> 20,
             alu,
             mem
         )
         .unwrap();
-        let cores: BTreeSet<usize> = self.probes.iter().flat_map(|(_, p)| p.iter().map(|c| c.core)).collect();
         let mut header: Vec<String> = vec!["when".into()];
         header.extend(cores.iter().map(|c| format!("core {c}: ms · GB/s")));
         let mut t = Table::new(header);
