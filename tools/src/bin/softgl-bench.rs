@@ -524,9 +524,6 @@ fn run_all(config: &Config) -> cprog::Result<()> {
     let size = (config.size, config.size);
     let mut cells: Cells = BTreeMap::new();
     for round in 0..config.rounds {
-        if round > 0 {
-            probes.push((format!("after round {round}"), steadiness::probe(nproc)));
-        }
         for scene in &scenes {
             for imp in imps.iter().chain(&fastest) {
                 let Some(exe) = scene.exe(imp) else { continue };
@@ -569,9 +566,8 @@ fn run_all(config: &Config) -> cprog::Result<()> {
                 }
             }
         }
+        probes.push((format!("after round {}", round + 1), steadiness::probe(nproc)));
     }
-
-    probes.push((format!("after round {}", config.rounds), steadiness::probe(nproc)));
 
     // The reference images, and every implementation's error against them.
     let mut ref_cells: BTreeMap<String, Cell> = BTreeMap::new();
