@@ -306,7 +306,7 @@ impl<'a> TextureSetup<'a> {
             let last = self.chain.len() - 1;
             for (k, &(i, d)) in self.chain.iter().enumerate() {
                 sample_span(&self.units[i], span, w, live);
-                direct_into_colour(span, &d, &w.texels[..len], s, rescale, len, rounded && k == last);
+                direct_into_colour(span, &d, &w.texels, s, rescale, len, rounded && k == last);
             }
             return;
         }
@@ -349,7 +349,7 @@ impl<'a> TextureSetup<'a> {
         // The direct unit: from its texels and the colour so far (the
         // previous unit's result, or the primary colour) into the colour.
         if let Some((_, d)) = direct {
-            direct_into_colour(span, d, &texels[..len], s, rescale, len, rounded);
+            direct_into_colour(span, d, texels, s, rescale, len, rounded);
         }
     }
 
@@ -421,7 +421,14 @@ impl<'a> TextureSetup<'a> {
 /// (see [`TextureSetup::compact_slots_read`]) is read from fragment 0;
 /// every lane is written. Part of it compact is expanded first.
 /// `rounded` as for [`env_span::direct_span`].
-fn direct_into_colour(span: &mut Span, d: &Direct, texels: &[[f64; 4]], s: f64, rescale: env::Rescale, len: usize, rounded: bool) {
+///
+/// `texels` holds a whole span's lanes: the unit is evaluated for the first
+/// `len` fragments rounded up to a multiple of [`LANES_AT_ONCE`], so that
+/// its loops end on whole vectors with no scalar tail. Lanes past `len`
+/// hold whatever earlier spans left there: what is computed from them is
+/// never read, and nothing computed lane by lane depends on another lane.
+fn direct_into_colour(span: &mut Span, d: &Direct, texels: &[[f64; 4]; SPAN_MAX], s: f64, rescale: env::Rescale, len: usize, rounded: bool) {
+    let len = len.next_multiple_of(LANES_AT_ONCE).min(SPAN_MAX);
     let colour_slots = 0xF << slot::COLOR;
     let compact = match (span.compact & colour_slots) >> slot::COLOR {
         0 => env_span::Compact::None,
@@ -438,6 +445,10 @@ fn direct_into_colour(span: &mut Span, d: &Direct, texels: &[[f64; 4]], s: f64, 
         span.compact &= !colour_slots;
     }
 }
+
+/// The `f64` lanes of the widest vectors (AVX-512's), to a multiple of
+/// which [`direct_into_colour`] rounds its span up.
+const LANES_AT_ONCE: usize = 8;
 
 /// Unit `a`'s filtered texels for the live fragments of `span`, into
 /// `w.texels`, through its specialised sampler (a unit without one, which

@@ -510,8 +510,13 @@ fn own_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const R
     // check and were vectorised across a texel's four channels instead of
     // across fragments (a third of this function's time in the textured
     // fill, whose colour has a compact alpha).
+    let mut unread = [std::mem::MaybeUninit::<f64>::uninit(); SPAN_MAX];
     let lanes = r[..n].iter_mut().zip(&mut g[..n]).zip(&mut b[..n]).zip(&mut a[..n]);
-    for (t, (((r, g), b), a)) in texels[..n].iter().zip(lanes) {
+    for ((t, (((r, g), b), a)), u) in texels[..n].iter().zip(lanes).zip(&mut unread[..n]) {
+        // Each texel read whole ([`read_whole`]).
+        if ALPHA == PRIMARY {
+            u.write(t[3]);
+        }
         // The colour before the unit at this fragment.
         let p = match COMPACT {
             0 => [*r, *g, *b, *a],
@@ -523,6 +528,19 @@ fn own_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const R
         *b = own_term::<WIDE, SNAP, RGB>(t[2], p[2], s, d.scale[2], &by);
         *a = own_term::<WIDE, SNAP, ALPHA>(t[3], p[3], s, d.scale[3], &by);
     }
+    read_whole(&unread);
+}
+
+/// Where a loop over texels reads only three of each one's four
+/// components, the fourth is written to a scratch lane handed here: a
+/// loop that reads three of every four values must end in scalar
+/// iterations (as many as a vector holds, at least one, since its vectors
+/// may not read past the last texel's third), which on the DOT3 scene's
+/// short spans were a third of [`direct_span`]'s time. With the whole
+/// texel read, a span rounded up to whole vectors has no scalar tail.
+#[inline(always)]
+fn read_whole(unread: &[std::mem::MaybeUninit<f64>; SPAN_MAX]) {
+    std::hint::black_box(unread);
 }
 
 /// One channel of [`own_components`]: the term of kind `KIND` of texel
@@ -560,8 +578,11 @@ fn dot3_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const 
         a[..n].fill(first[3]);
     }
     let (sr, sa) = (d.scale[0], d.scale[3]);
+    let mut unread = [std::mem::MaybeUninit::<f64>::uninit(); SPAN_MAX];
     let lanes = r[..n].iter_mut().zip(&mut g[..n]).zip(&mut b[..n]).zip(&mut a[..n]);
-    for (t, (((r, g), b), a)) in texels[..n].iter().zip(lanes) {
+    for ((t, (((r, g), b), a)), u) in texels[..n].iter().zip(lanes).zip(&mut unread[..n]) {
+        // Each texel read whole ([`read_whole`]).
+        u.write(t[3]);
         let p = if COMPACT == 2 { [first[0], first[1], first[2]] } else { [*r, *g, *b] };
         let level = |c: f64| level_of::<WIDE, SNAP>(c, s);
         let x = match PARTS {
@@ -580,6 +601,7 @@ fn dot3_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const 
             *a = (dot * sa).max(0.0).min(s);
         }
     }
+    read_whole(&unread);
     if !alpha_dot {
         channel::<WIDE>(d, 3, texels, s, n, color, &by);
     }
@@ -743,5 +765,36 @@ mod tests {
             colour.map(|c| c.map(f64::to_bits))
         };
         assert_eq!(run(false), run(true));
+    }
+
+    /// The caller rounds a span up to whole vectors
+    /// (`fragment::texturing`'s `direct_into_colour`): the lanes past its
+    /// end, whatever they hold, change no bit of its fragments' results.
+    #[test]
+    fn lanes_past_the_span_change_no_bit_of_its_fragments() {
+        let dot3 = env::TexEnv { mode: GL_COMBINE, combine_rgb: GL_DOT3_RGB_EXT, source_rgb: [GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT], ..Default::default() };
+        let modulate = env::TexEnv { mode: GL_MODULATE, ..Default::default() };
+        let replace = env::TexEnv { mode: GL_REPLACE, ..Default::default() };
+        let t = texels();
+        for (env, base) in [(dot3, BaseFormat::Rgb), (modulate.clone(), BaseFormat::Rgb), (modulate, BaseFormat::Rgba), (replace, BaseFormat::Rgb)] {
+            let k = env::Combiner::new(&env, base, 0);
+            let d = Direct::new(&k, base, 0, true).expect("a direct form");
+            for compact in [Compact::None, Compact::Alpha, Compact::All] {
+                for len in 1..=SPAN_MAX {
+                    let run = |n: usize, past: f64| {
+                        let mut texels = t.clone();
+                        texels[len..].fill([past; 4]);
+                        let mut colour: Lanes = [0, 1, 2, 3].map(|c| std::array::from_fn(|i| if i < len { (37 * i + 11 * c) as f64 % 256.0 } else { past }));
+                        direct_span(&d, &texels, 255.0, Rescale::new(255.0, false), n, compact, true, &mut colour);
+                        colour.map(|c| c[..len].iter().map(|v| v.to_bits()).collect::<Vec<_>>())
+                    };
+                    let whole = len.next_multiple_of(8).min(SPAN_MAX);
+                    let exact = run(len, 0.0);
+                    for past in [f64::NAN, -1e300, 3.0e-310, f64::INFINITY] {
+                        assert_eq!(run(whole, past), exact, "{:?} on {base:?}, {compact:?}, {len} fragments, {past} past them", env.mode);
+                    }
+                }
+            }
+        }
     }
 }
