@@ -230,21 +230,32 @@ crate::cpu::multiversioned! {
 /// The span's colours converted to 8 bits, channel by channel
 /// (element-wise loops), or once for a constant channel: fragment 0's
 /// alone where `uniform` (one colour, of which only that is read).
+///
+/// A varying channel is converted in whole groups of
+/// [`CONVERTED_AT_ONCE`] lanes, past `len` up to the next multiple (lanes
+/// that exist, and whose words no one reads; [`to_u8`] takes any value):
+/// one vector each, where a loop over `len` ended in scalar iterations,
+/// most of the conversion's time on short spans.
 #[inline(always)]
 fn convert_colours(span: &Span, len: usize, uniform: bool, src: &mut [[u32; SPAN_MAX]; 4]) {
+    let whole = len.next_multiple_of(CONVERTED_AT_ONCE).min(SPAN_MAX);
     for (c, out) in src.iter_mut().enumerate() {
-        let input = &span.attrs[slot::COLOR + c][..len];
+        let input = &span.attrs[slot::COLOR + c];
         if uniform {
             out[0] = to_u8(input[0]);
         } else if span.is_constant(slot::COLOR + c) {
             out[..len].fill(to_u8(input[0]));
         } else {
-            for (o, &v) in out.iter_mut().zip(input) {
+            for (o, &v) in out[..whole].iter_mut().zip(&input[..whole]) {
                 *o = to_u8(v);
             }
         }
     }
 }
+
+/// Lanes [`convert_colours`] converts at once: an AVX-512 vector of `f64`.
+const CONVERTED_AT_ONCE: usize = 8;
+const _: () = assert!(SPAN_MAX % CONVERTED_AT_ONCE == 0);
 
 /// The runs of `segments` within a span of `len` fragments, as (first
 /// fragment, first pixel, row, length): each run takes the fragments
@@ -892,5 +903,34 @@ mod tests {
         state.fog.enabled = false;
         state.fog.color_sum = true;
         assert!(select(&FragmentState::derive(&state, &fb)).is_none());
+    }
+
+    /// `convert_colours` converts up to whole groups of lanes: what lies
+    /// past the span (NaN, infinities, anything) changes none of its words.
+    #[test]
+    fn colours_past_the_span_change_none_of_its_words() {
+        for len in 1..=SPAN_MAX {
+            let convert = |past: f64| {
+                let mut span = Span::default();
+                span.len = len;
+                for c in 0..4 {
+                    for (i, v) in span.attrs[slot::COLOR + c].iter_mut().enumerate() {
+                        *v = if i < len { ((i * 29 + c * 71) % 300) as f64 - 20.5 } else { past };
+                    }
+                }
+                let mut words = [[0u32; SPAN_MAX]; 4];
+                convert_colours(&span, len, false, &mut words);
+                words.map(|w| w[..len].to_vec())
+            };
+            let clean = convert(0.0);
+            for c in 0..4 {
+                for i in 0..len {
+                    assert_eq!(clean[c][i], to_u8(((i * 29 + c * 71) % 300) as f64 - 20.5));
+                }
+            }
+            for past in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -3.0e-310] {
+                assert_eq!(convert(past), clean, "{len} fragments, {past} past them");
+            }
+        }
     }
 }
