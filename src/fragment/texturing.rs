@@ -38,7 +38,7 @@ use crate::texture::env::{self, CombineInputs, Combiner};
 use crate::texture::env_span::{self, Direct, Lanes};
 use crate::texture::object::TextureObject;
 use crate::texture::lod::{self, CoordDerivatives, LodEvaluation, Plane};
-use crate::texture::sample_fast::Sampler2D;
+use crate::texture::sample_fast::{self, Sampler2D};
 use crate::texture::env_fixed;
 use crate::texture::sample_fixed::{self, FixedUnit, Lanes32};
 use crate::texture::{sample, BaseFormat};
@@ -458,9 +458,9 @@ fn sample_span(a: &ActiveUnit, span: &Span, w: &mut Scratch, live: &[bool; SPAN_
     let len = span.len.min(SPAN_MAX);
     let Some(smp) = &a.fast else { return };
     let base = slot::TEX + 4 * a.unit;
-    // The coordinates up to a multiple of four fragments: the sampler may
-    // compute (and never use) taps past the span's end.
-    let padded = len.next_multiple_of(4).min(SPAN_MAX);
+    // The coordinates up to a multiple of the sampler's vector of taps:
+    // it may compute (and never use) taps past the span's end.
+    let padded = len.next_multiple_of(sample_fast::TAP_LANES).min(SPAN_MAX);
     let (s, t): (&[f64], &[f64]) = if a.lod_free {
         // A q constant over the triangle (exactly its vertices' value at
         // every fragment) is read from fragment 0, compact or not.
