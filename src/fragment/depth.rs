@@ -23,7 +23,12 @@ crate::cpu::multiversioned! {
     /// and leaves its depth untouched. One loop per comparison function, so
     /// the comparison is not re-dispatched per pixel, and no branch per
     /// fragment (the stored value is selected), so the loops vectorise.
-    pub fn test_span(test: &DepthTest, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool]) {
+    /// Returns how many fragments passed, counted in the loop: a count
+    /// taken afterwards from `live` reads back, in wider loads, what the
+    /// loop has just stored in narrow ones, and waits for those stores
+    /// to reach the cache (a load cannot take its bytes from several
+    /// stores in flight).
+    pub fn test_span(test: &DepthTest, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool]) -> u32 {
         let w = test.write;
         match test.func {
             GL_NEVER => run(w, conv, z, stored, live, |_, _| false),
@@ -39,7 +44,7 @@ crate::cpu::multiversioned! {
 }
 
 #[inline(always)]
-fn run(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
+fn run(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) -> u32 {
     // The conversion's width decided once per span, not per lane.
     if conv.narrow() {
         run_as::<true>(write, conv, z, stored, live, pass)
@@ -49,7 +54,8 @@ fn run(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live:
 }
 
 #[inline(always)]
-fn run_as<const NARROW: bool>(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
+fn run_as<const NARROW: bool>(write: bool, conv: &DepthConversion, z: &[f64], stored: &mut [u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) -> u32 {
+    let mut passed = 0;
     for ((&zi, s), l) in z.iter().zip(stored.iter_mut()).zip(live.iter_mut()) {
         let v = conv.convert_as::<NARROW>(zi);
         // `&`, not `&&`: both sides are cheap and read anyway, and without
@@ -57,7 +63,9 @@ fn run_as<const NARROW: bool>(write: bool, conv: &DepthConversion, z: &[f64], st
         let p = *l & pass(v, *s);
         *s = if p & write { v } else { *s };
         *l = p;
+        passed += p as u32;
     }
+    passed
 }
 
 crate::cpu::multiversioned! {

@@ -13,25 +13,32 @@ use super::{depth, DepthTest, FragmentState, Span, SPAN_MAX};
 use crate::framebuffer::Framebuffer;
 
 /// The early depth test: which fragments of `span` can still pass the
-/// depth test, judged against the depth buffer as it is (read, not
-/// written). Texturing skips the others, which the depth test discards
+/// depth test, into `live` (each of the span's lanes written), judged
+/// against the depth buffer as it is (read, not written); returns how
+/// many can. Texturing skips the others, which the depth test discards
 /// whatever their colour. Without stencil only: with it, the alpha test
 /// decides whether a depth-failing fragment updates the stencil buffer
 /// (§4.1.4–4.1.6), so its colour still matters. Nothing writes depth
 /// between this and the real test, and a span's pixels are distinct, so
 /// the two agree.
-pub fn live(fb: &mut Framebuffer, fs: &FragmentState, span: &Span) -> [bool; SPAN_MAX] {
-    let mut live = [true; SPAN_MAX];
+///
+/// Written in place and counted by the test, not returned and scanned:
+/// the caller's reads of flags just stored (a copy of the array, a scan
+/// for any) waited for the stores, 1.4 % of the billboards' frame.
+pub fn live(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, live: &mut [bool; SPAN_MAX]) -> usize {
     let len = span.len.min(SPAN_MAX);
+    // The whole array in full-width stores (a fill of `len` flags stored
+    // some one by one, and the test's wider loads of them waited).
+    *live = [true; SPAN_MAX];
     if let (None, Some(dt), Some(db)) = (&fs.stencil, &fs.depth, fb.depth.as_mut()) {
         let read_only = DepthTest { write: false, ..*dt };
         let conv = db.to_fixed_fn();
         let x0 = span.x.max(0) as usize;
         if let Some(row) = db.row_mut(span.y).get_mut(x0..x0 + len) {
-            depth::test_span(&read_only, &conv, &span.z[..len], row, &mut live[..len]);
+            return depth::test_span(&read_only, &conv, &span.z[..len], row, &mut live[..len]) as usize;
         }
     }
-    live
+    len
 }
 
 /// Whether [`live`] can mark a fragment dead under this state and

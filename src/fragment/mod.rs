@@ -453,12 +453,13 @@ impl FragmentSink for FragmentPipeline<'_> {
                 let mut textured = len;
                 let sampling = self.early_sampling.as_mut();
                 if let Some(sampling) = sampling.and_then(|s| s.wants_test().then_some(s)) {
-                    let live = early_depth::live(self.fb, self.state, &self.span);
-                    textured = live[..len].iter().rposition(|&l| l).map_or(0, |i| i + 1);
-                    sampling.record(len, live[..len].iter().filter(|&&l| !l).count());
-                    if textured == 0 {
+                    let mut live = [false; SPAN_MAX];
+                    let passing = early_depth::live(self.fb, self.state, &self.span, &mut live);
+                    sampling.record(len, len - passing);
+                    if passing == 0 {
                         return;
                     }
+                    textured = live[..len].iter().rposition(|&l| l).map_or(0, |i| i + 1);
                 }
                 self.span.len = textured;
                 self.textures.apply_fixed(&self.span, scratch, fixed, self.work.colour_mut());
@@ -476,11 +477,11 @@ impl FragmentSink for FragmentPipeline<'_> {
             self.span.expand_compact_keeping(keep, keep_inv_w);
         }
         if let Some(scratch) = self.texture_scratch.as_deref_mut() {
-            let live = early_depth::live(self.fb, self.state, &self.span);
+            let mut live = [false; SPAN_MAX];
             // No fragment can pass: nothing to texture, and (without
             // stencil, as the early test is) nothing the tests would store.
             // (Texturing skips dead fragments within a span by itself.)
-            if !live[..self.span.len.min(SPAN_MAX)].contains(&true) {
+            if early_depth::live(self.fb, self.state, &self.span, &mut live) == 0 {
                 return;
             }
             // On the 8-bit path the colour is only rounded to 8 bits next.

@@ -167,13 +167,17 @@ crate::cpu::multiversioned! {
                 }
             }
         }
+        // How many passed: the depth test counts them (the last test);
+        // else counted from the flags.
+        let mut passed = None;
         if DEPTH {
             if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
                 let conv = db.to_fixed_fn();
                 let drow = &mut db.row_mut(y)[x0..x0 + len];
-                depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]);
+                passed = Some(depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]));
             }
         }
+        let passed = passed.unwrap_or_else(|| live[..len].iter().filter(|&&l| l).count() as u32);
 
         // One colour and no blend: the same word at every live pixel,
         // selected against the stored one (no branch per fragment).
@@ -184,7 +188,7 @@ crate::cpu::multiversioned! {
                 let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
                 px.copy_from_slice(&(if l { word } else { old }).to_le_bytes());
             }
-            return live[..len].iter().filter(|&&l| l).count() as u32;
+            return passed;
         }
 
         // Blend channel by channel over the whole span (element-wise loops),
@@ -223,7 +227,7 @@ crate::cpu::multiversioned! {
                 px.copy_from_slice(&word(i).to_le_bytes());
             }
         }
-        live[..len].iter().filter(|&&l| l).count() as u32
+        passed
     }
 }
 
@@ -302,7 +306,8 @@ crate::cpu::multiversioned! {
         // at 1024², thirty deep, 690 → 635 ms on one thread. (Tested
         // before the colours are converted, such spans cost less and the
         // others more: the meshes of 50,000 triangles 2 % slower.)
-        if DEPTH && !packed_depth_test::<AVX512>(fb, fs, span, len, stored, live, segments) {
+        let passed = if DEPTH { packed_depth_test::<AVX512>(fb, fs, span, len, stored, live, segments) } else { None };
+        if passed == Some(0) {
             return 0;
         }
         let Some(cb) = fb.color.as_mut() else { return 0 };
@@ -334,28 +339,28 @@ crate::cpu::multiversioned! {
         for (first, x0, y, n) in runs(segments, len) {
             runs::store_live_pixels::<AVX512>(&mut cb.row_mut(y)[4 * x0..4 * (x0 + n)], &words[first..first + n], &live[first..first + n]);
         }
-        live[..len].iter().filter(|&&l| l).count() as u32
+        passed.unwrap_or_else(|| live[..len].iter().filter(|&&l| l).count() as u32)
     }
 }
 
 /// The depth test of a packed span ([`process_packed`]) where `live`:
 /// the stored values gathered run by run, tested in one pass, and put
-/// back (unchanged where a test failed). Whether any fragment is still
-/// live (true without a test or a depth buffer).
+/// back (unchanged where a test failed). How many fragments passed (None
+/// without a test or a depth buffer).
 #[inline(always)]
-fn packed_depth_test<const AVX512: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, len: usize, stored: &mut [u32; SPAN_MAX], live: &mut [bool; SPAN_MAX], segments: &[Segment]) -> bool {
-    let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) else { return true };
+fn packed_depth_test<const AVX512: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, len: usize, stored: &mut [u32; SPAN_MAX], live: &mut [bool; SPAN_MAX], segments: &[Segment]) -> Option<u32> {
+    let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) else { return None };
     let conv = db.to_fixed_fn();
     for (first, x0, y, n) in runs(segments, len) {
         runs::copy_words::<AVX512>(&mut stored[first..first + n], &db.row_mut(y)[x0..x0 + n]);
     }
-    depth::test_span(dt, &conv, &span.z[..len], &mut stored[..len], &mut live[..len]);
+    let passed = depth::test_span(dt, &conv, &span.z[..len], &mut stored[..len], &mut live[..len]);
     if dt.write {
         for (first, x0, y, n) in runs(segments, len) {
             runs::copy_words::<AVX512>(&mut db.row_mut(y)[x0..x0 + n], &stored[first..first + n]);
         }
     }
-    live[..len].contains(&true)
+    Some(passed)
 }
 
 /// The 32-bit word of one pixel: 8-bit channels R, G, B, A at the bit
