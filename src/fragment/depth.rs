@@ -112,3 +112,40 @@ fn fill_as<const NARROW: bool>(write: bool, conv: &DepthConversion, z: &[f64], s
     }
     passed
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::DepthBuffer;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// What `test_span` returns is the number of flags it leaves true,
+        /// and each flag, stored value and write is `test_and_update`'s for
+        /// that fragment, for every function, write mask, buffer width
+        /// (both conversions) and span length, at every SIMD width the
+        /// CPU runs.
+        #[test]
+        fn the_span_test_counts_its_passes_and_is_the_fragment_test(
+            func in 0usize..8, write in any::<bool>(), bits in prop::sample::select(vec![16u32, 24, 32]),
+            frags in proptest::collection::vec((prop::sample::select(vec![0.0, 0.25, 0.5, 1.0, -1.0, 2.0, f64::NAN]), -0.1f64..1.1, any::<bool>(), any::<u32>()), 1..64),
+        ) {
+            let funcs = [GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS];
+            let test = DepthTest { func: funcs[func], write };
+            let conv = DepthBuffer::new(bits, 1, 1).to_fixed_fn();
+            let max = if bits == 32 { u32::MAX } else { (1u32 << bits) - 1 };
+            // Some z exactly at a picked value, so that equal depths occur.
+            let z: Vec<f64> = frags.iter().map(|&(pick, z, exact, _)| if exact { pick } else { z }).collect();
+            let mut stored: Vec<u32> = frags.iter().zip(&z).map(|(&(_, _, exact, s), &z)| if exact { conv.convert(z) } else { s % max.saturating_add(1).max(1) }).collect();
+            let mut live: Vec<bool> = frags.iter().map(|f| f.3 % 5 != 0).collect();
+            let (mut want_stored, mut want_live) = (stored.clone(), live.clone());
+            for i in 0..z.len() {
+                want_live[i] = want_live[i] && test_and_update(&test, conv.convert(z[i]), &mut want_stored[i]);
+            }
+            let passed = test_span(&test, &conv, &z, &mut stored, &mut live);
+            prop_assert_eq!(&live, &want_live);
+            prop_assert_eq!(&stored, &want_stored);
+            prop_assert_eq!(passed as usize, live.iter().filter(|&&l| l).count());
+        }
+    }
+}
