@@ -571,10 +571,16 @@ fn own_term<const WIDE: bool, const SNAP: bool, const KIND: u8>(t: f64, p: f64, 
 fn dot3_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const PARTS: u8>(d: &Direct, parts: [SourceComponent; 3], texels: &[[f64; 4]], s: f64, len: usize, color: &mut Lanes, by: impl Fn(f64) -> f64) {
     let n = len.min(texels.len()).min(SPAN_MAX);
     let alpha_dot = matches!(d.terms[3], Term::Dot3(_));
+    // A compact alpha and an alpha term that reads no texel (the DOT3_RGB
+    // default, the constant one times the colour's alpha): the same result
+    // in every lane, evaluated once.
+    let uniform_alpha = COMPACT != 0 && matches!(d.terms[3], Term::Fixed(_) | Term::FixedProduct(_, 3) | Term::Primary(3));
     let [r, g, b, a] = color;
     let first = [r[0], g[0], b[0], a[0]];
     if COMPACT != 0 {
-        // The alpha term reads every lane.
+        // The alpha term reads every lane. (Where it is uniform, only the
+        // first; the fill keeps the loop below vectorised, which without
+        // it was compiled lane by lane.)
         a[..n].fill(first[3]);
     }
     let (sr, sa) = (d.scale[0], d.scale[3]);
@@ -602,7 +608,13 @@ fn dot3_components<const WIDE: bool, const SNAP: bool, const COMPACT: u8, const 
         }
     }
     read_whole(&unread);
-    if !alpha_dot {
+    if uniform_alpha {
+        // Fragment 0's lane holds the compact alpha, which the loop above
+        // left as it was.
+        channel::<WIDE>(d, 3, texels, s, 1, color, &by);
+        let v = color[3][0];
+        color[3][..n].fill(v);
+    } else if !alpha_dot {
         channel::<WIDE>(d, 3, texels, s, n, color, &by);
     }
 }
