@@ -259,7 +259,7 @@ fn convert_colours(span: &Span, len: usize, uniform: bool, src: &mut [[u32; SPAN
 
 /// Lanes [`convert_colours`] converts at once: an AVX-512 vector of `f64`.
 const CONVERTED_AT_ONCE: usize = 8;
-const _: () = assert!(SPAN_MAX % CONVERTED_AT_ONCE == 0);
+const _: () = assert!(SPAN_MAX.is_multiple_of(CONVERTED_AT_ONCE));
 
 /// The runs of `segments` within a span of `len` fragments, as (first
 /// fragment, first pixel, row, length): each run takes the fragments

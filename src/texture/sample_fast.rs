@@ -318,7 +318,7 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
 /// it, for which [`level_span`] computes taps, and the coordinates a caller
 /// hands it past the span's end where it can.
 pub const TAP_LANES: usize = 8;
-const _: () = assert!(SPAN_MAX % TAP_LANES == 0);
+const _: () = assert!(SPAN_MAX.is_multiple_of(TAP_LANES));
 
 /// log₂ of a stored texel's size in bytes.
 const TEXEL_SHIFT: u32 = std::mem::size_of::<[f32; 4]>().trailing_zeros();
