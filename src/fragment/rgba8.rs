@@ -235,14 +235,13 @@ crate::cpu::multiversioned! {
 /// (element-wise loops), or once for a constant channel: fragment 0's
 /// alone where `uniform` (one colour, of which only that is read).
 ///
-/// A varying channel is converted in whole groups of
-/// [`CONVERTED_AT_ONCE`] lanes, past `len` up to the next multiple (lanes
-/// that exist, and whose words no one reads; [`to_u8`] takes any value):
-/// one vector each, where a loop over `len` ended in scalar iterations,
-/// most of the conversion's time on short spans.
+/// A varying channel is converted up to whole vector steps past `len`
+/// ([`crate::fragment::padded`]: lanes that exist, and whose words no one
+/// reads; [`to_u8`] takes any value), where a loop over `len` ended in
+/// scalar iterations, most of the conversion's time on short spans.
 #[inline(always)]
 fn convert_colours(span: &Span, len: usize, uniform: bool, src: &mut [[u32; SPAN_MAX]; 4]) {
-    let whole = len.next_multiple_of(CONVERTED_AT_ONCE).min(SPAN_MAX);
+    let whole = crate::fragment::padded(len);
     for (c, out) in src.iter_mut().enumerate() {
         let input = &span.attrs[slot::COLOR + c];
         if uniform {
@@ -256,10 +255,6 @@ fn convert_colours(span: &Span, len: usize, uniform: bool, src: &mut [[u32; SPAN
         }
     }
 }
-
-/// Lanes [`convert_colours`] converts at once: an AVX-512 vector of `f64`.
-const CONVERTED_AT_ONCE: usize = 8;
-const _: () = assert!(SPAN_MAX.is_multiple_of(CONVERTED_AT_ONCE));
 
 /// The runs of `segments` within a span of `len` fragments, as (first
 /// fragment, first pixel, row, length): each run takes the fragments

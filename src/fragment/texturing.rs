@@ -38,7 +38,7 @@ use crate::texture::env::{self, CombineInputs, Combiner};
 use crate::texture::env_span::{self, Direct, Lanes};
 use crate::texture::object::TextureObject;
 use crate::texture::lod::{self, CoordDerivatives, LodEvaluation, Plane};
-use crate::texture::sample_fast::{self, Sampler2D};
+use crate::texture::sample_fast::Sampler2D;
 use crate::texture::env_fixed;
 use crate::texture::sample_fixed::{self, FixedUnit, Lanes32};
 use crate::texture::{sample, BaseFormat};
@@ -423,12 +423,12 @@ impl<'a> TextureSetup<'a> {
 /// `rounded` as for [`env_span::direct_span`].
 ///
 /// `texels` holds a whole span's lanes: the unit is evaluated for the first
-/// `len` fragments rounded up to a multiple of [`LANES_AT_ONCE`], so that
-/// its loops end on whole vectors with no scalar tail. Lanes past `len`
+/// `len` fragments rounded up to whole vector steps
+/// ([`crate::fragment::padded`]), so that its loops have no scalar tail. Lanes past `len`
 /// hold whatever earlier spans left there: what is computed from them is
 /// never read, and nothing computed lane by lane depends on another lane.
 fn direct_into_colour(span: &mut Span, d: &Direct, texels: &[[f64; 4]; SPAN_MAX], s: f64, rescale: env::Rescale, len: usize, rounded: bool) {
-    let len = len.next_multiple_of(LANES_AT_ONCE).min(SPAN_MAX);
+    let len = crate::fragment::padded(len);
     let colour_slots = 0xF << slot::COLOR;
     let compact = match (span.compact & colour_slots) >> slot::COLOR {
         0 => env_span::Compact::None,
@@ -446,10 +446,6 @@ fn direct_into_colour(span: &mut Span, d: &Direct, texels: &[[f64; 4]; SPAN_MAX]
     }
 }
 
-/// The `f64` lanes of the widest vectors (AVX-512's), to a multiple of
-/// which [`direct_into_colour`] rounds its span up.
-const LANES_AT_ONCE: usize = 8;
-
 /// Unit `a`'s filtered texels for the live fragments of `span`, into
 /// `w.texels`, through its specialised sampler (a unit without one, which
 /// the specialised path never has, leaves them as they are).
@@ -458,9 +454,9 @@ fn sample_span(a: &ActiveUnit, span: &Span, w: &mut Scratch, live: &[bool; SPAN_
     let len = span.len.min(SPAN_MAX);
     let Some(smp) = &a.fast else { return };
     let base = slot::TEX + 4 * a.unit;
-    // The coordinates up to a multiple of the sampler's vector of taps:
-    // it may compute (and never use) taps past the span's end.
-    let padded = len.next_multiple_of(sample_fast::TAP_LANES).min(SPAN_MAX);
+    // The coordinates up to whole vector steps: the sampler may compute
+    // (and never use) taps past the span's end.
+    let padded = crate::fragment::padded(len);
     let (s, t): (&[f64], &[f64]) = if a.lod_free {
         // A q constant over the triangle (exactly its vertices' value at
         // every fragment) is read from fragment 0, compact or not.

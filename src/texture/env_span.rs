@@ -800,7 +800,7 @@ mod tests {
                         direct_span(&d, &texels, 255.0, Rescale::new(255.0, false), n, compact, true, &mut colour);
                         colour.map(|c| c[..len].iter().map(|v| v.to_bits()).collect::<Vec<_>>())
                     };
-                    let whole = len.next_multiple_of(8).min(SPAN_MAX);
+                    let whole = crate::fragment::padded(len);
                     let exact = run(len, 0.0);
                     for past in [f64::NAN, -1e300, 3.0e-310, f64::INFINITY] {
                         assert_eq!(run(whole, past), exact, "{:?} on {base:?}, {compact:?}, {len} fragments, {past} past them", env.mode);

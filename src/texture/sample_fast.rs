@@ -262,11 +262,11 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
         return;
     }
     // The taps of coordinates past the span's end, where `s` and `t` have
-    // them, up to a multiple of [`TAP_LANES`]: computed and never read, so
-    // that the vectorised loop below needs no scalar remainder (any
-    // coordinate, NaN and infinities included, gives indices inside the
-    // image).
-    let padded = n.next_multiple_of(TAP_LANES).min(s.len()).min(t.len()).min(SPAN_MAX);
+    // them, up to whole vector steps ([`crate::fragment::padded`]):
+    // computed and never read, so that the vectorised loop below needs no
+    // scalar remainder (any coordinate, NaN and infinities included, gives
+    // indices inside the image).
+    let padded = crate::fragment::padded(n).min(s.len()).min(t.len());
     // Written for the first `padded` fragments, then read for the first n
     // only: left uninitialised, so that no span clears three kilobytes first.
     // Each tap's texel as a byte offset into the level (index × 16, below
@@ -312,13 +312,6 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
         out[k] = acc;
     }
 }
-
-/// The fragments whose taps one vector holds (AVX-512's eight `f64`
-/// lanes; two AVX2 vectors): the span length, rounded up to a multiple of
-/// it, for which [`level_span`] computes taps, and the coordinates a caller
-/// hands it past the span's end where it can.
-pub const TAP_LANES: usize = 8;
-const _: () = assert!(SPAN_MAX.is_multiple_of(TAP_LANES));
 
 /// log₂ of a stored texel's size in bytes.
 const TEXEL_SHIFT: u32 = std::mem::size_of::<[f32; 4]>().trailing_zeros();
