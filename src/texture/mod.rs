@@ -10,6 +10,8 @@
 //!   level of detail (§3.8.8–3.8.9): wrap modes, filters, mipmaps, cube faces.
 //! * [`sample_fast`]: the same for the common borderless 2D texture, with
 //!   the per-fragment decisions taken once per draw (bit-identical).
+//! * [`tap_sums`]: the weighted sums of [`sample_fast`]'s texel taps, two
+//!   fragments to an AVX-512 register where the CPU has it.
 //! * [`packed`]: an image's texels as 8-bit words, and in pairs of
 //!   horizontal neighbours, for [`sample_fixed`].
 //! * [`sample_fixed`]: under `GL_PERSPECTIVE_CORRECTION_HINT` `GL_FASTEST`,
@@ -41,6 +43,7 @@ pub mod packed;
 pub mod sample;
 pub mod sample_fast;
 pub mod sample_fixed;
+mod tap_sums;
 #[cfg(test)]
 pub(crate) mod test_support;
 

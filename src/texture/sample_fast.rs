@@ -32,9 +32,11 @@
 use super::lod::{self, CoordDerivatives, LodEvaluation};
 use super::object::{SamplerParams, TextureObject, MAX_LEVELS};
 use super::sample::{self, Wrap};
+use super::tap_sums::{tap_sums, TapLanes};
 use super::{BaseFormat, Target};
 use crate::ffi::*;
 use crate::fragment::SPAN_MAX;
+use std::mem::MaybeUninit;
 
 /// One level's texels, row by row (no border).
 #[derive(Clone, Copy, Debug, Default)]
@@ -201,10 +203,10 @@ crate::cpu::multiversioned! {
         let magnified = || lambda.iter().all(|&l| !(l > smp.c));
         let one_bilinear = smp.mag_linear && (smp.params.min_filter == GL_LINEAR || magnified());
         if one_bilinear {
-            level_span::<WS, WT, WIDE>(&smp.levels[smp.base], true, s, t, live, out);
+            level_span::<WS, WT, WIDE, AVX512>(&smp.levels[smp.base], true, s, t, live, out);
             return;
         }
-        mip_span::<WS, WT, WIDE>(smp, s, t, lambda, live, out);
+        mip_span::<WS, WT, WIDE, AVX512>(smp, s, t, lambda, live, out);
     }
 }
 
@@ -243,18 +245,18 @@ pub(super) fn linear_taps_lane<const W: u8, const WIDE: bool>(s: f64, n: i32) ->
 /// ([`taps`]; vectorised), then the weighted sums. Lanes with `live` false
 /// get opaque black.
 #[inline(always)]
-fn level_span<const WS: u8, const WT: u8, const WIDE: bool>(lv: &Level<'_>, linear: bool, s: &[f64], t: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
+fn level_span<const WS: u8, const WT: u8, const WIDE: bool, const AVX512: bool>(lv: &Level<'_>, linear: bool, s: &[f64], t: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
     // The filter as a constant in each copy of the loops, so that both vectorise.
     if linear {
-        level_span_of::<WS, WT, true, WIDE>(lv, s, t, live, out)
+        level_span_of::<WS, WT, true, WIDE, AVX512>(lv, s, t, live, out)
     } else {
-        level_span_of::<WS, WT, false, WIDE>(lv, s, t, live, out)
+        level_span_of::<WS, WT, false, WIDE, AVX512>(lv, s, t, live, out)
     }
 }
 
 /// [`level_span`] for one filter (`LINEAR` or NEAREST).
 #[inline(always)]
-fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool>(lv: &Level<'_>, s: &[f64], t: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
+fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool, const AVX512: bool>(lv: &Level<'_>, s: &[f64], t: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
     let n = s.len().min(t.len()).min(live.len()).min(out.len()).min(SPAN_MAX);
     if lv.texels.is_empty() {
         // Not an accepted level (every one has texels); nothing to read.
@@ -272,8 +274,8 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
     // Each tap's texel as a byte offset into the level (index × 16, below
     // 2²⁹), shifted in the vectorised loop, so that the sums below load
     // each texel straight from its offset.
-    let mut offset = [[std::mem::MaybeUninit::<u32>::uninit(); SPAN_MAX]; 4];
-    let mut weight = [[std::mem::MaybeUninit::<f64>::uninit(); SPAN_MAX]; 4];
+    let mut offset: TapLanes<u32> = [[MaybeUninit::uninit(); SPAN_MAX]; 4];
+    let mut weight: TapLanes<f64> = [[MaybeUninit::uninit(); SPAN_MAX]; 4];
     for k in 0..padded {
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
         let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(s[k]), nan0(t[k])], LINEAR);
@@ -282,35 +284,9 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
             weight[tap][k].write(w[tap]);
         }
     }
-    let base = lv.texels.as_ptr().cast::<u8>();
-    for k in 0..n {
-        // A branch, not a select: fragment by fragment, each tap is one
-        // load of its four channels (a loop vectorised across fragments
-        // would gather them channel by channel, which is slower).
-        if !live[k] {
-            out[k] = [0.0, 0.0, 0.0, 1.0];
-            continue;
-        }
-        // SAFETY: k < n, so both were written above; the offset is that of
-        // an index in 0 .. texels.len() ([`taps`]), so it addresses a whole
-        // texel of the level.
-        let product = |tap: usize| -> [f64; 4] {
-            let (o, w) = unsafe { (offset[tap][k].assume_init(), weight[tap][k].assume_init()) };
-            let t = unsafe { *base.add(o as usize).cast::<[f32; 4]>() };
-            t.map(|c| w * c as f64)
-        };
-        // The sum from +0 in tap order, as `filter` adds: the first
-        // product is the sum so far itself (+0 + x = x for the x ≥ +0 a
-        // weight and a stored texel give), so it starts there.
-        let mut acc = product(0);
-        for tap in 1..4 {
-            let p = product(tap);
-            for ch in 0..4 {
-                acc[ch] += p[ch];
-            }
-        }
-        out[k] = acc;
-    }
+    // SAFETY: every offset and weight below n ≤ padded was written above,
+    // each offset that of an index in 0 .. texels.len() ([`taps`]).
+    unsafe { tap_sums::<AVX512>(lv.texels.as_ptr(), &offset, &weight, &live[..n], &mut out[..n]) };
 }
 
 /// log₂ of a stored texel's size in bytes.
@@ -383,7 +359,7 @@ const fn choice_key(l1: u32, l2: u32, two: bool, linear: bool) -> u32 {
 /// (§3.8.8), as `sample` computes them. Lanes with `live` false get opaque
 /// black (they join the run they are in, so as not to break it).
 #[inline(always)]
-fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, s: &[f64], t: &[f64], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
+fn mip_span<const WS: u8, const WT: u8, const WIDE: bool, const AVX512: bool>(smp: &Sampler2D<'_>, s: &[f64], t: &[f64], lambda: &[f64], live: &[bool], out: &mut [[f64; 4]]) {
     let n = s.len().min(t.len()).min(lambda.len()).min(live.len()).min(out.len()).min(SPAN_MAX);
     let mut choice = [0u32; SPAN_MAX];
     let mut frac = [0.0f64; SPAN_MAX];
@@ -402,9 +378,9 @@ fn mip_span<const WS: u8, const WT: u8, const WIDE: bool>(smp: &Sampler2D<'_>, s
         // The coordinates from the run's start to the span's, which the
         // taps may read past the run's end ([`level_span_of`]).
         let (s, t, live, frac) = (&s[k..], &t[k..], &live[k..end], &frac[k..end]);
-        level_span::<WS, WT, WIDE>(&level(0), c.linear, s, t, live, &mut out[k..end]);
+        level_span::<WS, WT, WIDE, AVX512>(&level(0), c.linear, s, t, live, &mut out[k..end]);
         if c.two {
-            level_span::<WS, WT, WIDE>(&level(1), c.linear, s, t, live, &mut second[k..end]);
+            level_span::<WS, WT, WIDE, AVX512>(&level(1), c.linear, s, t, live, &mut second[k..end]);
             for (((t, t2), &f), &on) in out[k..end].iter_mut().zip(&second[k..end]).zip(frac).zip(live) {
                 if on {
                     for ch in 0..4 {
