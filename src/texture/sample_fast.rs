@@ -268,7 +268,7 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
     // computed and never read, so that the vectorised loop below needs no
     // scalar remainder (any coordinate, NaN and infinities included, gives
     // indices inside the image).
-    let padded = crate::fragment::padded(n).min(s.len()).min(t.len());
+    let padded = crate::fragment::padded(n).min(s.len()).min(t.len()).min(SPAN_MAX);
     // Written for the first `padded` fragments, then read for the first n
     // only: left uninitialised, so that no span clears three kilobytes first.
     // Each tap's texel as a byte offset into the level (index × 16, below
@@ -276,9 +276,17 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
     // each texel straight from its offset.
     let mut offset: TapLanes<u32> = [[MaybeUninit::uninit(); SPAN_MAX]; 4];
     let mut weight: TapLanes<f64> = [[MaybeUninit::uninit(); SPAN_MAX]; 4];
-    for k in 0..padded {
+    // The index taken modulo the lanes' length (a no-op: padded ≤
+    // SPAN_MAX), so that no lane index can be out of bounds. With a
+    // bounds check that could fail, the compiled loop kept its last one
+    // to eight fragments scalar (so that the failing one would panic in
+    // order), which for the DOT3 scene's short spans was 44 % of one
+    // sampler's samples, against 18 % in the vectorised steps.
+    let (s, t) = (&s[..padded], &t[..padded]);
+    for (k, (&sk, &tk)) in s.iter().zip(t).enumerate() {
+        let k = k % SPAN_MAX;
         let nan0 = |c: f64| if c.is_nan() { 0.0 } else { c };
-        let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(s[k]), nan0(t[k])], LINEAR);
+        let (i, w) = taps::<WS, WT, WIDE>(lv, [nan0(sk), nan0(tk)], LINEAR);
         for tap in 0..4 {
             offset[tap][k].write((i[tap] as u32) << TEXEL_SHIFT);
             weight[tap][k].write(w[tap]);
