@@ -1,9 +1,10 @@
 //! The early depth test (§4.1.5 read ahead of texturing): which
 //! fragments of a span can still pass the depth test, so that texturing
 //! may skip the others. Takes the span's window z, reads the depth buffer
-//! (never writes it) and the depth and stencil state; changes no byte of
-//! the result, since the depth test that follows discards exactly the
-//! fragments this one marks.
+//! and the depth, stencil and alpha test state; changes no byte of the
+//! result, since the depth test that follows discards exactly the
+//! fragments this one marks. Where no test comes between them, it is the
+//! depth test itself (writes included), and the later one is not run.
 //!
 //! Also the fixed-point texturing path's choice of which spans take it:
 //! where little is occluded, the extra read of the depth row costs more
@@ -25,17 +26,22 @@ use crate::framebuffer::Framebuffer;
 /// Written in place and counted by the test, not returned and scanned:
 /// the caller's reads of flags just stored (a copy of the array, a scan
 /// for any) waited for the stores, 1.4 % of the billboards' frame.
-pub fn live(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, live: &mut [bool; SPAN_MAX]) -> usize {
+///
+/// `last`: no test after this one can discard a fragment (see
+/// [`is_last`]), so this test is the depth test itself and writes the
+/// passing fragments' depths as it would; the flags and count are then
+/// its result, and the depth test after texturing is not run.
+pub fn live(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, live: &mut [bool; SPAN_MAX], last: bool) -> usize {
     let len = span.len.min(SPAN_MAX);
     // The whole array in full-width stores (a fill of `len` flags stored
     // some one by one, and the test's wider loads of them waited).
     *live = [true; SPAN_MAX];
     if let (None, Some(dt), Some(db)) = (&fs.stencil, &fs.depth, fb.depth.as_mut()) {
-        let read_only = DepthTest { write: false, ..*dt };
+        let test = DepthTest { write: dt.write && last, ..*dt };
         let conv = db.to_fixed_fn();
         let x0 = span.x.max(0) as usize;
         if let Some(row) = db.row_mut(span.y).get_mut(x0..x0 + len) {
-            return depth::test_span(&read_only, &conv, &span.z[..len], row, &mut live[..len]) as usize;
+            return depth::test_span(&test, &conv, &span.z[..len], row, &mut live[..len]) as usize;
         }
     }
     len
@@ -46,6 +52,15 @@ pub fn live(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, live: &mut [b
 /// A fact of the draw, decided once for it.
 pub fn applies(fb: &Framebuffer, fs: &FragmentState) -> bool {
     fs.stencil.is_none() && fs.depth.is_some() && fb.depth.is_some()
+}
+
+/// Whether [`live`] may be the depth test itself on the 8-bit path: it
+/// applies ([`applies`]) and there is no alpha test, the only test that
+/// path runs before the depth test, so every fragment it passes reaches
+/// the depth test with the same z against the same stored value (nothing
+/// writes depth in between, and a span's pixels are distinct).
+pub fn is_last(fb: &Framebuffer, fs: &FragmentState) -> bool {
+    applies(fb, fs) && fs.alpha_test.is_none()
 }
 
 /// Fragments tested before [`Sampling`] judges the rate of failures.

@@ -374,6 +374,10 @@ pub struct FragmentPipeline<'a> {
     /// How often the fixed-point path's spans take the early depth test,
     /// where it can discard anything ([`early_depth::applies`]).
     early_sampling: Option<early_depth::Sampling>,
+    /// Textured spans on the 8-bit path with a depth test and no test
+    /// before it: the early depth test is the depth test
+    /// ([`early_depth::is_last`]), run once, before texturing.
+    early_is_last: bool,
 }
 
 /// How close to the primitive before it (in pixels, on each side) a
@@ -394,7 +398,9 @@ impl<'a> FragmentPipeline<'a> {
         let stores_runs = reads_compact && plain && state.alpha_test.is_none();
         let fixed = (!textures.fixed.is_empty() && matches!(state.path, SpanPath::Rgba8(_))).then(texturing::FixedScratch::new);
         let early_sampling = early_depth::applies(fb, state).then(early_depth::Sampling::default);
-        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, fixed, previous: [i32::MIN; 4], early_sampling }
+        let depth_path = matches!(state.path, SpanPath::Rgba8(rgba8::Rgba8Path { depth: true, .. }));
+        let early_is_last = texture_scratch.is_some() && fixed.is_none() && depth_path && early_depth::is_last(fb, state);
+        FragmentPipeline { fb, state, textures, span: Box::default(), texture_scratch, work: rgba8::Work::new(), samples_passed: 0, reads_compact, stores_runs, fixed, previous: [i32::MIN; 4], early_sampling, early_is_last }
     }
 }
 
@@ -454,7 +460,7 @@ impl FragmentSink for FragmentPipeline<'_> {
                 let sampling = self.early_sampling.as_mut();
                 if let Some(sampling) = sampling.and_then(|s| s.wants_test().then_some(s)) {
                     let mut live = [false; SPAN_MAX];
-                    let passing = early_depth::live(self.fb, self.state, &self.span, &mut live);
+                    let passing = early_depth::live(self.fb, self.state, &self.span, &mut live, false);
                     sampling.record(len, len - passing);
                     if passing == 0 {
                         return;
@@ -477,16 +483,26 @@ impl FragmentSink for FragmentPipeline<'_> {
             self.span.expand_compact_keeping(keep, keep_inv_w);
         }
         if let Some(scratch) = self.texture_scratch.as_deref_mut() {
-            let mut live = [false; SPAN_MAX];
+            // The early test's flags in the 8-bit path's array, which that
+            // path rewrites for its own tests, or takes as they are where
+            // this test is the depth test.
+            let live = &mut self.work.live;
+            let last = self.early_is_last;
             // No fragment can pass: nothing to texture, and (without
             // stencil, as the early test is) nothing the tests would store.
             // (Texturing skips dead fragments within a span by itself.)
-            if early_depth::live(self.fb, self.state, &self.span, &mut live) == 0 {
+            let passing = early_depth::live(self.fb, self.state, &self.span, live, last);
+            if passing == 0 {
                 return;
             }
             // On the 8-bit path the colour is only rounded to 8 bits next.
             let rounded = matches!(self.state.path, SpanPath::Rgba8(_));
-            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), rounded, scratch, &live);
+            self.textures.apply_to_span(&mut self.span, self.state.color_max.unwrap_or(1.0), rounded, scratch, live);
+            if let (true, SpanPath::Rgba8(p)) = (last, self.state.path) {
+                let (fb, fs, span) = (&mut *self.fb, self.state, &*self.span);
+                self.samples_passed += rgba8_span::<false>(p, fb, fs, span, &mut self.work, Some(passing as u32)) as u64;
+                return;
+            }
             // The 8-bit path reads compact slots as they are; the generic
             // one gets every slot texturing left compact expanded.
             if matches!(self.state.path, SpanPath::Generic) {
@@ -504,7 +520,7 @@ impl FragmentSink for FragmentPipeline<'_> {
 pub fn process_span(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work) -> u32 {
     match fs.path {
         SpanPath::Generic => generic::process_span(fb, fs, span),
-        SpanPath::Rgba8(p) => rgba8_span::<false>(p, fb, fs, span, work),
+        SpanPath::Rgba8(p) => rgba8_span::<false>(p, fb, fs, span, work, None),
     }
 }
 
@@ -514,18 +530,18 @@ pub fn process_span(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work:
 fn process_converted(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work) -> u32 {
     match fs.path {
         SpanPath::Generic => 0,
-        SpanPath::Rgba8(p) => rgba8_span::<true>(p, fb, fs, span, work),
+        SpanPath::Rgba8(p) => rgba8_span::<true>(p, fb, fs, span, work, None),
     }
 }
 
 /// The 8-bit path's span function for `p` (`CONVERTED` as there).
-fn rgba8_span<const CONVERTED: bool>(p: rgba8::Rgba8Path, fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work) -> u32 {
+fn rgba8_span<const CONVERTED: bool>(p: rgba8::Rgba8Path, fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut rgba8::Work, tested: Option<u32>) -> u32 {
     use rgba8::Rgba8Path;
     match p {
-        Rgba8Path { depth: false, blend: false } => rgba8::process_span::<false, false, CONVERTED>(fb, fs, span, work),
-        Rgba8Path { depth: true, blend: false } => rgba8::process_span::<true, false, CONVERTED>(fb, fs, span, work),
-        Rgba8Path { depth: false, blend: true } => rgba8::process_span::<false, true, CONVERTED>(fb, fs, span, work),
-        Rgba8Path { depth: true, blend: true } => rgba8::process_span::<true, true, CONVERTED>(fb, fs, span, work),
+        Rgba8Path { depth: false, blend: false } => rgba8::process_span::<false, false, CONVERTED>(fb, fs, span, work, tested),
+        Rgba8Path { depth: true, blend: false } => rgba8::process_span::<true, false, CONVERTED>(fb, fs, span, work, tested),
+        Rgba8Path { depth: false, blend: true } => rgba8::process_span::<false, true, CONVERTED>(fb, fs, span, work, tested),
+        Rgba8Path { depth: true, blend: true } => rgba8::process_span::<true, true, CONVERTED>(fb, fs, span, work, tested),
     }
 }
 

@@ -84,7 +84,9 @@ pub struct Work {
     dst: [[u32; SPAN_MAX]; 4],
     blended: [[u32; SPAN_MAX]; 4],
     factors: [[u32; SPAN_MAX]; 2],
-    live: [bool; SPAN_MAX],
+    /// Which fragments survive the tests; also where the textured path's
+    /// early depth test leaves its flags ([`process_span`]'s `tested`).
+    pub(super) live: [bool; SPAN_MAX],
     /// The stored depths of a packed span's pixels.
     stored: [u32; SPAN_MAX],
     /// A packed span's colours as the buffer's words (and, blending, the
@@ -119,8 +121,11 @@ crate::cpu::multiversioned! {
     /// `work.src` ([`Work::colour_mut`]; the fixed-point texturing of
     /// [`crate::texture::sample_fixed`] writes them there), and the span's
     /// colour slots are not read; otherwise they are converted from the
-    /// span here.
-    pub fn process_span<const DEPTH: bool, const BLEND: bool, const CONVERTED: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work) -> u32 {
+    /// span here. `tested`: with `DEPTH`, the depth test has been run (its
+    /// writes done, before texturing: [`super::early_depth::is_last`]),
+    /// with this many passing, and `work.live` holds its flags; the tests
+    /// are not run again.
+    pub fn process_span<const DEPTH: bool, const BLEND: bool, const CONVERTED: bool>(fb: &mut Framebuffer, fs: &FragmentState, span: &Span, work: &mut Work, tested: Option<u32>) -> u32 {
         let Some(cb) = fb.color.as_mut() else { return 0 };
         let len = span.len.min(SPAN_MAX);
         let x0 = span.x as usize;
@@ -146,7 +151,7 @@ crate::cpu::multiversioned! {
 
         // One colour, depth test and nothing else: the test and the store
         // in one pass.
-        if DEPTH && uniform && fs.alpha_test.is_none() {
+        if DEPTH && uniform && fs.alpha_test.is_none() && tested.is_none() {
             if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
                 let word = pack(&shift, [src[0][0], src[1][0], src[2][0], src[3][0]]);
                 let conv = db.to_fixed_fn();
@@ -156,25 +161,28 @@ crate::cpu::multiversioned! {
             }
         }
 
-        // Alpha test, then depth: which fragments survive.
-        live[..len].fill(true);
-        if let Some(levels) = fs.alpha_levels {
-            if uniform {
-                live[..len].fill(levels.passes(src[3][0]));
-            } else {
-                for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
-                    *l = levels.passes(a);
+        // Alpha test, then depth: which fragments survive (the flags as
+        // they are where both were run before texturing).
+        let mut passed = if DEPTH { tested } else { None };
+        if passed.is_none() {
+            live[..len].fill(true);
+            if let Some(levels) = fs.alpha_levels {
+                if uniform {
+                    live[..len].fill(levels.passes(src[3][0]));
+                } else {
+                    for (l, &a) in live[..len].iter_mut().zip(&src[3][..len]) {
+                        *l = levels.passes(a);
+                    }
                 }
             }
-        }
-        // How many passed: the depth test counts them (the last test);
-        // else counted from the flags.
-        let mut passed = None;
-        if DEPTH {
-            if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
-                let conv = db.to_fixed_fn();
-                let drow = &mut db.row_mut(y)[x0..x0 + len];
-                passed = Some(depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]));
+            // How many passed: the depth test counts them (the last test);
+            // else counted from the flags.
+            if DEPTH {
+                if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
+                    let conv = db.to_fixed_fn();
+                    let drow = &mut db.row_mut(y)[x0..x0 + len];
+                    passed = Some(depth::test_span(dt, &conv, &span.z[..len], drow, &mut live[..len]));
+                }
             }
         }
         let passed = passed.unwrap_or_else(|| live[..len].iter().filter(|&&l| l).count() as u32);
