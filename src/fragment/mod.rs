@@ -59,15 +59,22 @@ pub fn padded(len: usize) -> usize {
 }
 
 /// A horizontal run of fragments with their interpolated values.
+///
+/// Laid out in declaration order on a 64-byte boundary, the lanes first,
+/// so that every lane array starts a cache line and an AVX-512 load or
+/// store of eight lanes touches one line, not two.
+#[repr(C, align(64))]
 pub struct Span {
-    pub x: i32,
-    pub y: i32,
-    pub len: usize,
     /// Window z in [0, 1], before conversion to the depth buffer's format.
     pub z: [f64; SPAN_MAX],
     /// Interpolated attributes by slot; only the slots the state consumes
     /// are written.
     pub attrs: [[f64; SPAN_MAX]; slot::COUNT],
+    /// 1/w_c at each fragment (linear in window coordinates, §3.5.1).
+    pub inv_w: [f64; SPAN_MAX],
+    pub x: i32,
+    pub y: i32,
+    pub len: usize,
     /// Bit `s` set: slot `s` has the same value at every fragment of the
     /// span (a specialised path may then convert it once).
     pub constant: u64,
@@ -77,8 +84,6 @@ pub struct Span {
     /// spans with compact slots; the sink expands them for every other
     /// reader. A subset of `constant`.
     pub compact: u64,
-    /// 1/w_c at each fragment (linear in window coordinates, §3.5.1).
-    pub inv_w: [f64; SPAN_MAX],
     /// `inv_w` is the same at every fragment and only its fragment 0 is
     /// written (as for `compact`).
     pub inv_w_compact: bool,

@@ -425,11 +425,13 @@ const EXTENT_RING: usize = 4;
 
 /// The rasterizer's working memory, kept by its caller across triangles:
 /// the set-up of the triangle being drawn (over a kilobyte) and the
-/// barycentric weights of its current span.
+/// barycentric weights of its current span (first, on a 64-byte boundary,
+/// so that each AVX-512 step of eight weights is one cache line).
+#[repr(C, align(64))]
 pub struct TriangleScratch {
-    setup: Interpolation,
     l1: [f64; SPAN_MAX],
     l2: [f64; SPAN_MAX],
+    setup: Interpolation,
 }
 
 impl TriangleScratch {
