@@ -36,7 +36,6 @@ use super::tap_sums::{tap_sums, TapLanes};
 use super::{BaseFormat, Target};
 use crate::ffi::*;
 use crate::fragment::SPAN_MAX;
-use std::mem::MaybeUninit;
 
 /// One level's texels, row by row (no border).
 #[derive(Clone, Copy, Debug, Default)]
@@ -274,8 +273,8 @@ fn level_span_of<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: boo
     // Each tap's texel as a byte offset into the level (index × 16, below
     // 2²⁹), shifted in the vectorised loop, so that the sums below load
     // each texel straight from its offset.
-    let mut offset: TapLanes<u32> = [[MaybeUninit::uninit(); SPAN_MAX]; 4];
-    let mut weight: TapLanes<f64> = [[MaybeUninit::uninit(); SPAN_MAX]; 4];
+    let mut offset = TapLanes::<u32>::uninit();
+    let mut weight = TapLanes::<f64>::uninit();
     // The index taken modulo the lanes' length (a no-op: padded ≤
     // SPAN_MAX), so that no lane index can be out of bounds. With a
     // bounds check that could fail, the compiled loop kept its last one

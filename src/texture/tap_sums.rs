@@ -26,8 +26,34 @@ use std::mem::MaybeUninit;
 use crate::fragment::SPAN_MAX;
 
 /// Each tap's value for the fragments of a span, written for the span's
-/// first fragments (see [`tap_sums`]).
-pub(super) type TapLanes<T> = [[MaybeUninit<T>; SPAN_MAX]; 4];
+/// first fragments (see [`tap_sums`]); indexed by tap, then fragment. On a
+/// 64-byte boundary, so that a vector step of eight lanes is one cache
+/// line (the weights) or half of one (the offsets).
+#[repr(C, align(64))]
+pub(super) struct TapLanes<T>([[MaybeUninit<T>; SPAN_MAX]; 4]);
+
+impl<T: Copy> TapLanes<T> {
+    /// Lanes nothing has written yet.
+    #[inline(always)]
+    pub(super) fn uninit() -> Self {
+        TapLanes([[MaybeUninit::uninit(); SPAN_MAX]; 4])
+    }
+}
+
+impl<T> std::ops::Index<usize> for TapLanes<T> {
+    type Output = [MaybeUninit<T>; SPAN_MAX];
+    #[inline(always)]
+    fn index(&self, tap: usize) -> &Self::Output {
+        &self.0[tap]
+    }
+}
+
+impl<T> std::ops::IndexMut<usize> for TapLanes<T> {
+    #[inline(always)]
+    fn index_mut(&mut self, tap: usize) -> &mut Self::Output {
+        &mut self.0[tap]
+    }
+}
 
 /// The colour of a fragment that is not live.
 const BLACK: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
@@ -139,8 +165,8 @@ mod tests {
 
     /// Both copies' sums, over the same taps.
     fn both(texels: &[[f32; 4]], taps: &[([u32; 4], [f64; 4], bool)]) -> (Vec<[f64; 4]>, Vec<[f64; 4]>) {
-        let mut offset: TapLanes<u32> = [[MaybeUninit::uninit(); SPAN_MAX]; 4];
-        let mut weight: TapLanes<f64> = [[MaybeUninit::uninit(); SPAN_MAX]; 4];
+        let mut offset = TapLanes::<u32>::uninit();
+        let mut weight = TapLanes::<f64>::uninit();
         for (k, (i, w, _)) in taps.iter().enumerate() {
             for tap in 0..4 {
                 offset[tap][k].write(i[tap] % texels.len() as u32 * 16);
