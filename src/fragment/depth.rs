@@ -123,8 +123,8 @@ mod tests {
         /// What `test_span` returns is the number of flags it leaves true,
         /// and each flag, stored value and write is `test_and_update`'s for
         /// that fragment, for every function, write mask, buffer width
-        /// (both conversions) and span length, at every SIMD width the
-        /// CPU runs.
+        /// (both conversions) and span length, in the copies this CPU runs
+        /// for short and for long spans.
         #[test]
         fn the_span_test_counts_its_passes_and_is_the_fragment_test(
             func in 0usize..8, write in any::<bool>(), bits in prop::sample::select(vec![16u32, 24, 32]),

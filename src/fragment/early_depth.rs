@@ -15,7 +15,8 @@ use crate::framebuffer::Framebuffer;
 
 /// The early depth test: which fragments of `span` can still pass the
 /// depth test, into `live` (each of the span's lanes written), judged
-/// against the depth buffer as it is (read, not written); returns how
+/// against the depth buffer as it is (read, and written only where `last`
+/// says so, below); returns how
 /// many can. Texturing skips the others, which the depth test discards
 /// whatever their colour. Without stencil only: with it, the alpha test
 /// decides whether a depth-failing fragment updates the stencil buffer

@@ -163,8 +163,9 @@ mod tests {
         (0..len).map(|_| [next(), next(), next(), next()]).collect()
     }
 
-    /// Both copies' sums, over the same taps.
-    fn both(texels: &[[f32; 4]], taps: &[([u32; 4], [f64; 4], bool)]) -> (Vec<[f64; 4]>, Vec<[f64; 4]>) {
+    /// The one-by-one loop's sums over the taps, and the AVX-512 pairs'
+    /// where this CPU runs them (`None` elsewhere: nothing to compare).
+    fn both(texels: &[[f32; 4]], taps: &[([u32; 4], [f64; 4], bool)]) -> (Vec<[f64; 4]>, Option<Vec<[f64; 4]>>) {
         let mut offset = TapLanes::<u32>::uninit();
         let mut weight = TapLanes::<f64>::uninit();
         for (k, (i, w, _)) in taps.iter().enumerate() {
@@ -183,9 +184,9 @@ mod tests {
         if crate::cpu::runs_avx512() {
             // SAFETY: as above, on a CPU with AVX-512.
             unsafe { tap_sums::<true>(texels.as_ptr(), &offset, &weight, &live, &mut wide) };
-            return (plain, wide);
+            return (plain, Some(wide));
         }
-        (plain.clone(), plain)
+        (plain, None)
     }
 
     proptest! {
@@ -197,8 +198,10 @@ mod tests {
         fn pairs_give_the_fragment_loops_bits(seed in any::<u64>(), len in 1usize..20, taps in proptest::collection::vec((any::<[u32; 4]>(), [0.0f64..=1.0, 0.0f64..=1.0, 0.0f64..=1.0, 0.0f64..=1.0], proptest::bool::weighted(0.8)), 1..=SPAN_MAX)) {
             let texels = level(len, seed);
             let (plain, wide) = both(&texels, &taps);
-            for (k, (p, w)) in plain.iter().zip(&wide).enumerate() {
-                prop_assert_eq!(p.map(f64::to_bits), w.map(f64::to_bits), "fragment {} of {}", k, taps.len());
+            for (k, p) in plain.iter().enumerate() {
+                if let Some(w) = wide.as_ref().map(|w| w[k]) {
+                    prop_assert_eq!(p.map(f64::to_bits), w.map(f64::to_bits), "fragment {} of {}", k, taps.len());
+                }
                 if !taps[k].2 {
                     prop_assert_eq!(*p, BLACK);
                 }
@@ -222,7 +225,9 @@ mod tests {
                 }
             }
             assert_eq!(plain[k], want);
-            assert_eq!(wide[k], want);
+            if let Some(wide) = &wide {
+                assert_eq!(wide[k], want);
+            }
         }
     }
 }
