@@ -164,6 +164,14 @@ crate::cpu::multiversioned! {
         // Alpha test, then depth: which fragments survive (the flags as
         // they are where both were run before texturing).
         let mut passed = if DEPTH { tested } else { None };
+        // Both tests over varying alphas: in one pass.
+        if let (true, None, Some(levels), false) = (DEPTH, passed, fs.alpha_levels, uniform) {
+            if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
+                let conv = db.to_fixed_fn();
+                let drow = &mut db.row_mut(y)[x0..x0 + len];
+                passed = Some(depth::test_span_after_alpha(dt, &conv, &span.z[..len], drow, &src[3][..len], levels, &mut live[..len]));
+            }
+        }
         if passed.is_none() {
             live[..len].fill(true);
             if let Some(levels) = fs.alpha_levels {
