@@ -254,21 +254,15 @@ fn component(t: u32, c: usize) -> f32 {
 }
 
 /// `out[k] = texels[min(index[k], last)]` for every lane: one load each.
-/// `WIDE` (an AVX2 or AVX-512 copy of a multiversioned loop, see
-/// [`crate::cpu::multiversioned`]) gathers eight lanes at a time, which
-/// the compiler does not choose by itself.
+/// A plain loop in every copy: AVX2's gathers, eight lanes to an
+/// instruction, were slower on the AMD EPYC host the benchmark runs on
+/// (one thread, tenth-fastest of 60 alternating frames under GL_FASTEST,
+/// both gathers against neither: DOT3 13.18 → 12.33 ms, billboards 15.73
+/// → 15.16, mipmapped plane 6.75 → 6.57, textured fill 24.16 → 23.80).
 #[inline(always)]
-fn fetch<const WIDE: bool>(texels: &[u32], index: &[u32], out: &mut [u32]) {
+fn fetch(texels: &[u32], index: &[u32], out: &mut [u32]) {
     let Some(last) = texels.len().checked_sub(1) else { return };
     let n = index.len().min(out.len());
-    #[cfg(target_arch = "x86_64")]
-    if WIDE && n % 8 == 0 && last < i32::MAX as usize {
-        // SAFETY: WIDE copies run only where `cpu::simd` found AVX2; the
-        // lanes are whole groups of eight, and every index is clamped to
-        // `last`, below `i32::MAX`.
-        unsafe { gather_avx2(texels, &index[..n], &mut out[..n], last as u32) };
-        return;
-    }
     for (o, &i) in out[..n].iter_mut().zip(&index[..n]) {
         let i = (i as usize).min(last);
         // SAFETY: i ≤ last < texels.len().
@@ -277,64 +271,16 @@ fn fetch<const WIDE: bool>(texels: &[u32], index: &[u32], out: &mut [u32]) {
 }
 
 /// `lo[k]` and `hi[k]` the two words of `pairs[min(index[k], last)]`: one
-/// 64-bit load each, gathered four at a time in the `WIDE` copies.
+/// 64-bit load each (a plain loop, as [`fetch`]).
 #[inline(always)]
-fn fetch_pairs<const WIDE: bool>(pairs: &[u64], index: &[u32], lo: &mut [u32], hi: &mut [u32]) {
+fn fetch_pairs(pairs: &[u64], index: &[u32], lo: &mut [u32], hi: &mut [u32]) {
     let Some(last) = pairs.len().checked_sub(1) else { return };
     let n = index.len().min(lo.len()).min(hi.len());
-    #[cfg(target_arch = "x86_64")]
-    if WIDE && n % 8 == 0 && last < i32::MAX as usize {
-        // SAFETY: as for `fetch`: AVX2 is present in WIDE copies, the lanes
-        // are whole groups of eight, and every index is clamped to `last`.
-        unsafe { gather_pairs_avx2(pairs, &index[..n], &mut lo[..n], &mut hi[..n], last as u32) };
-        return;
-    }
     for ((l, h), &i) in lo[..n].iter_mut().zip(&mut hi[..n]).zip(&index[..n]) {
         let i = (i as usize).min(last);
         // SAFETY: i ≤ last < pairs.len().
         let p = unsafe { *pairs.get_unchecked(i) };
         (*l, *h) = (p as u32, (p >> 32) as u32);
-    }
-}
-
-/// [`fetch_pairs`] with AVX2 gathers; `index`, `lo` and `hi` hold whole
-/// groups of eight lanes, and `last < pairs.len()`.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn gather_pairs_avx2(pairs: &[u64], index: &[u32], lo: &mut [u32], hi: &mut [u32], last: u32) {
-    use std::arch::x86_64::*;
-    let last = _mm256_set1_epi32(last as i32);
-    // Low words to lanes 0–3, high words to lanes 4–7.
-    let split = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
-    for ((l, h), i) in lo.chunks_exact_mut(8).zip(hi.chunks_exact_mut(8)).zip(index.chunks_exact(8)) {
-        // SAFETY (all): `i`, `l` and `h` are eight u32s; every gathered
-        // index is at most `last`, inside `pairs`.
-        unsafe {
-            let v = _mm256_min_epu32(_mm256_loadu_si256(i.as_ptr().cast()), last);
-            let base = pairs.as_ptr().cast::<i64>();
-            let a = _mm256_permutevar8x32_epi32(_mm256_i32gather_epi64::<8>(base, _mm256_castsi256_si128(v)), split);
-            let b = _mm256_permutevar8x32_epi32(_mm256_i32gather_epi64::<8>(base, _mm256_extracti128_si256::<1>(v)), split);
-            _mm256_storeu_si256(l.as_mut_ptr().cast(), _mm256_permute2x128_si256::<0x20>(a, b));
-            _mm256_storeu_si256(h.as_mut_ptr().cast(), _mm256_permute2x128_si256::<0x31>(a, b));
-        }
-    }
-}
-
-/// [`fetch`] with AVX2 gathers; `index` and `out` hold whole groups of
-/// eight lanes, and `last < texels.len()`.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn gather_avx2(texels: &[u32], index: &[u32], out: &mut [u32], last: u32) {
-    use std::arch::x86_64::*;
-    let last = _mm256_set1_epi32(last as i32);
-    for (o, i) in out.chunks_exact_mut(8).zip(index.chunks_exact(8)) {
-        // SAFETY (all three): `i` and `o` are eight u32s; every gathered
-        // index is at most `last`, inside `texels`.
-        unsafe {
-            let v = _mm256_min_epu32(_mm256_loadu_si256(i.as_ptr().cast()), last);
-            let g = _mm256_i32gather_epi32::<4>(texels.as_ptr().cast(), v);
-            _mm256_storeu_si256(o.as_mut_ptr().cast(), g);
-        }
     }
 }
 
@@ -354,7 +300,7 @@ fn coords_from_st<const WS: u8, const WT: u8>(s: &[f64], t: &[f64], w: i32, h: i
 /// from level `lvl`: the taps of `taps.coord`, their texels, and the
 /// bilinear weighting (or the one texel, for NEAREST) into `out`.
 #[inline(always)]
-fn filter_lanes<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool>(lvl: &Level<'_>, k: usize, m: usize, taps: &mut TapLanes, out: &mut Lanes32) {
+fn filter_lanes<const WS: u8, const WT: u8, const LINEAR: bool>(lvl: &Level<'_>, k: usize, m: usize, taps: &mut TapLanes, out: &mut Lanes32) {
     let end = (k + m).min(SPAN_MAX);
     let (w, h) = (lvl.width, lvl.height);
     if lvl.texels.is_empty() || w < 1 || h < 1 {
@@ -377,8 +323,8 @@ fn filter_lanes<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool
             fractions[1][i] = fraction(y);
         }
         let [t0, t1, t2, t3] = texel;
-        fetch_pairs::<WIDE>(pairs, &index[0][k..end], &mut t0[k..end], &mut t1[k..end]);
-        fetch_pairs::<WIDE>(pairs, &index[1][k..end], &mut t2[k..end], &mut t3[k..end]);
+        fetch_pairs(pairs, &index[0][k..end], &mut t0[k..end], &mut t1[k..end]);
+        fetch_pairs(pairs, &index[1][k..end], &mut t2[k..end], &mut t3[k..end]);
     } else if LINEAR {
         for i in k..end {
             let (x, y) = (coord[0][i] - half, coord[1][i] - half);
@@ -404,7 +350,7 @@ fn filter_lanes<const WS: u8, const WT: u8, const LINEAR: bool, const WIDE: bool
     // The texels, one load each, clamped into the image.
     let taps_used = if lvl.pairs.is_some() && LINEAR { 0 } else if LINEAR { 4 } else { 1 };
     for tap in 0..taps_used {
-        fetch::<WIDE>(lvl.texels, &index[tap][k..end], &mut texel[tap][k..end]);
+        fetch(lvl.texels, &index[tap][k..end], &mut texel[tap][k..end]);
     }
 
     // Component by component: two interpolations across, one between.
@@ -470,7 +416,7 @@ crate::cpu::multiversioned! {
                 }
             }
         }
-        filter_lanes::<WS, WT, LINEAR, WIDE>(&lvl, 0, n, &mut taps.lanes, out);
+        filter_lanes::<WS, WT, LINEAR>(&lvl, 0, n, &mut taps.lanes, out);
     }
 }
 
@@ -500,17 +446,17 @@ crate::cpu::multiversioned! {
             let Taps { lanes, second } = taps;
             coords_from_st::<WS, WT>(s, t, first.width, first.height, k, m, lanes);
             if c.linear {
-                filter_lanes::<WS, WT, true, WIDE>(&first, k, m, lanes, out);
+                filter_lanes::<WS, WT, true>(&first, k, m, lanes, out);
             } else {
-                filter_lanes::<WS, WT, false, WIDE>(&first, k, m, lanes, out);
+                filter_lanes::<WS, WT, false>(&first, k, m, lanes, out);
             }
             if c.two {
                 let next = level(1);
                 coords_from_st::<WS, WT>(s, t, next.width, next.height, k, m, lanes);
                 if c.linear {
-                    filter_lanes::<WS, WT, true, WIDE>(&next, k, m, lanes, second);
+                    filter_lanes::<WS, WT, true>(&next, k, m, lanes, second);
                 } else {
-                    filter_lanes::<WS, WT, false, WIDE>(&next, k, m, lanes, second);
+                    filter_lanes::<WS, WT, false>(&next, k, m, lanes, second);
                 }
                 for (o, t2) in out.iter_mut().zip(&*second) {
                     for ((o, &t2), &f) in o[k..end].iter_mut().zip(&t2[k..end]).zip(&frac[k..end]) {
