@@ -470,7 +470,11 @@ fn draw_unclipped_triangle(setup: &DrawSetup, tri: [&Vertex; 3], shared: Option<
         return true;
     }
     let back = setup.two_side && !front;
-    let packed: [Packed; 3] = std::array::from_fn(|k| shared.packed(keys[k], win[k], tri[k], back, jobs));
+    // Written out: through `std::array::from_fn` the three packings were
+    // a function of their own (3.5 % of the lit mesh's samples); inline,
+    // one thread, tenth-fastest of 120 alternating frames: lit mesh 18.91
+    // → 17.32 ms, mesh 18.36 → 16.90 (the 100,000 triangles within 1.5 %).
+    let packed: [Packed; 3] = [shared.packed(keys[0], win[0], tri[0], back, jobs), shared.packed(keys[1], win[1], tri[1], back, jobs), shared.packed(keys[2], win[2], tri[2], back, jobs)];
     jobs.push_triangle(packed);
     true
 }
