@@ -1,5 +1,7 @@
 //! The depth buffer test (GL 1.5 §4.1.6): the fragment's window z,
-//! converted to the buffer's fixed point, against the stored value.
+//! converted to the buffer's fixed point, against the stored value; for
+//! the 8-bit path, also the alpha test (§4.1.4) and the depth test in one
+//! pass over a span ([`test_span_after_alpha`]).
 
 use super::alpha_test::Levels;
 use super::{compare, DepthTest};
@@ -53,8 +55,8 @@ crate::cpu::multiversioned! {
     /// writes are on. Returns how many passed. The same as running the
     /// alpha test into `live` and then `test_span`, without the flags'
     /// round trip through memory: the test's loads of flags the alpha
-    /// loop had just stored one by one waited for those stores, a tenth
-    /// of the depth test's time on the billboards.
+    /// loop had just stored waited for those stores (about a sixth of the
+    /// depth test's samples on the billboards).
     pub fn test_span_after_alpha(test: &DepthTest, conv: &DepthConversion, z: &[f64], stored: &mut [u32], alpha: &[u32], levels: Levels, live: &mut [bool]) -> u32 {
         let w = test.write;
         let alive = |a: u32, _: bool| levels.passes(a);

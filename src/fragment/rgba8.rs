@@ -164,7 +164,8 @@ crate::cpu::multiversioned! {
         // Alpha test, then depth: which fragments survive (the flags as
         // they are where both were run before texturing).
         let mut passed = if DEPTH { tested } else { None };
-        // Both tests over varying alphas: in one pass.
+        // Both tests over varying alphas: in one pass
+        // ([`depth::test_span_after_alpha`]).
         if let (true, None, Some(levels), false) = (DEPTH, passed, fs.alpha_levels, uniform) {
             if let (Some(dt), Some(db)) = (&fs.depth, fb.depth.as_mut()) {
                 let conv = db.to_fixed_fn();
