@@ -138,6 +138,11 @@ impl Context {
 /// The eye-space normal of §2.11.3: `n M⁻¹` (the inverse transpose of the
 /// modelview's upper 3 × 3), normalised under `GL_NORMALIZE`, scaled under
 /// `GL_RESCALE_NORMAL`.
+///
+/// Inlined into the vertex stage, where it was a call per lit vertex
+/// (lit mesh, one thread, tenth-fastest of 120 alternating frames: 16.65
+/// → 16.02 ms).
+#[inline]
 pub fn eye_normal(d: &crate::vertex::derived::Derived, n: [f32; 3]) -> DVec3 {
     let v = d.normal_matrix * glam::Vec3::from_array(n).as_dvec3();
     if d.normalize {
