@@ -141,7 +141,8 @@ impl Context {
 ///
 /// Inlined into the vertex stage, where it was a call per lit vertex
 /// (lit mesh, one thread, tenth-fastest of 120 alternating frames: 16.65
-/// → 16.02 ms).
+/// → 16.02 ms and 16.84 → 16.27 in two runs, a third within 1 %: about
+/// the size of the build-to-build noise of code placement).
 #[inline]
 pub fn eye_normal(d: &crate::vertex::derived::Derived, n: [f32; 3]) -> DVec3 {
     let v = d.normal_matrix * glam::Vec3::from_array(n).as_dvec3();
