@@ -71,6 +71,8 @@ pub struct Context {
     pub band_balance: crate::vertex::primitive::BandBalance,
     /// Vectors a draw fills and empties, kept for the next.
     pub draw_scratch: crate::vertex::primitive::DrawScratch,
+    /// The draws that wait for the next (`vertex::pending`).
+    pub pending: crate::vertex::pending::PendingDraw,
 }
 
 impl Context {
@@ -87,6 +89,7 @@ impl Context {
             destroyed: false,
             band_balance: Default::default(),
             draw_scratch: Default::default(),
+            pending: Default::default(),
         }
     }
 
@@ -101,6 +104,24 @@ impl Context {
     /// `GL_OUT_OF_MEMORY`. Entry points and display lists both run commands
     /// through here.
     pub fn execute<R: Default>(&mut self, allowed_in_begin: bool, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
+        if !self.in_begin_end() {
+            // Whatever the command reads or changes, the draws before it
+            // are done (`vertex::pending`).
+            self.execute_block_command(|c| {
+                c.finish_pending_draw();
+                Ok(())
+            });
+        }
+        self.execute_keeping_pending(allowed_in_begin, f)
+    }
+
+    /// `glBegin(mode)` as [`Context::execute`] runs a command, except that
+    /// the draws waiting stay pending: the block's draw may join them.
+    pub fn execute_begin(&mut self, mode: GLenum) {
+        self.execute_keeping_pending(false, |c| c.begin(mode))
+    }
+
+    fn execute_keeping_pending<R: Default>(&mut self, allowed_in_begin: bool, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
         if self.in_begin_end() {
             if !allowed_in_begin {
                 self.record_error(GL_INVALID_OPERATION);
@@ -186,10 +207,12 @@ impl Context {
         Ok(())
     }
 
-    /// `glFlush`/`glFinish`: rendering is complete when each command
-    /// returns, so there is nothing to wait for yet; this is the one place
-    /// a deferred renderer will drain its queue.
+    /// `glFlush`/`glFinish`, and what the OSMesa calls that hand over a
+    /// context's buffer run: the draws waiting for the next are drawn
+    /// (`vertex::pending`); every other draw is complete when its command
+    /// returns.
     pub fn flush(&mut self) -> GlResult {
+        self.finish_pending_draw();
         Ok(())
     }
 }

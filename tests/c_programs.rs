@@ -837,9 +837,11 @@ fn textured_blending_mixes_the_green_quad_half_and_half_with_the_picture() {
 /// The same bytes for every thread count, and with the wide copies of the
 /// span loops capped at AVX2 (`SOFTGL_SIMD=avx2`) or switched off
 /// (`SOFTGL_SIMD=0`, see `softgl::cpu`): golden images must not depend on
-/// the machine.
+/// the machine. And the same bytes on the generic path
+/// (`SOFTGL_GENERIC=1`), where no fast path runs and no draw waits to
+/// join the next (`softgl::vertex::pending`).
 #[test]
-fn every_program_renders_the_same_bytes_for_any_thread_count_and_simd_width() {
+fn every_program_renders_the_same_bytes_on_the_generic_path_for_any_thread_count_and_simd_width() {
     let mut programs = cprog::lecture_programs().unwrap();
     programs.push(source("mesa/osdemo_shapes.c"));
     programs.push(source("mesa/mipmap_plane.c"));
@@ -858,6 +860,9 @@ fn every_program_renders_the_same_bytes_for_any_thread_count_and_simd_width() {
             let d = images::compare(&one.image, &narrow.image, 0);
             assert_eq!(d.differing, 0, "{}: {} pixels differ with SOFTGL_SIMD={simd}", stem(src), d.differing);
         }
+        let generic = render("threads", src, &Link::Softgl(lib_dir()), &[("SOFTGL_THREADS", "1"), ("SOFTGL_GENERIC", "1")]);
+        let d = images::compare(&one.image, &generic.image, 0);
+        assert_eq!(d.differing, 0, "{}: {} pixels differ on the generic path", stem(src), d.differing);
     }
 }
 

@@ -156,6 +156,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(c: OSMesaContext, width: *mut GLin
     let found = boundary(|| {
         let ctx = osmesa::lookup(handle(c))?;
         let mut ctx = ctx.lock().unwrap_or_else(|e| e.into_inner());
+        let _ = ctx.flush();
         let db = ctx.framebuffer.depth.as_mut()?;
         Some((db.width, db.height, 4, db.data.as_mut_ptr() as *mut c_void))
     });
@@ -171,7 +172,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(c: OSMesaContext, width: *mut GLin
 pub unsafe extern "C" fn OSMesaGetColorBuffer(c: OSMesaContext, width: *mut GLint, height: *mut GLint, format: *mut GLint, buffer: *mut *mut c_void) -> GLboolean {
     let found = boundary(|| {
         let ctx = osmesa::lookup(handle(c))?;
-        let ctx = ctx.lock().unwrap_or_else(|e| e.into_inner());
+        let mut ctx = ctx.lock().unwrap_or_else(|e| e.into_inner());
+        let _ = ctx.flush();
         let cb = ctx.framebuffer.color.as_ref()?;
         Some((cb.width, cb.height, ctx.config.format as GLint, cb.as_ptr() as *mut c_void))
     });

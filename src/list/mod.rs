@@ -98,7 +98,7 @@ impl Command {
     pub fn execute(&self, ctx: &mut Context) {
         match &self.0 {
             Body::Call { allowed_in_begin, f } => ctx.execute(*allowed_in_begin, |c| f(c)),
-            Body::Begin(mode) => ctx.execute(false, |c| c.begin(*mode)),
+            Body::Begin(mode) => ctx.execute_begin(*mode),
             Body::End => ctx.execute_block_command(|c| c.end()),
             Body::Vertex(v) => ctx.execute_block_command(|c| c.vertex_command(*v)),
         }

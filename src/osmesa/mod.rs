@@ -107,6 +107,9 @@ pub fn destroy(handle: usize) {
     let Some(entry) = registry().remove(&handle) else { return };
     {
         let mut ctx = entry.ctx.lock().unwrap_or_else(|e| e.into_inner());
+        // Draws still waiting are dropped, not drawn: the caller may have
+        // released the buffer already, and nothing can read them now.
+        ctx.pending = Default::default();
         ctx.destroyed = true;
         ctx.framebuffer = Default::default();
     }
@@ -134,6 +137,9 @@ pub fn make_current(handle: usize, mem: ExternalBuffer, ty: GLenum, width: i32, 
     {
         let mut ctx = shared.lock().unwrap_or_else(|e| e.into_inner());
         let Some(layout) = layout_of(ctx.config.format) else { return false };
+        // The draws waiting go to the buffer they were drawn for, still
+        // bound until now.
+        let _ = ctx.flush();
         let settings = ctx.osmesa;
         let row_length = if settings.row_length > width { settings.row_length } else { width };
         let Some(mut color) = ColorBuffer::new(mem, row_length, height, layout, ty) else { return false };

@@ -127,6 +127,10 @@ impl Context {
 
     /// `glEnd`: draws the block; `GL_INVALID_OPERATION` without `glBegin`.
     pub fn end(&mut self) -> GlResult {
+        if super::pending::joins_record(self) {
+            // Executed, its draw may join the pending one.
+            self.execute_record();
+        }
         let mut asm = self.assembly.take().ok_or(GL_INVALID_OPERATION)?;
         if !self.end_recorded(&mut asm) {
             asm.light_waiting(&self.derived);

@@ -14,6 +14,7 @@ pub mod derived;
 pub mod fog;
 pub mod immediate;
 pub mod lighting;
+pub mod pending;
 pub mod primitive;
 pub mod raster_pos;
 pub mod texgen;

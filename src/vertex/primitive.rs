@@ -222,6 +222,30 @@ impl Context {
             self.report(&items);
             return;
         }
+        // A small draw of polygons waits for the next (`vertex::pending`).
+        if super::pending::joins(self, mode, &source) {
+            let n = match &source {
+                VertexSource::All(v) => v.len(),
+                VertexSource::Ordered(store, _) => store.len(),
+                VertexSource::Chunks(_) => 0,
+            };
+            if !self.pending.has_room(n) {
+                self.finish_pending_draw();
+            }
+            self.pending.add(mode, &source);
+            return;
+        }
+        self.finish_pending_draw();
+        self.draw_now(mode, source);
+    }
+
+    /// [`Context::draw_from`] at once, in render mode.
+    pub(super) fn draw_now<F>(&mut self, mode: u32, source: VertexSource<'_, F>)
+    where
+        F: FnMut(&crate::vertex::derived::Derived, &mut Vec<Vertex>, &mut Vec<u32>) -> bool,
+    {
+        self.validate();
+        let depth_step = self.framebuffer.depth.as_ref().map_or(1.0 / 16_777_215.0, |d| 1.0 / d.max_value() as f64);
         let Some(fs) = self.derived.fragment.clone() else { return };
         if !fs.has_color_buffer && fs.depth.is_none() && fs.stencil.is_none() {
             return;
