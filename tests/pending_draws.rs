@@ -111,6 +111,13 @@ fn scene(after: AfterDraw) -> Vec<u8> {
         unsafe { glDrawElements(GL_TRIANGLES, indices.len() as i32, GL_UNSIGNED_SHORT, indices.as_ptr().cast()) };
         after();
     }
+    // Few vertices at many positions: more triangles than a pending draw
+    // holds, over a few draws.
+    let repeated: Vec<u16> = (0..3000).map(|i| [3u16, 5, 8][i % 3]).collect();
+    for _ in 0..6 {
+        unsafe { glDrawElements(GL_TRIANGLES, repeated.len() as i32, GL_UNSIGNED_SHORT, repeated.as_ptr().cast()) };
+        after();
+    }
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
     // The last draws wait for the read.

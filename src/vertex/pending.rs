@@ -41,9 +41,10 @@ use crate::context::Context;
 use crate::ffi::enums::*;
 use crate::ffi::types::GLenum;
 
-/// The most vertices a draw may have, or a store it reads by position, to
-/// wait for the next; and the most the pending draw holds (it is finished
-/// first when the next would pass this).
+/// The most vertices a draw may have, or a store it reads by position
+/// (and the most positions it reads there), to wait for the next; and
+/// the most vertices, and triangles, the pending draw holds (it is
+/// finished first when the next would pass this).
 pub const JOIN_MAX: usize = 4096;
 
 /// The vertices and triangles of the draws that wait.
@@ -89,9 +90,10 @@ impl PendingDraw {
         self.order.is_empty()
     }
 
-    /// Whether a draw of `vertices` more fits beside what waits.
-    pub fn has_room(&self, vertices: usize) -> bool {
-        self.vertices.len() + vertices <= JOIN_MAX
+    /// Whether a draw of `vertices` more, read at `positions` positions
+    /// (each making at most one triangle), fits beside what waits.
+    pub fn has_room(&self, vertices: usize, positions: usize) -> bool {
+        self.vertices.len() + vertices <= JOIN_MAX && self.order.len() + 3 * positions <= 3 * JOIN_MAX
     }
 
     /// Keeps the triangles of `mode` over `source`'s vertices, a source

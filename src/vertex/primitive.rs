@@ -224,12 +224,12 @@ impl Context {
         }
         // A small draw of polygons waits for the next (`vertex::pending`).
         if super::pending::joins(self, mode, &source) {
-            let n = match &source {
-                VertexSource::All(v) => v.len(),
-                VertexSource::Ordered(store, _) => store.len(),
-                VertexSource::Chunks(_) => 0,
+            let (vertices, positions) = match &source {
+                VertexSource::All(v) => (v.len(), v.len()),
+                VertexSource::Ordered(store, order) => (store.len(), order.len()),
+                VertexSource::Chunks(_) => (0, 0),
             };
-            if !self.pending.has_room(n) {
+            if !self.pending.has_room(vertices, positions) {
                 self.finish_pending_draw();
             }
             self.pending.add(mode, &source);
