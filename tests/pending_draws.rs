@@ -5,8 +5,10 @@
 //! on the generic path (`SOFTGL_GENERIC=1`, in a child process), where no
 //! draw waits. The
 //! scene mixes every polygon mode, short recorded blocks, array draws,
-//! two-sided lighting, state changes between draws (which must finish the
-//! draws before them), flat shading and line mode (which must not join),
+//! two-sided lighting, matrix changes between draws (which keep them
+//! waiting, but for a projection under a user clip plane), state changes
+//! between draws (which must finish the draws before them), flat shading
+//! and line mode (which must not join),
 //! and more vertices than one pending draw holds. Also: every way of
 //! reading the buffer sees the draws before it, and a destroyed context
 //! writes nothing more.
@@ -59,12 +61,33 @@ fn scene(after: AfterDraw) -> Vec<u8> {
     glClearColor(0.1, 0.2, 0.3, 1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     let modes = [GL_TRIANGLE_STRIP, GL_QUAD_STRIP, GL_TRIANGLE_FAN, GL_POLYGON, GL_TRIANGLES, GL_QUADS];
-    // Every mode, many times: more vertices than a pending draw holds.
+    // Every mode, many times: more vertices than a pending draw holds;
+    // each block under a matrix of its own, which keeps the draws before
+    // it waiting.
     for i in 0..160 {
         let mode = modes[i % modes.len()];
+        glPushMatrix();
+        glRotatef(i as f32 * 7.0, 0.2, 0.3, 1.0);
         block(mode, 12 + i % 13, r() * 1.6 - 0.8, r() * 1.6 - 0.8, &mut r);
+        glPopMatrix();
         after();
     }
+    // A user clip plane, taken through the projection each draw is drawn
+    // under: a change of the projection must finish the draws before it.
+    glClear(GL_DEPTH_BUFFER_BIT);
+    let plane = [1.0f64, 0.3, 0.0, 0.1];
+    unsafe { glClipPlane(GL_CLIP_PLANE0, plane.as_ptr()) };
+    glEnable(GL_CLIP_PLANE0);
+    for i in 0..6 {
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        let k = 0.4 + 0.1 * i as f64;
+        glFrustum(-k, k, -k, k, 1.0, 10.0);
+        glMatrixMode(GL_MODELVIEW);
+        block(GL_TRIANGLE_STRIP, 16, r() - 0.5, r() - 0.5, &mut r);
+        after();
+    }
+    glDisable(GL_CLIP_PLANE0);
     // Between blocks, state changes: each must finish the draws before it.
     let texels: Vec<u8> = (0..16 * 16 * 4).map(|i| (i * 37 % 256) as u8).collect();
     let _tex = common::texture_2d(16, 16, &texels, GL_LINEAR, GL_MODULATE);

@@ -48,6 +48,8 @@ enum Body {
         /// Whether the spec allows the command between `glBegin` and
         /// `glEnd` (§2.6.3).
         allowed_in_begin: bool,
+        /// A matrix command ([`Context::execute_matrix_command`]).
+        matrix: bool,
         f: Arc<CommandFn>,
     },
     Begin(GLenum),
@@ -67,7 +69,13 @@ pub enum Shape {
 
 impl Command {
     pub fn new(allowed_in_begin: bool, f: Arc<CommandFn>) -> Self {
-        Command(Body::Call { allowed_in_begin, f })
+        Command(Body::Call { allowed_in_begin, matrix: false, f })
+    }
+
+    /// A command that changes only the matrix stacks (`glTranslate`,
+    /// `glPushMatrix`, ...; [`Context::execute_matrix_command`]).
+    pub fn matrix(f: Arc<CommandFn>) -> Self {
+        Command(Body::Call { allowed_in_begin: false, matrix: true, f })
     }
 
     /// `glBegin(mode)`.
@@ -97,7 +105,8 @@ impl Command {
     /// Runs the command as its entry point would have.
     pub fn execute(&self, ctx: &mut Context) {
         match &self.0 {
-            Body::Call { allowed_in_begin, f } => ctx.execute(*allowed_in_begin, |c| f(c)),
+            Body::Call { matrix: true, f, .. } => ctx.execute_matrix_command(|c| f(c)),
+            Body::Call { allowed_in_begin, f, .. } => ctx.execute(*allowed_in_begin, |c| f(c)),
             Body::Begin(mode) => ctx.execute_begin(*mode),
             Body::End => ctx.execute_block_command(|c| c.end()),
             Body::Vertex(v) => ctx.execute_block_command(|c| c.vertex_command(*v)),

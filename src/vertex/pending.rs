@@ -17,19 +17,22 @@
 //!   of `GL_TRIANGLES` by position, before anything else can see the
 //!   framebuffer or change what a draw reads: [`Context::execute`] finishes
 //!   it before every command outside a `glBegin`/`glEnd` block (every state
-//!   change, query, read, `glFlush` and `glFinish`), [`Context::draw_from`]
-//!   before a draw that does not join, and the OSMesa calls that bind,
-//!   release, destroy or hand out a context's buffers.
+//!   change, query, read, `glFlush` and `glFinish`) but the matrix commands
+//!   ([`Context::execute_matrix_command`]), [`Context::draw_from`] before a
+//!   draw that does not join, and the OSMesa calls that bind, release or
+//!   hand out a context's buffers. `OSMesaDestroyContext` drops it.
 //! * **Same bytes** as the draws one by one: the same triangles of the same
 //!   vertices in the same order. What runs between two joined draws without
-//!   finishing the first is `glBegin`, vertex commands and `glEnd`, which
-//!   change only current values that drawn vertices no longer read. Where a
+//!   finishing the first is `glBegin`, vertex commands, `glEnd`, and matrix
+//!   commands while no user clip plane is enabled: they change only current
+//!   values and matrices, which drawn vertices no longer read (a user clip
+//!   plane is taken through the projection when a draw is drawn). Where a
 //!   triangle's provoking vertex or edge flags would matter (flat shading,
 //!   polygon modes other than fill), draws do not join.
 //! * **Why:** every draw pays its set-up (the fragment snapshot, texture
 //!   set-up, job list) and, on two threads, a start of the crew and a wait
-//!   for its last band. A scene of many short strips in immediate mode pays
-//!   that per strip.
+//!   for its last band. A scene of many short strips in immediate mode, or
+//!   of many objects each under its own matrix, pays that per block.
 //! * As with Mesa's OSMesa, the bound buffer's memory holds a draw's pixels
 //!   once a later command has run (`glFinish`, `glFlush`, `glReadPixels`,
 //!   `OSMesaGetColorBuffer`, ...), not necessarily when the draw returns.

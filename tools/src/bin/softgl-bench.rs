@@ -51,6 +51,7 @@ const ORDER: &[&str] = &[
     "mesh_colour",
     "lit_mesh",
     "mipmap_plane",
+    "objects",
 ];
 
 /// Scenes timed against resolution, and the one timed against triangle count.
