@@ -115,17 +115,19 @@ impl Context {
         self.execute_keeping_pending(allowed_in_begin, f)
     }
 
-    /// A command that changes only the matrix stacks, as
+    /// A command that changes only state the vertex stage reads (the
+    /// matrix stacks, lights, materials, the colour material), as
     /// [`Context::execute`] runs a command, except that the draws waiting
-    /// stay pending: their vertices are transformed already, and nothing
-    /// else they are drawn with reads a matrix. Unless a user clip plane
-    /// is enabled: a draw clips against the planes taken through the
-    /// projection it is drawn under (`vertex::primitive::user_clip_planes`).
-    pub fn execute_matrix_command<R: Default>(&mut self, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
+    /// stay pending: their vertices are transformed and lit already, and
+    /// nothing else they are drawn with reads that state. Unless a user
+    /// clip plane is enabled: a draw clips against the planes taken through
+    /// the projection it is drawn under
+    /// (`vertex::primitive::user_clip_planes`).
+    pub fn execute_vertex_state_command<R: Default>(&mut self, allowed_in_begin: bool, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
         if self.state.transform.clip_plane_enabled.iter().any(|&on| on) {
-            return self.execute(false, f);
+            return self.execute(allowed_in_begin, f);
         }
-        self.execute_keeping_pending(false, f)
+        self.execute_keeping_pending(allowed_in_begin, f)
     }
 
     /// `glBegin(mode)` as [`Context::execute`] runs a command, except that

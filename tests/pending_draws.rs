@@ -5,8 +5,9 @@
 //! on the generic path (`SOFTGL_GENERIC=1`, in a child process), where no
 //! draw waits. The
 //! scene mixes every polygon mode, short recorded blocks, array draws,
-//! two-sided lighting, matrix changes between draws (which keep them
-//! waiting, but for a projection under a user clip plane), state changes
+//! two-sided lighting, matrix, light and material changes between draws
+//! (which keep them waiting, but for a projection under a user clip
+//! plane), state changes
 //! between draws (which must finish the draws before them), flat shading
 //! and line mode (which must not join),
 //! and more vertices than one pending draw holds. Also: every way of
@@ -66,12 +67,36 @@ fn scene(after: AfterDraw) -> Vec<u8> {
     // it waiting.
     for i in 0..160 {
         let mode = modes[i % modes.len()];
+        // Lights and materials of its own too, which keep them waiting
+        // as well.
+        let f = i as f32 / 160.0;
+        let specular = [f, 1.0 - f, 0.5, 1.0];
+        let light = [0.6 - f, 0.3 + f, 1.0, 0.0];
+        unsafe {
+            glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular.as_ptr());
+            glLightfv(GL_LIGHT0, GL_POSITION, light.as_ptr());
+        }
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 4.0 + 60.0 * f);
+        glColorMaterial(GL_FRONT_AND_BACK, if i % 3 == 0 { GL_DIFFUSE } else { GL_AMBIENT_AND_DIFFUSE });
         glPushMatrix();
         glRotatef(i as f32 * 7.0, 0.2, 0.3, 1.0);
         block(mode, 12 + i % 13, r() * 1.6 - 0.8, r() * 1.6 - 0.8, &mut r);
         glPopMatrix();
         after();
     }
+    // Two-sided lighting, which picks a face's colours when it is drawn,
+    // off for a few draws in front of the rest: it must finish the draws
+    // before it.
+    glClear(GL_DEPTH_BUFFER_BIT);
+    for two_side in [GL_TRUE, GL_FALSE] {
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, two_side as GLint);
+        for i in 0..4 {
+            block(modes[i], 14, r() - 0.5, r() - 0.5, &mut r);
+            after();
+        }
+    }
+    glFlush();
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as GLint);
     // A user clip plane, taken through the projection each draw is drawn
     // under: a change of the projection must finish the draws before it.
     glClear(GL_DEPTH_BUFFER_BIT);

@@ -9,8 +9,8 @@
 //!   recorded as `GL_OUT_OF_MEMORY`, never unwinding into C.
 //! * [`gl_in_begin`] is the same for the commands the spec allows between
 //!   `glBegin` and `glEnd` (vertex attributes, `glArrayElement`, ...).
-//! * [`compiled`], [`compiled_in_begin`], [`compiled_matrix`],
-//!   [`compiled_from_memory`] and
+//! * [`compiled`], [`compiled_in_begin`], [`compiled_vertex_state`],
+//!   [`compiled_vertex_state_in_begin`], [`compiled_from_memory`] and
 //!   [`compiled_unpack`] are the same for commands that display lists hold
 //!   (GL 1.5 §5.4): between `glNewList` and `glEndList` they are recorded
 //!   (and, under `GL_COMPILE_AND_EXECUTE`, run). `gl` and `gl_in_begin`
@@ -95,11 +95,24 @@ pub fn compiled(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
     run_compiled(false, f)
 }
 
-/// [`compiled`] for a command that changes only the matrix stacks: the
-/// draws waiting for the next stay pending
-/// ([`Context::execute_matrix_command`]).
-pub fn compiled_matrix(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
-    run_recorded(f, |f| Command::matrix(Arc::new(f)), |ctx, f| ctx.execute_matrix_command(f))
+/// [`compiled`] for a command that changes only state the vertex stage
+/// reads (the matrix stacks, lights, materials): the draws waiting for the
+/// next stay pending ([`Context::execute_vertex_state_command`]).
+pub fn compiled_vertex_state(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
+    run_vertex_state(false, f)
+}
+
+/// [`compiled_vertex_state`] for a command the spec allows between
+/// `glBegin` and `glEnd` (`glMaterial`).
+pub fn compiled_vertex_state_in_begin(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
+    run_vertex_state(true, f)
+}
+
+fn run_vertex_state<F>(allowed_in_begin: bool, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    run_recorded(f, |f| Command::vertex_state(allowed_in_begin, Arc::new(f)), |ctx, f| ctx.execute_vertex_state_command(allowed_in_begin, f))
 }
 
 /// `glBegin(mode)`, recorded with its mode.

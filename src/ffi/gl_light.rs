@@ -3,7 +3,7 @@
 //! `glColorMaterial`. Integer colours are normalised (table 2.9); other
 //! integers convert directly.
 
-use super::boundary::{compiled, compiled_in_begin, gl, owned, write};
+use super::boundary::{compiled, compiled_vertex_state, compiled_vertex_state_in_begin, gl, owned, write};
 use super::enums::*;
 use super::types::*;
 use crate::state::lighting::{light_model_param_count, light_param_count, material_param_count};
@@ -38,7 +38,7 @@ fn floats_to_ints(pname: GLenum, v: &[f32]) -> Vec<GLint> {
 
 #[no_mangle]
 pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
-    compiled(move |c| if light_param_count(pname)? == 1 { c.light(light, pname, &[param]) } else { Err(GL_INVALID_ENUM) })
+    compiled_vertex_state(move |c| if light_param_count(pname)? == 1 { c.light(light, pname, &[param]) } else { Err(GL_INVALID_ENUM) })
 }
 
 #[no_mangle]
@@ -49,23 +49,23 @@ pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
 #[no_mangle]
 pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const GLfloat) {
     let Ok(n) = light_param_count(pname) else {
-        compiled(move |_| Err::<(), _>(GL_INVALID_ENUM));
+        compiled_vertex_state(move |_| Err::<(), _>(GL_INVALID_ENUM));
         return;
     };
     if let Some(v) = owned(params, n) {
-        compiled(move |c| c.light(light, pname, &v))
+        compiled_vertex_state(move |c| c.light(light, pname, &v))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
     let Ok(n) = light_param_count(pname) else {
-        compiled(move |_| Err::<(), _>(GL_INVALID_ENUM));
+        compiled_vertex_state(move |_| Err::<(), _>(GL_INVALID_ENUM));
         return;
     };
     if let Some(v) = owned(params, n) {
         let f = ints_to_floats(pname, &v);
-        compiled(move |c| c.light(light, pname, &f))
+        compiled_vertex_state(move |c| c.light(light, pname, &f))
     }
 }
 
@@ -85,7 +85,7 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut
 
 #[no_mangle]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    compiled_in_begin(move |c| if material_param_count(pname)? == 1 { c.material(face, pname, &[param]) } else { Err(GL_INVALID_ENUM) })
+    compiled_vertex_state_in_begin(move |c| if material_param_count(pname)? == 1 { c.material(face, pname, &[param]) } else { Err(GL_INVALID_ENUM) })
 }
 
 #[no_mangle]
@@ -96,23 +96,23 @@ pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
 #[no_mangle]
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
     let Ok(n) = material_param_count(pname) else {
-        compiled_in_begin(move |_| Err::<(), _>(GL_INVALID_ENUM));
+        compiled_vertex_state_in_begin(move |_| Err::<(), _>(GL_INVALID_ENUM));
         return;
     };
     if let Some(v) = owned(params, n) {
-        compiled_in_begin(move |c| c.material(face, pname, &v))
+        compiled_vertex_state_in_begin(move |c| c.material(face, pname, &v))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
     let Ok(n) = material_param_count(pname) else {
-        compiled_in_begin(move |_| Err::<(), _>(GL_INVALID_ENUM));
+        compiled_vertex_state_in_begin(move |_| Err::<(), _>(GL_INVALID_ENUM));
         return;
     };
     if let Some(v) = owned(params, n) {
         let f = ints_to_floats(pname, &v);
-        compiled_in_begin(move |c| c.material(face, pname, &f))
+        compiled_vertex_state_in_begin(move |c| c.material(face, pname, &f))
     }
 }
 
@@ -165,5 +165,5 @@ pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
 
 #[no_mangle]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    compiled(move |c| c.state.lighting.set_color_material(face, mode))
+    compiled_vertex_state(move |c| c.state.lighting.set_color_material(face, mode))
 }

@@ -4,123 +4,123 @@
 
 use glam::{DMat4, Mat4};
 
-use super::boundary::{compiled, compiled_matrix, gl, read};
+use super::boundary::{compiled, compiled_vertex_state, gl, read};
 use super::types::*;
 
 #[no_mangle]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    compiled_matrix(move |c| c.transform_state(|t| t.set_matrix_mode(mode)))
+    compiled_vertex_state(move |c| c.transform_state(|t| t.set_matrix_mode(mode)))
 }
 
 #[no_mangle]
 pub extern "C" fn glLoadIdentity() {
-    compiled_matrix(move |c| c.load_matrix(Mat4::IDENTITY))
+    compiled_vertex_state(move |c| c.load_matrix(Mat4::IDENTITY))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     if let Some(m) = read::<_, 16>(m) {
-        compiled_matrix(move |c| c.load_matrix(Mat4::from_cols_array(&m)))
+        compiled_vertex_state(move |c| c.load_matrix(Mat4::from_cols_array(&m)))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     if let Some(m) = read::<_, 16>(m) {
-        compiled_matrix(move |c| c.load_matrix(DMat4::from_cols_array(&m).as_mat4()))
+        compiled_vertex_state(move |c| c.load_matrix(DMat4::from_cols_array(&m).as_mat4()))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     if let Some(m) = read::<_, 16>(m) {
-        compiled_matrix(move |c| c.mult_matrix(Mat4::from_cols_array(&m).as_dmat4()))
+        compiled_vertex_state(move |c| c.mult_matrix(Mat4::from_cols_array(&m).as_dmat4()))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     if let Some(m) = read::<_, 16>(m) {
-        compiled_matrix(move |c| c.mult_matrix(DMat4::from_cols_array(&m)))
+        compiled_vertex_state(move |c| c.mult_matrix(DMat4::from_cols_array(&m)))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
     if let Some(m) = read::<_, 16>(m) {
-        compiled_matrix(move |c| c.load_matrix(Mat4::from_cols_array(&m).transpose()))
+        compiled_vertex_state(move |c| c.load_matrix(Mat4::from_cols_array(&m).transpose()))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
     if let Some(m) = read::<_, 16>(m) {
-        compiled_matrix(move |c| c.load_matrix(DMat4::from_cols_array(&m).transpose().as_mat4()))
+        compiled_vertex_state(move |c| c.load_matrix(DMat4::from_cols_array(&m).transpose().as_mat4()))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
     if let Some(m) = read::<_, 16>(m) {
-        compiled_matrix(move |c| c.mult_matrix(Mat4::from_cols_array(&m).transpose().as_dmat4()))
+        compiled_vertex_state(move |c| c.mult_matrix(Mat4::from_cols_array(&m).transpose().as_dmat4()))
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
     if let Some(m) = read::<_, 16>(m) {
-        compiled_matrix(move |c| c.mult_matrix(DMat4::from_cols_array(&m).transpose()))
+        compiled_vertex_state(move |c| c.mult_matrix(DMat4::from_cols_array(&m).transpose()))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    compiled_matrix(move |c| c.translate(x as f64, y as f64, z as f64))
+    compiled_vertex_state(move |c| c.translate(x as f64, y as f64, z as f64))
 }
 
 #[no_mangle]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
-    compiled_matrix(move |c| c.translate(x, y, z))
+    compiled_vertex_state(move |c| c.translate(x, y, z))
 }
 
 #[no_mangle]
 pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    compiled_matrix(move |c| c.scale(x as f64, y as f64, z as f64))
+    compiled_vertex_state(move |c| c.scale(x as f64, y as f64, z as f64))
 }
 
 #[no_mangle]
 pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
-    compiled_matrix(move |c| c.scale(x, y, z))
+    compiled_vertex_state(move |c| c.scale(x, y, z))
 }
 
 #[no_mangle]
 pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
-    compiled_matrix(move |c| c.rotate(angle as f64, x as f64, y as f64, z as f64))
+    compiled_vertex_state(move |c| c.rotate(angle as f64, x as f64, y as f64, z as f64))
 }
 
 #[no_mangle]
 pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
-    compiled_matrix(move |c| c.rotate(angle, x, y, z))
+    compiled_vertex_state(move |c| c.rotate(angle, x, y, z))
 }
 
 #[no_mangle]
 pub extern "C" fn glOrtho(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble, zNear: GLdouble, zFar: GLdouble) {
-    compiled_matrix(move |c| c.ortho(left, right, bottom, top, zNear, zFar))
+    compiled_vertex_state(move |c| c.ortho(left, right, bottom, top, zNear, zFar))
 }
 
 #[no_mangle]
 pub extern "C" fn glFrustum(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble, zNear: GLdouble, zFar: GLdouble) {
-    compiled_matrix(move |c| c.frustum(left, right, bottom, top, zNear, zFar))
+    compiled_vertex_state(move |c| c.frustum(left, right, bottom, top, zNear, zFar))
 }
 
 #[no_mangle]
 pub extern "C" fn glPushMatrix() {
-    compiled_matrix(move |c| c.push_matrix())
+    compiled_vertex_state(move |c| c.push_matrix())
 }
 
 #[no_mangle]
 pub extern "C" fn glPopMatrix() {
-    compiled_matrix(move |c| c.pop_matrix())
+    compiled_vertex_state(move |c| c.pop_matrix())
 }
 
 #[no_mangle]

@@ -48,8 +48,9 @@ enum Body {
         /// Whether the spec allows the command between `glBegin` and
         /// `glEnd` (§2.6.3).
         allowed_in_begin: bool,
-        /// A matrix command ([`Context::execute_matrix_command`]).
-        matrix: bool,
+        /// A command that changes only state the vertex stage reads
+        /// ([`Context::execute_vertex_state_command`]).
+        vertex_state: bool,
         f: Arc<CommandFn>,
     },
     Begin(GLenum),
@@ -69,13 +70,14 @@ pub enum Shape {
 
 impl Command {
     pub fn new(allowed_in_begin: bool, f: Arc<CommandFn>) -> Self {
-        Command(Body::Call { allowed_in_begin, matrix: false, f })
+        Command(Body::Call { allowed_in_begin, vertex_state: false, f })
     }
 
-    /// A command that changes only the matrix stacks (`glTranslate`,
-    /// `glPushMatrix`, ...; [`Context::execute_matrix_command`]).
-    pub fn matrix(f: Arc<CommandFn>) -> Self {
-        Command(Body::Call { allowed_in_begin: false, matrix: true, f })
+    /// A command that changes only state the vertex stage reads
+    /// (`glTranslate`, `glPushMatrix`, `glLight`, `glMaterial`, ...;
+    /// [`Context::execute_vertex_state_command`]).
+    pub fn vertex_state(allowed_in_begin: bool, f: Arc<CommandFn>) -> Self {
+        Command(Body::Call { allowed_in_begin, vertex_state: true, f })
     }
 
     /// `glBegin(mode)`.
@@ -105,7 +107,7 @@ impl Command {
     /// Runs the command as its entry point would have.
     pub fn execute(&self, ctx: &mut Context) {
         match &self.0 {
-            Body::Call { matrix: true, f, .. } => ctx.execute_matrix_command(|c| f(c)),
+            Body::Call { vertex_state: true, allowed_in_begin, f } => ctx.execute_vertex_state_command(*allowed_in_begin, |c| f(c)),
             Body::Call { allowed_in_begin, f, .. } => ctx.execute(*allowed_in_begin, |c| f(c)),
             Body::Begin(mode) => ctx.execute_begin(*mode),
             Body::End => ctx.execute_block_command(|c| c.end()),

@@ -17,16 +17,18 @@
 //!   of `GL_TRIANGLES` by position, before anything else can see the
 //!   framebuffer or change what a draw reads: [`Context::execute`] finishes
 //!   it before every command outside a `glBegin`/`glEnd` block (every state
-//!   change, query, read, `glFlush` and `glFinish`) but the matrix commands
-//!   ([`Context::execute_matrix_command`]), [`Context::draw_from`] before a
+//!   change, query, read, `glFlush` and `glFinish`) but those that change
+//!   only what the vertex stage reads (matrices, lights, materials:
+//!   [`Context::execute_vertex_state_command`]), [`Context::draw_from`] before a
 //!   draw that does not join, and the OSMesa calls that bind, release or
 //!   hand out a context's buffers. `OSMesaDestroyContext` drops it.
 //! * **Same bytes** as the draws one by one: the same triangles of the same
 //!   vertices in the same order. What runs between two joined draws without
-//!   finishing the first is `glBegin`, vertex commands, `glEnd`, and matrix
-//!   commands while no user clip plane is enabled: they change only current
-//!   values and matrices, which drawn vertices no longer read (a user clip
-//!   plane is taken through the projection when a draw is drawn). Where a
+//!   finishing the first is `glBegin`, vertex commands, `glEnd`, and the
+//!   matrix, light and material commands while no user clip plane is
+//!   enabled: they change only current values and state that drawn
+//!   vertices no longer read (a user clip plane is taken through the
+//!   projection when a draw is drawn). Where a
 //!   triangle's provoking vertex or edge flags would matter (flat shading,
 //!   polygon modes other than fill), draws do not join.
 //! * **Why:** every draw pays its set-up (the fragment snapshot, texture
