@@ -79,6 +79,24 @@ static inline float bench_random(void)
     return (float)(bench_lcg_state >> 8) / 16777216.0f; /* [0, 1) */
 }
 
+/* The fixed 1024 x 1024 world of the scenes of small shapes, mapped onto
+ * the viewport by glOrtho(0,1024,0,1024,-1,1) (so a bigger viewport renders
+ * the same picture with more pixels), with depth test GL_LESS, smooth
+ * shading, and the clear colour and depth their frames clear to. */
+static inline void bench_small_shapes_world(void)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 1024.0, 0.0, 1024.0, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glShadeModel(GL_SMOOTH);
+    glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
+    glClearDepth(1.0);
+}
+
 static inline double bench_now_ms(void)
 {
     struct timespec t;

@@ -39,16 +39,7 @@ static int scene_init(Bench *b)
         o[i].rgb[1] = (GLubyte)(40 + 215 * bench_random());
         o[i].rgb[2] = (GLubyte)(40 + 215 * bench_random());
     }
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, 1024.0, 0.0, 1024.0, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glShadeModel(GL_SMOOTH);
-    glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
-    glClearDepth(1.0);
+    bench_small_shapes_world();
     bench_work("pixels", 64.0 * (double)b->param * ((double)b->width * b->height) / (1024.0 * 1024.0));
     bench_work("triangles", 2.0 * (double)b->param);
     return 1;

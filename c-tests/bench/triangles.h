@@ -55,16 +55,7 @@ static int triangles_init(Bench *b)
     }
     b->data = t;
 
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, 1024.0, 0.0, 1024.0, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glShadeModel(GL_SMOOTH);
-    glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
-    glClearDepth(1.0);
+    bench_small_shapes_world();
     bench_work("triangles", (double)t->count);
     return 1;
 }
