@@ -130,6 +130,14 @@ impl Context {
         self.execute_keeping_pending(allowed_in_begin, f)
     }
 
+    /// A query of state (`glGetError`, `glGet*v`, `glIsEnabled`), as
+    /// [`Context::execute`] runs a command, except that the draws waiting
+    /// stay pending: drawing them changes no state a query reads and
+    /// records no error.
+    pub fn execute_state_query<R: Default>(&mut self, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
+        self.execute_keeping_pending(false, f)
+    }
+
     /// `glBegin(mode)` as [`Context::execute`] runs a command, except that
     /// the draws waiting stay pending: the block's draw may join them.
     pub fn execute_begin(&mut self, mode: GLenum) {

@@ -5,9 +5,9 @@
 //! on the generic path (`SOFTGL_GENERIC=1`, in a child process), where no
 //! draw waits. The
 //! scene mixes every polygon mode, short recorded blocks, array draws,
-//! two-sided lighting, matrix, light and material changes between draws
-//! (which keep them waiting, but for a projection under a user clip
-//! plane), state changes
+//! two-sided lighting, matrix, light and material changes and state
+//! queries between draws (which keep them waiting, but for a projection
+//! under a user clip plane), state changes
 //! between draws (which must finish the draws before them), flat shading
 //! and line mode (which must not join),
 //! and more vertices than one pending draw holds. Also: every way of
@@ -78,6 +78,12 @@ fn scene(after: AfterDraw) -> Vec<u8> {
         }
         glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 4.0 + 60.0 * f);
         glColorMaterial(GL_FRONT_AND_BACK, if i % 3 == 0 { GL_DIFFUSE } else { GL_AMBIENT_AND_DIFFUSE });
+        if i % 5 == 0 {
+            // Queries of state, which keep them waiting.
+            let mut v = 0;
+            unsafe { glGetIntegerv(GL_MATRIX_MODE, &mut v) };
+            assert_eq!((glGetError(), glIsEnabled(GL_LIGHTING), v as GLenum), (GL_NO_ERROR, 1, GL_MODELVIEW));
+        }
         glPushMatrix();
         glRotatef(i as f32 * 7.0, 0.2, 0.3, 1.0);
         block(mode, 12 + i % 13, r() * 1.6 - 0.8, r() * 1.6 - 0.8, &mut r);
@@ -237,8 +243,8 @@ fn centre(buf: &[u8]) -> [u8; 4] {
 #[test]
 fn every_read_of_the_buffer_sees_the_draws_before_it() {
     let reads: [(&str, fn(&Offscreen) -> [u8; 4]); 6] = [
-        ("any command outside a block (glGetError)", |off| {
-            glGetError();
+        ("any other command outside a block (glClearColor)", |off| {
+            glClearColor(0.0, 0.0, 0.0, 0.0);
             centre(&off.buf)
         }),
         ("glFinish", |off| {

@@ -7,6 +7,8 @@
 //!   `glBegin` and `glEnd` that the spec does not allow there → records
 //!   `GL_INVALID_OPERATION` (GL 1.5 §2.6.3); a panic is caught here and
 //!   recorded as `GL_OUT_OF_MEMORY`, never unwinding into C.
+//! * [`gl_state_query`] is [`gl`] for the queries of state, which leave
+//!   pending draws waiting.
 //! * [`gl_in_begin`] is the same for the commands the spec allows between
 //!   `glBegin` and `glEnd` (vertex attributes, `glArrayElement`, ...).
 //! * [`compiled`], [`compiled_in_begin`], [`compiled_vertex_state`],
@@ -50,6 +52,13 @@ fn run<R: Default>(allowed_in_begin: bool, f: impl FnOnce(&mut Context) -> GlRes
 /// being compiled (§5.4's list of such commands, and every query).
 pub fn gl<R: Default>(f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     run(false, f)
+}
+
+/// [`gl`] for a query of state (`glGetError`, `glGet*v`, `glIsEnabled`):
+/// the draws waiting for the next stay pending
+/// ([`Context::execute_state_query`]).
+pub fn gl_state_query<R: Default>(f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
+    boundary(|| context::with_current(|ctx| ctx.execute_state_query(f)).unwrap_or_default())
 }
 
 /// A GL command that may be issued between `glBegin` and `glEnd` and that

@@ -2,12 +2,12 @@
 //! §4.3.2): `glGetBooleanv`, `glGetIntegerv`, `glGetFloatv`, `glGetDoublev`,
 //! `glGetString` and `glReadPixels`.
 
-use super::boundary::{gl, slice_mut, write};
+use super::boundary::{gl, gl_state_query, slice_mut, write};
 use super::types::*;
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
-    gl(|c| {
+    gl_state_query(|c| {
         write(params, &c.get(pname)?.to_booleans());
         Ok(())
     })
@@ -15,7 +15,7 @@ pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
-    gl(|c| {
+    gl_state_query(|c| {
         write(params, &c.get(pname)?.to_integers());
         Ok(())
     })
@@ -23,7 +23,7 @@ pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
-    gl(|c| {
+    gl_state_query(|c| {
         write(params, &c.get(pname)?.to_floats());
         Ok(())
     })
@@ -31,7 +31,7 @@ pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
-    gl(|c| {
+    gl_state_query(|c| {
         write(params, &c.get(pname)?.to_doubles());
         Ok(())
     })

@@ -1,7 +1,7 @@
 //! Entry points for capabilities, errors, hints, synchronisation and pixel
 //! storage (GL 1.5 §2.5, §2.10, §3.6.1, §5.5, §5.6).
 
-use super::boundary::{compiled, compiled_in_begin, gl, read};
+use super::boundary::{compiled, compiled_in_begin, gl, gl_state_query, read};
 use super::types::*;
 
 #[no_mangle]
@@ -16,12 +16,12 @@ pub extern "C" fn glDisable(cap: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
-    gl(|c| c.is_enabled(cap))
+    gl_state_query(|c| c.is_enabled(cap))
 }
 
 #[no_mangle]
 pub extern "C" fn glGetError() -> GLenum {
-    gl(|c| Ok(c.take_error()))
+    gl_state_query(|c| Ok(c.take_error()))
 }
 
 #[no_mangle]

@@ -17,9 +17,10 @@
 //!   of `GL_TRIANGLES` by position, before anything else can see the
 //!   framebuffer or change what a draw reads: [`Context::execute`] finishes
 //!   it before every command outside a `glBegin`/`glEnd` block (every state
-//!   change, query, read, `glFlush` and `glFinish`) but those that change
-//!   only what the vertex stage reads (matrices, lights, materials:
-//!   [`Context::execute_vertex_state_command`]), [`Context::draw_from`] before a
+//!   change, read, `glFlush` and `glFinish`) but those that change only
+//!   what the vertex stage reads (matrices, lights, materials:
+//!   [`Context::execute_vertex_state_command`]) and the queries of state
+//!   ([`Context::execute_state_query`]), [`Context::draw_from`] before a
 //!   draw that does not join, and the OSMesa calls that bind, release or
 //!   hand out a context's buffers. `OSMesaDestroyContext` drops it.
 //! * **Same bytes** as the draws one by one: the same triangles of the same
