@@ -104,9 +104,10 @@ impl Context {
     /// `GL_OUT_OF_MEMORY`. Entry points and display lists both run commands
     /// through here.
     pub fn execute<R: Default>(&mut self, allowed_in_begin: bool, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
-        if !self.in_begin_end() {
+        if !self.in_begin_end() && !self.pending.is_empty() {
             // Whatever the command reads or changes, the draws before it
-            // are done (`vertex::pending`).
+            // are done (`vertex::pending`); tested here first, so that a
+            // command with none waiting pays no extra panic guard.
             self.execute_block_command(|c| {
                 c.finish_pending_draw();
                 Ok(())

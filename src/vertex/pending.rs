@@ -69,12 +69,21 @@ where
     F: FnMut(&super::derived::Derived, &mut Vec<Vertex>, &mut Vec<u32>) -> bool,
 {
     let polygons = matches!(mode, GL_TRIANGLES | GL_TRIANGLE_STRIP | GL_TRIANGLE_FAN | GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
-    let small = match source {
-        VertexSource::All(v) => v.len() <= JOIN_MAX,
-        VertexSource::Ordered(store, order) => store.len() <= JOIN_MAX && order.len() <= JOIN_MAX,
-        VertexSource::Chunks(_) => false,
-    };
+    let small = extent(source).is_some_and(|(store, positions)| store.len() <= JOIN_MAX && positions <= JOIN_MAX);
     polygons && small && unclipped_in_place(&ctx.state)
+}
+
+/// The vertices of a source a pending draw may keep (all at once or by
+/// position), with the number of positions it reads; `None` for chunks.
+fn extent<'s, F>(source: &'s VertexSource<'_, F>) -> Option<(&'s [Vertex], usize)>
+where
+    F: FnMut(&super::derived::Derived, &mut Vec<Vertex>, &mut Vec<u32>) -> bool,
+{
+    match source {
+        VertexSource::All(v) => Some((v, v.len())),
+        VertexSource::Ordered(store, order) => Some((store, order.len())),
+        VertexSource::Chunks(_) => None,
+    }
 }
 
 /// Whether the open block has a record (`vertex::deferred`) short enough
@@ -96,10 +105,13 @@ impl PendingDraw {
         self.order.is_empty()
     }
 
-    /// Whether a draw of `vertices` more, read at `positions` positions
-    /// (each making at most one triangle), fits beside what waits.
-    pub fn has_room(&self, vertices: usize, positions: usize) -> bool {
-        self.vertices.len() + vertices <= JOIN_MAX && self.order.len() + 3 * positions <= 3 * JOIN_MAX
+    /// Whether a draw from `source` fits beside what waits: its vertices,
+    /// and its positions (each making at most one triangle).
+    pub fn has_room<F>(&self, source: &VertexSource<'_, F>) -> bool
+    where
+        F: FnMut(&super::derived::Derived, &mut Vec<Vertex>, &mut Vec<u32>) -> bool,
+    {
+        extent(source).is_some_and(|(store, positions)| self.vertices.len() + store.len() <= JOIN_MAX && self.order.len() + 3 * positions <= 3 * JOIN_MAX)
     }
 
     /// Keeps the triangles of `mode` over `source`'s vertices, a source
@@ -109,12 +121,11 @@ impl PendingDraw {
         F: FnMut(&super::derived::Derived, &mut Vec<Vertex>, &mut Vec<u32>) -> bool,
     {
         let base = self.vertices.len() as u32;
-        let (store, order): (&[Vertex], Option<&[u32]>) = match source {
-            VertexSource::All(v) => (v, None),
-            VertexSource::Ordered(store, order) => (store, Some(order)),
-            VertexSource::Chunks(_) => return,
+        let Some((store, n)) = extent(source) else { return };
+        let order = match source {
+            VertexSource::Ordered(_, order) => Some(*order),
+            _ => None,
         };
-        let n = order.map_or(store.len(), <[u32]>::len);
         // Positions past the store are the caller's bug: such a triangle
         // is dropped rather than read out of bounds.
         let index = |i: usize| order.map_or(Some(i as u32), |o| o.get(i).copied().filter(|&k| (k as usize) < store.len()));

@@ -224,12 +224,7 @@ impl Context {
         }
         // A small draw of polygons waits for the next (`vertex::pending`).
         if super::pending::joins(self, mode, &source) {
-            let (vertices, positions) = match &source {
-                VertexSource::All(v) => (v.len(), v.len()),
-                VertexSource::Ordered(store, order) => (store.len(), order.len()),
-                VertexSource::Chunks(_) => (0, 0),
-            };
-            if !self.pending.has_room(vertices, positions) {
+            if !self.pending.has_room(&source) {
                 self.finish_pending_draw();
             }
             self.pending.add(mode, &source);
